@@ -1,0 +1,736 @@
+//! The widget's options: one vocabulary, one code path for every way in.
+//!
+//! `data-*` attributes and `embed.html?…` query parameters arrive as strings;
+//! `mount()` options and state files arrive as JSON values. Both go through
+//! [`Options::set`], which takes a [`serde_json::Value`] (a string is parsed with
+//! [`crate::parse`], a number or an array is taken as is), so every key has exactly
+//! one parser and one validation.
+
+use glam::DVec3;
+use serde_json::{Map, Value, json};
+
+use crate::parse::{self, ParseError};
+use crate::rodrigues::{RodriguesParts, UnitAxis};
+
+/// A lesson of the widget, one per section of the tutorial.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Lesson {
+    /// Section 1: M v and M N.
+    Multiply,
+    /// Section 2: homogeneous coordinates, T M.
+    Homogeneous,
+    /// Section 3: (TM)⁻¹ = Mᵀ T⁻¹.
+    Inverse,
+    /// Section 4: M = S Rᵀ from two orthonormal pairs.
+    Basis,
+    /// Section 5: Rodrigues' formula.
+    #[default]
+    AxisAngle,
+    /// All sections: a pipeline of steps.
+    Explore,
+}
+
+impl Lesson {
+    /// Every lesson, in the order of the tutorial.
+    pub const ALL: [Lesson; 6] = [
+        Lesson::Multiply,
+        Lesson::Homogeneous,
+        Lesson::Inverse,
+        Lesson::Basis,
+        Lesson::AxisAngle,
+        Lesson::Explore,
+    ];
+
+    /// The id used in options (`"axis-angle"`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Lesson::Multiply => "multiply",
+            Lesson::Homogeneous => "homogeneous",
+            Lesson::Inverse => "inverse",
+            Lesson::Basis => "basis",
+            Lesson::AxisAngle => "axis-angle",
+            Lesson::Explore => "explore",
+        }
+    }
+
+    /// The title shown in the lesson picker.
+    pub fn title(self) -> &'static str {
+        match self {
+            Lesson::Multiply => "Multiplication",
+            Lesson::Homogeneous => "Homogeneous coordinates",
+            Lesson::Inverse => "Inverses",
+            Lesson::Basis => "Orthonormal basis",
+            Lesson::AxisAngle => "Angle and axis",
+            Lesson::Explore => "Explore",
+        }
+    }
+
+    /// Parses a lesson id.
+    ///
+    /// ```
+    /// use mat4lab_core::options::Lesson;
+    /// assert_eq!(Lesson::from_id("axis-angle"), Some(Lesson::AxisAngle));
+    /// assert_eq!(Lesson::from_id("nope"), None);
+    /// ```
+    pub fn from_id(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|l| l.id() == id)
+    }
+}
+
+/// Light, dark, or following the page / system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Theme {
+    /// Follow `prefers-color-scheme` (web) or the system (desktop).
+    #[default]
+    Auto,
+    /// Always light.
+    Light,
+    /// Always dark.
+    Dark,
+}
+
+impl Theme {
+    /// The option value (`"auto"`, `"light"`, `"dark"`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Theme::Auto => "auto",
+            Theme::Light => "light",
+            Theme::Dark => "dark",
+        }
+    }
+}
+
+/// A part of the widget an author can show or hide.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Panel {
+    /// The matrices.
+    Matrix,
+    /// The 3D view.
+    View,
+    /// The lesson text.
+    Text,
+    /// The live checks.
+    Checks,
+}
+
+impl Panel {
+    /// Every panel.
+    pub const ALL: [Panel; 4] = [Panel::Matrix, Panel::View, Panel::Text, Panel::Checks];
+
+    /// The option value (`"matrix"`, …).
+    pub fn id(self) -> &'static str {
+        match self {
+            Panel::Matrix => "matrix",
+            Panel::View => "view",
+            Panel::Text => "text",
+            Panel::Checks => "checks",
+        }
+    }
+
+    fn from_id(id: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.id() == id)
+    }
+}
+
+/// A rejected option: which key, and what was wrong and expected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("option '{key}': {message}")]
+pub struct OptionError {
+    /// The key as given (truncated if very long).
+    pub key: String,
+    /// What was wrong, and what was expected.
+    pub message: String,
+}
+
+impl OptionError {
+    fn new(key: &str, message: impl Into<String>) -> Self {
+        Self {
+            key: short(key, 40),
+            message: message.into(),
+        }
+    }
+}
+
+/// Shortens text for an error message, so a huge pasted value cannot flood the UI.
+pub fn short(text: &str, max_chars: usize) -> String {
+    if text.chars().count() <= max_chars {
+        return text.to_owned();
+    }
+    let head: String = text.chars().take(max_chars).collect();
+    format!("{head}…")
+}
+
+/// Every option key, in the order of the design's table.
+pub const KEYS: [&str; 16] = [
+    "lesson",
+    "axis",
+    "angle",
+    "translation",
+    "m",
+    "n",
+    "vector",
+    "u",
+    "v",
+    "a",
+    "b",
+    "steps",
+    "theme",
+    "animate",
+    "editable",
+    "panels",
+];
+
+/// The lessons a key applies to (`None`: all lessons).
+pub fn key_lessons(key: &str) -> Option<&'static [Lesson]> {
+    use Lesson::*;
+    match key {
+        "axis" | "angle" => Some(&[AxisAngle, Homogeneous, Inverse]),
+        "translation" => Some(&[Homogeneous, Inverse]),
+        "m" | "n" | "vector" => Some(&[Multiply]),
+        "u" | "v" | "a" | "b" => Some(&[Basis]),
+        "steps" => Some(&[Explore]),
+        _ => None,
+    }
+}
+
+/// The options of one widget: what an author sets and what `state()` reports.
+///
+/// Values are stored as given (the axis is not normalized here, so a state
+/// round-trips exactly); derived values come from the core's constructions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// Which lesson is shown.
+    pub lesson: Lesson,
+    /// The rotation axis as given (non-zero, finite).
+    pub axis: DVec3,
+    /// The rotation angle in radians (finite).
+    pub angle_rad: f64,
+    /// The translation `t`.
+    pub translation: DVec3,
+    /// `M` of the multiply lesson, by rows.
+    pub m: [[f64; 4]; 4],
+    /// `N` of the multiply lesson, by rows.
+    pub n: [[f64; 4]; 4],
+    /// `v` of the multiply lesson.
+    pub vector: [f64; 4],
+    /// `u` of the basis lesson.
+    pub u: DVec3,
+    /// `v` of the basis lesson.
+    pub v: DVec3,
+    /// `a` of the basis lesson.
+    pub a: DVec3,
+    /// `b` of the basis lesson.
+    pub b: DVec3,
+    /// The explore lesson's steps, as JSON (validated when set).
+    pub steps: Vec<Value>,
+    /// Light, dark or auto.
+    pub theme: Theme,
+    /// Whether the model animates.
+    pub animate: bool,
+    /// Whether the student may edit values.
+    pub editable: bool,
+    /// Which panels are shown.
+    pub panels: Vec<Panel>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        let identity = [
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        Self {
+            lesson: Lesson::AxisAngle,
+            axis: DVec3::new(0.0, 0.0, 1.0),
+            angle_rad: std::f64::consts::FRAC_PI_6,
+            translation: DVec3::new(1.0, 0.5, 0.0),
+            m: identity,
+            n: identity,
+            vector: [1.0, 0.0, 0.0, 1.0],
+            u: DVec3::X,
+            v: DVec3::Y,
+            a: DVec3::Y,
+            b: DVec3::Z,
+            steps: Vec::new(),
+            theme: Theme::Auto,
+            animate: true,
+            editable: true,
+            panels: Panel::ALL.to_vec(),
+        }
+    }
+}
+
+fn describe(value: &Value) -> String {
+    match value {
+        Value::Null => "null".to_owned(),
+        Value::Bool(b) => format!("the boolean {b}"),
+        Value::Number(n) => format!("the number {n}"),
+        Value::String(s) => format!("the text \"{}\"", short(s, 40)),
+        Value::Array(a) => format!("a list of {} items", a.len()),
+        Value::Object(_) => "an object".to_owned(),
+    }
+}
+
+fn parse_err(key: &str, e: ParseError) -> OptionError {
+    OptionError::new(key, e.to_string())
+}
+
+fn json_number(key: &str, value: &Value, what: &str) -> Result<f64, OptionError> {
+    match value {
+        Value::Number(n) => n
+            .as_f64()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| OptionError::new(key, format!("{what} must be a finite number"))),
+        Value::String(s) => parse::parse_number(s).map_err(|e| parse_err(key, e)),
+        other => Err(OptionError::new(
+            key,
+            format!("expected {what} as a number, got {}", describe(other)),
+        )),
+    }
+}
+
+fn json_vector<const N: usize>(key: &str, value: &Value) -> Result<[f64; N], OptionError> {
+    match value {
+        Value::String(s) => parse::parse_vector::<N>(s).map_err(|e| parse_err(key, e)),
+        Value::Array(items) => {
+            if items.len() != N {
+                return Err(OptionError::new(
+                    key,
+                    format!("expected a list of {N} numbers, got {} items", items.len()),
+                ));
+            }
+            let mut out = [0.0; N];
+            for (k, item) in items.iter().enumerate() {
+                out[k] = json_number(key, item, &format!("item {k}"))?;
+            }
+            Ok(out)
+        }
+        other => Err(OptionError::new(
+            key,
+            format!(
+                "expected {N} numbers, as a list [x, y, z] or text \"x y z\", got {}",
+                describe(other)
+            ),
+        )),
+    }
+}
+
+fn json_matrix(key: &str, value: &Value) -> Result<[[f64; 4]; 4], OptionError> {
+    match value {
+        Value::String(s) => parse::parse_matrix4(s).map_err(|e| parse_err(key, e)),
+        Value::Array(rows) => {
+            if rows.len() != 4 {
+                return Err(OptionError::new(
+                    key,
+                    format!("expected 4 rows of 4 numbers, got {} rows", rows.len()),
+                ));
+            }
+            let mut out = [[0.0; 4]; 4];
+            for (i, row) in rows.iter().enumerate() {
+                out[i] = json_vector::<4>(key, row).map_err(|e| {
+                    OptionError::new(key, format!("row {i}: {}", e.message))
+                })?;
+            }
+            Ok(out)
+        }
+        other => Err(OptionError::new(
+            key,
+            format!("expected 4 rows of 4 numbers, got {}", describe(other)),
+        )),
+    }
+}
+
+fn json_bool(key: &str, value: &Value) -> Result<bool, OptionError> {
+    match value {
+        Value::Bool(b) => Ok(*b),
+        Value::String(s) => match s.trim() {
+            "true" | "" => Ok(true),
+            "false" => Ok(false),
+            other => Err(OptionError::new(
+                key,
+                format!("expected true or false, got \"{}\"", short(other, 40)),
+            )),
+        },
+        other => Err(OptionError::new(
+            key,
+            format!("expected true or false, got {}", describe(other)),
+        )),
+    }
+}
+
+fn json_text<'a>(key: &str, value: &'a Value, expected: &str) -> Result<&'a str, OptionError> {
+    match value {
+        Value::String(s) => Ok(s.trim()),
+        other => Err(OptionError::new(
+            key,
+            format!("expected {expected}, got {}", describe(other)),
+        )),
+    }
+}
+
+fn json_angle(key: &str, value: &Value) -> Result<f64, OptionError> {
+    match value {
+        Value::String(s) => parse::parse_angle(s).map_err(|e| parse_err(key, e)),
+        Value::Number(_) => json_number(key, value, "the angle (in radians)"),
+        other => Err(OptionError::new(
+            key,
+            format!(
+                "expected an angle: a number in radians or text such as \"30deg\" or \"pi/6\", got {}",
+                describe(other)
+            ),
+        )),
+    }
+}
+
+impl Options {
+    /// Sets one option from a JSON value (a string is parsed as typed text).
+    ///
+    /// On error nothing changes. A key that exists but does not apply to the
+    /// current lesson is an error too, so a typo in the lesson is not silent.
+    ///
+    /// ```
+    /// use mat4lab_core::options::Options;
+    /// use serde_json::json;
+    /// let mut o = Options::default();
+    /// o.set("angle", &json!("45deg")).unwrap();
+    /// assert!((o.angle_rad - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+    /// let err = o.set("angle", &json!("45 furlongs")).unwrap_err();
+    /// assert_eq!(err.key, "angle");
+    /// assert!((o.angle_rad - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+    /// ```
+    pub fn set(&mut self, key: &str, value: &Value) -> Result<(), OptionError> {
+        let mut next = self.clone();
+        next.set_unchecked(key, value)?;
+        if let Some(lessons) = key_lessons(key)
+            && !lessons.contains(&next.lesson)
+        {
+            let names: Vec<&str> = lessons.iter().map(|l| l.id()).collect();
+            return Err(OptionError::new(
+                key,
+                format!(
+                    "does not apply to the lesson {}; it is used by {}",
+                    next.lesson.id(),
+                    names.join(", ")
+                ),
+            ));
+        }
+        *self = next;
+        Ok(())
+    }
+
+    fn set_unchecked(&mut self, key: &str, value: &Value) -> Result<(), OptionError> {
+        match key {
+            "lesson" => {
+                let id = json_text(key, value, "a lesson id")?;
+                self.lesson = Lesson::from_id(id).ok_or_else(|| {
+                    let ids: Vec<&str> = Lesson::ALL.iter().map(|l| l.id()).collect();
+                    OptionError::new(
+                        key,
+                        format!("unknown lesson \"{}\"; expected one of {}", short(id, 40), ids.join(", ")),
+                    )
+                })?;
+            }
+            "axis" => {
+                let axis = DVec3::from_array(json_vector::<3>(key, value)?);
+                UnitAxis::new(axis).map_err(|e| OptionError::new(key, e.to_string()))?;
+                self.axis = axis;
+            }
+            "angle" => self.angle_rad = json_angle(key, value)?,
+            "translation" => self.translation = DVec3::from_array(json_vector::<3>(key, value)?),
+            "m" => self.m = json_matrix(key, value)?,
+            "n" => self.n = json_matrix(key, value)?,
+            "vector" => self.vector = json_vector::<4>(key, value)?,
+            "u" => self.u = DVec3::from_array(json_vector::<3>(key, value)?),
+            "v" => self.v = DVec3::from_array(json_vector::<3>(key, value)?),
+            "a" => self.a = DVec3::from_array(json_vector::<3>(key, value)?),
+            "b" => self.b = DVec3::from_array(json_vector::<3>(key, value)?),
+            "steps" => {
+                let parsed = match value {
+                    Value::String(s) => serde_json::from_str::<Value>(s).map_err(|e| {
+                        OptionError::new(key, format!("expected a JSON list of steps: {e}"))
+                    })?,
+                    other => other.clone(),
+                };
+                let Value::Array(steps) = parsed else {
+                    return Err(OptionError::new(key, "expected a list of steps"));
+                };
+                self.steps = steps;
+            }
+            "theme" => {
+                self.theme = match json_text(key, value, "auto, light or dark")? {
+                    "auto" => Theme::Auto,
+                    "light" => Theme::Light,
+                    "dark" => Theme::Dark,
+                    other => {
+                        return Err(OptionError::new(
+                            key,
+                            format!("expected auto, light or dark, got \"{}\"", short(other, 40)),
+                        ));
+                    }
+                }
+            }
+            "animate" => self.animate = json_bool(key, value)?,
+            "editable" => self.editable = json_bool(key, value)?,
+            "panels" => {
+                let names: Vec<String> = match value {
+                    Value::String(s) => s
+                        .split(|c: char| c.is_whitespace() || c == ',')
+                        .filter(|s| !s.is_empty())
+                        .map(str::to_owned)
+                        .collect(),
+                    Value::Array(items) => items
+                        .iter()
+                        .map(|i| json_text(key, i, "a panel name").map(str::to_owned))
+                        .collect::<Result<_, _>>()?,
+                    other => {
+                        return Err(OptionError::new(
+                            key,
+                            format!("expected a list of panels, got {}", describe(other)),
+                        ));
+                    }
+                };
+                let mut panels = Vec::new();
+                for name in &names {
+                    let p = Panel::from_id(name).ok_or_else(|| {
+                        OptionError::new(
+                            key,
+                            format!(
+                                "unknown panel \"{}\"; expected some of matrix, view, text, checks",
+                                short(name, 40)
+                            ),
+                        )
+                    })?;
+                    if !panels.contains(&p) {
+                        panels.push(p);
+                    }
+                }
+                if panels.is_empty() {
+                    return Err(OptionError::new(
+                        key,
+                        "expected at least one of matrix, view, text, checks",
+                    ));
+                }
+                self.panels = panels;
+            }
+            other => {
+                return Err(OptionError::new(
+                    other,
+                    format!("unknown option; known options are {}", KEYS.join(", ")),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Applies several options at once, `lesson` first; on any error nothing
+    /// changes (used by `set()` in the JS API and by state files).
+    pub fn set_all<'a>(
+        &mut self,
+        pairs: impl IntoIterator<Item = (&'a str, &'a Value)>,
+    ) -> Result<(), OptionError> {
+        let mut pairs: Vec<(&str, &Value)> = pairs.into_iter().collect();
+        pairs.sort_by_key(|(k, _)| *k != "lesson");
+        let mut next = self.clone();
+        for (key, value) in pairs {
+            next.set(key, value)?;
+        }
+        *self = next;
+        Ok(())
+    }
+
+    /// Builds options for a new widget: every good option is applied, each bad
+    /// one keeps its default and is reported (used by `mount()`, the auto-mount,
+    /// `embed.html` and the desktop command line).
+    pub fn lenient<'a>(
+        pairs: impl IntoIterator<Item = (&'a str, &'a Value)>,
+    ) -> (Self, Vec<OptionError>) {
+        let mut pairs: Vec<(&str, &Value)> = pairs.into_iter().collect();
+        pairs.sort_by_key(|(k, _)| *k != "lesson");
+        let mut options = Self::default();
+        let mut errors = Vec::new();
+        for (key, value) in pairs {
+            if let Err(e) = options.set(key, value) {
+                errors.push(e);
+            }
+        }
+        (options, errors)
+    }
+
+    /// Parses a JSON object of options strictly (a state file, `set()`).
+    pub fn from_json(text: &str) -> Result<Self, OptionError> {
+        let value: Value = serde_json::from_str(text)
+            .map_err(|e| OptionError::new("(state)", format!("not valid JSON: {e}")))?;
+        let Value::Object(map) = value else {
+            return Err(OptionError::new(
+                "(state)",
+                format!("expected a JSON object of options, got {}", describe(&value)),
+            ));
+        };
+        let mut o = Self::default();
+        o.set_all(map.iter().map(|(k, v)| (k.as_str(), v)))?;
+        Ok(o)
+    }
+
+    /// The options that reproduce this view exactly, as JSON (`state()`).
+    ///
+    /// Numbers are written so that they parse back to the same bits.
+    pub fn to_json(&self) -> Value {
+        let mut map = Map::new();
+        map.insert("lesson".into(), json!(self.lesson.id()));
+        let lesson = self.lesson;
+        let applies = |key: &str| key_lessons(key).is_none_or(|ls| ls.contains(&lesson));
+        if applies("axis") {
+            map.insert("axis".into(), json!(self.axis.to_array()));
+            map.insert("angle".into(), json!(self.angle_rad));
+        }
+        if applies("translation") {
+            map.insert("translation".into(), json!(self.translation.to_array()));
+        }
+        if applies("m") {
+            map.insert("m".into(), json!(self.m));
+            map.insert("n".into(), json!(self.n));
+            map.insert("vector".into(), json!(self.vector));
+        }
+        if applies("u") {
+            map.insert("u".into(), json!(self.u.to_array()));
+            map.insert("v".into(), json!(self.v.to_array()));
+            map.insert("a".into(), json!(self.a.to_array()));
+            map.insert("b".into(), json!(self.b.to_array()));
+        }
+        if applies("steps") {
+            map.insert("steps".into(), Value::Array(self.steps.clone()));
+        }
+        map.insert("theme".into(), json!(self.theme.id()));
+        map.insert("animate".into(), json!(self.animate));
+        map.insert("editable".into(), json!(self.editable));
+        let panels: Vec<&str> = self.panels.iter().map(|p| p.id()).collect();
+        map.insert("panels".into(), json!(panels));
+        Value::Object(map)
+    }
+
+    /// Rodrigues' parts for the current axis and angle.
+    pub fn rodrigues(&self) -> Option<RodriguesParts> {
+        let axis = UnitAxis::new(self.axis).ok()?;
+        RodriguesParts::new(axis, self.angle_rad).ok()
+    }
+
+    /// The lesson's result matrix, as `matrix()` reports it (rows: `[i][j]` is `M_ij`).
+    pub fn result_rows(&self) -> Option<[[f64; 4]; 4]> {
+        match self.lesson {
+            Lesson::AxisAngle => self.rodrigues().map(|p| crate::rows(&p.m4())),
+            // TODO(#3): the other lessons' results come with the full core.
+            _ => None,
+        }
+    }
+
+    /// Parses `key=value` pairs of a query string (`embed.html?…`), decoding
+    /// percent-escapes and `+`; the values are then set as text.
+    pub fn pairs_from_query(query: &str) -> Vec<(String, Value)> {
+        query
+            .trim_start_matches('?')
+            .split('&')
+            .filter(|s| !s.is_empty())
+            .map(|pair| {
+                let (k, v) = pair.split_once('=').unwrap_or((pair, ""));
+                (percent_decode(k), Value::String(percent_decode(v)))
+            })
+            .collect()
+    }
+}
+
+/// Decodes `%XX` escapes and `+` (as a space) of a URL query component; invalid
+/// escapes are kept as typed, so the value's own parser reports them.
+pub fn percent_decode(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' if i + 2 < bytes.len() => {
+                let hex = std::str::from_utf8(&bytes[i + 1..i + 3]).ok();
+                match hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
+                    Some(b) => {
+                        out.push(b);
+                        i += 2;
+                    }
+                    None => out.push(b'%'),
+                }
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assert_approx_eq;
+
+    #[test]
+    fn text_and_json_take_the_same_path() {
+        let mut a = Options::default();
+        a.set("axis", &json!("0,0,1")).unwrap();
+        let mut b = Options::default();
+        b.set("axis", &json!([0, 0, 1])).unwrap();
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn bad_options_name_the_key_and_change_nothing() {
+        let mut o = Options::default();
+        let before = o.clone();
+        for (key, value) in [
+            ("axis", json!("0 0 0")),
+            ("axis", json!([1, 2])),
+            ("axis", json!("NaN 0 1")),
+            ("angle", json!("")),
+            ("angle", json!(true)),
+            ("lesson", json!("trig")),
+            ("colour", json!("red")),
+            ("theme", json!("<b>x</b>")),
+            ("translation", json!("1 2 3")),
+        ] {
+            let e = o.set(key, &value).unwrap_err();
+            assert_eq!(e.key, key, "{e}");
+            assert_eq!(o, before);
+        }
+    }
+
+    #[test]
+    fn state_round_trips_bit_for_bit() {
+        let mut o = Options::default();
+        o.set("axis", &json!([0.1, 0.7, -0.3])).unwrap();
+        o.set("angle", &json!("1/3")).unwrap();
+        let text = o.to_json().to_string();
+        let back = Options::from_json(&text).unwrap();
+        assert_eq!(back, o);
+        assert_eq!(back.angle_rad.to_bits(), o.angle_rad.to_bits());
+    }
+
+    #[test]
+    fn query_strings() {
+        let pairs = Options::pairs_from_query("?lesson=axis-angle&axis=0,0,1&angle=30deg");
+        let (o, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
+        assert!(errors.is_empty(), "{errors:?}");
+        assert_approx_eq!(o.angle_rad, std::f64::consts::FRAC_PI_6);
+        assert_eq!(percent_decode("30%C2%B0"), "30°");
+        assert_eq!(percent_decode("0+0+1"), "0 0 1");
+        assert_eq!(percent_decode("%zz%"), "%zz%");
+    }
+
+    #[test]
+    fn lenient_keeps_defaults_for_bad_options() {
+        let bad = json!("zero");
+        let good = json!("45deg");
+        let (o, errors) = Options::lenient([("axis", &bad), ("angle", &good)]);
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].key, "axis");
+        assert_eq!(o.axis, Options::default().axis);
+        assert_approx_eq!(o.angle_rad, std::f64::consts::FRAC_PI_4);
+    }
+}

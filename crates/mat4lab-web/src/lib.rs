@@ -1,0 +1,1 @@
+//! Mat4 Lab web.
