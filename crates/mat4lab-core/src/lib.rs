@@ -22,11 +22,18 @@
 //! thiserror (typed errors).
 
 pub mod approx;
+pub mod basis;
+pub mod convert;
+pub mod export;
+pub mod homogeneous;
+pub mod inverse;
+pub mod multiply;
 pub mod options;
 pub mod parse;
+pub mod pipeline;
 pub mod rodrigues;
 
-pub use glam::{DMat3, DMat4, DVec3, DVec4};
+pub use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 
 /// Entry `M_ij` (row `i`, column `j`, 0-based) of a 4 × 4 matrix, or `None` when
 /// `i` or `j` is out of range.
