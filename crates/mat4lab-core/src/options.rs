@@ -6,10 +6,12 @@
 //! [`crate::parse`], a number or an array is taken as is), so every key has exactly
 //! one parser and one validation.
 
-use glam::DVec3;
+use glam::{DMat4, DVec3};
 use serde_json::{Map, Value, json};
 
+use crate::basis::{BASIS_TOL, BasisError, BasisRotation, check_pair};
 use crate::parse::{self, ParseError};
+use crate::pipeline::{MAX_STEP_DEPTH, MAX_STEPS, Step};
 use crate::rodrigues::{RodriguesParts, UnitAxis};
 
 /// A lesson of the widget, one per section of the tutorial.
@@ -221,8 +223,9 @@ pub struct Options {
     pub a: DVec3,
     /// `b` of the basis lesson.
     pub b: DVec3,
-    /// The explore lesson's steps, as JSON (validated when set).
-    pub steps: Vec<Value>,
+    /// The explore lesson's steps in time order (each validated when set: it
+    /// has a matrix, so an `inverse` is of an invertible step).
+    pub steps: Vec<Step>,
     /// Light, dark or auto.
     pub theme: Theme,
     /// Whether the model animates.
@@ -400,7 +403,21 @@ impl Options {
     /// assert_eq!(err.key, "angle");
     /// assert!((o.angle_rad - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
     /// ```
+    ///
+    /// Setting one of `u`, `v`, `a`, `b` checks it against the other vector of
+    /// its pair (unit length and perpendicular within [`BASIS_TOL`]); to change
+    /// both vectors of a pair, use [`Options::set_all`], which checks the pair
+    /// once at the end.
     pub fn set(&mut self, key: &str, value: &Value) -> Result<(), OptionError> {
+        let mut next = self.clone();
+        next.set_unvalidated(key, value)?;
+        next.validate_basis(&[key])?;
+        *self = next;
+        Ok(())
+    }
+
+    /// Sets one key, checking its value and lesson but not the basis pairs.
+    fn set_unvalidated(&mut self, key: &str, value: &Value) -> Result<(), OptionError> {
         let mut next = self.clone();
         next.set_unchecked(key, value)?;
         if let Some(lessons) = key_lessons(key)
@@ -446,18 +463,7 @@ impl Options {
             "v" => self.v = DVec3::from_array(json_vector::<3>(key, value)?),
             "a" => self.a = DVec3::from_array(json_vector::<3>(key, value)?),
             "b" => self.b = DVec3::from_array(json_vector::<3>(key, value)?),
-            "steps" => {
-                let parsed = match value {
-                    Value::String(s) => serde_json::from_str::<Value>(s).map_err(|e| {
-                        OptionError::new(key, format!("expected a JSON list of steps: {e}"))
-                    })?,
-                    other => other.clone(),
-                };
-                let Value::Array(steps) = parsed else {
-                    return Err(OptionError::new(key, "expected a list of steps"));
-                };
-                self.steps = steps;
-            }
+            "steps" => self.steps = json_steps(key, value)?,
             "theme" => {
                 self.theme = match json_text(key, value, "auto, light or dark")? {
                     "auto" => Theme::Auto,
@@ -533,10 +539,38 @@ impl Options {
         let mut pairs: Vec<(&str, &Value)> = pairs.into_iter().collect();
         pairs.sort_by_key(|(k, _)| *k != "lesson");
         let mut next = self.clone();
-        for (key, value) in pairs {
-            next.set(key, value)?;
+        for (key, value) in &pairs {
+            next.set_unvalidated(key, value)?;
         }
+        // The basis pairs are checked as wholes, so u and v may change together.
+        let keys: Vec<&str> = pairs.iter().map(|(k, _)| *k).collect();
+        next.validate_basis(&keys)?;
         *self = next;
+        Ok(())
+    }
+
+    /// Checks the basis pairs touched by `changed` keys: each vector of length
+    /// 1 and the two perpendicular, within [`BASIS_TOL`] (tutorial section 4).
+    ///
+    /// The error's key is the vector at fault; for a pair that is not
+    /// perpendicular, the one vector that changed, or `"u, v"` (`"a, b"`) when
+    /// both did.
+    fn validate_basis(&self, changed: &[&str]) -> Result<(), OptionError> {
+        for (first, second, x, y) in [("u", "v", self.u, self.v), ("a", "b", self.a, self.b)] {
+            let (c1, c2) = (changed.contains(&first), changed.contains(&second));
+            if !c1 && !c2 {
+                continue;
+            }
+            if let Err(e) = check_pair((first, x), (second, y), BASIS_TOL) {
+                let key = match &e {
+                    BasisError::NotPerpendicular { .. } if c1 && c2 => format!("{first}, {second}"),
+                    BasisError::NotPerpendicular { .. } if c1 => first.to_owned(),
+                    BasisError::NotPerpendicular { .. } => second.to_owned(),
+                    other => other.names().first().copied().unwrap_or(first).to_owned(),
+                };
+                return Err(OptionError::new(&key, e.to_string()));
+            }
+        }
         Ok(())
     }
 
@@ -550,8 +584,34 @@ impl Options {
         pairs.sort_by_key(|(k, _)| *k != "lesson");
         let mut options = Self::default();
         let mut errors = Vec::new();
+        let mut basis_pairs = Vec::new();
         for (key, value) in pairs {
-            if let Err(e) = options.set(key, value) {
+            if BASIS_KEYS.contains(&key) {
+                basis_pairs.push((key, value));
+            } else if let Err(e) = options.set(key, value) {
+                errors.push(e);
+            }
+        }
+        // One vector of a pair alone can be invalid until the other arrives, so
+        // the basis keys are applied per pair, as a whole: first drop the values
+        // that are bad by themselves, then set what is left of each pair at once.
+        let mut good = Vec::new();
+        for (key, value) in basis_pairs {
+            let mut probe = options.clone();
+            match probe.set_unvalidated(key, value) {
+                Ok(()) => good.push((key, value)),
+                Err(e) => errors.push(e),
+            }
+        }
+        for pair in [["u", "v"], ["a", "b"]] {
+            let group: Vec<(&str, &Value)> = good
+                .iter()
+                .filter(|(k, _)| pair.contains(k))
+                .copied()
+                .collect();
+            if !group.is_empty()
+                && let Err(e) = options.set_all(group)
+            {
                 errors.push(e);
             }
         }
@@ -600,7 +660,10 @@ impl Options {
             map.insert("b".into(), json!(self.b.to_array()));
         }
         if applies("steps") {
-            map.insert("steps".into(), Value::Array(self.steps.clone()));
+            map.insert(
+                "steps".into(),
+                Value::Array(self.steps.iter().map(step_to_json).collect()),
+            );
         }
         map.insert("theme".into(), json!(self.theme.id()));
         map.insert("animate".into(), json!(self.animate));
@@ -616,13 +679,60 @@ impl Options {
         RodriguesParts::new(axis, self.angle_rad).ok()
     }
 
-    /// The lesson's result matrix, as `matrix()` reports it (rows: `[i][j]` is `M_ij`).
-    pub fn result_rows(&self) -> Option<[[f64; 4]; 4]> {
+    /// `T M` of the homogeneous and inverse lessons: rotation by the axis and
+    /// angle (section 5), then translation (section 2).
+    pub fn world_from_model(&self) -> Option<DMat4> {
+        let r = self.rodrigues()?;
+        Some(crate::homogeneous::world_from_model(&r.m, self.translation))
+    }
+
+    /// `M = S Rᵀ` of the basis lesson (section 4).
+    pub fn basis(&self) -> Option<BasisRotation> {
+        BasisRotation::new(self.u, self.v, self.a, self.b).ok()
+    }
+
+    /// The lesson's result matrix (DESIGN.md section 4): `multiply` M·N;
+    /// `homogeneous` T·M; `inverse` (TM)⁻¹ of that T·M; `basis` S Rᵀ
+    /// homogenized; `axis-angle` Rodrigues' M homogenized; `explore` the
+    /// composite Sn ⋯ S1.
+    ///
+    /// `None` only if the options break their own invariants (they are
+    /// validated when set, so this does not happen through [`Options::set`]).
+    ///
+    /// ```
+    /// use mat4lab_core::options::Options;
+    /// use mat4lab_core::{assert_approx_eq, DMat4};
+    /// use serde_json::json;
+    /// let mut o = Options::default();
+    /// o.set_all([("lesson", &json!("inverse")), ("translation", &json!("1 2 3"))]).unwrap();
+    /// let inv = o.result().unwrap();
+    /// assert_approx_eq!(o.world_from_model().unwrap() * inv, DMat4::IDENTITY);
+    /// ```
+    pub fn result(&self) -> Option<DMat4> {
         match self.lesson {
-            Lesson::AxisAngle => self.rodrigues().map(|p| crate::rows(&p.m4())),
-            // TODO(#3): the other lessons' results come with the full core.
-            _ => None,
+            // Section 1: MN, "N, then M".
+            Lesson::Multiply => Some(crate::multiply::product(
+                &crate::from_rows(self.m),
+                &crate::from_rows(self.n),
+            )),
+            Lesson::Homogeneous => self.world_from_model(),
+            // Section 3: (TM)⁻¹ = Mᵀ T⁻¹; Rodrigues' M is orthonormal to rounding.
+            Lesson::Inverse => {
+                let tm = self.world_from_model()?;
+                crate::inverse::rigid_inverse(&tm, crate::convert::ROTATION_TOL)
+                    .ok()
+                    .map(|r| r.inverse)
+            }
+            Lesson::Basis => self.basis().map(|b| b.m4()),
+            Lesson::AxisAngle => self.rodrigues().map(|p| p.m4()),
+            Lesson::Explore => crate::pipeline::composite(&self.steps).ok(),
         }
+    }
+
+    /// The lesson's result matrix, as `matrix()` reports it (rows: `[i][j]` is
+    /// `M_ij`); see [`Options::result`].
+    pub fn result_rows(&self) -> Option<[[f64; 4]; 4]> {
+        self.result().map(|m| crate::rows(&m))
     }
 
     /// Parses `key=value` pairs of a query string (`embed.html?…`), decoding
@@ -637,6 +747,192 @@ impl Options {
                 (percent_decode(k), Value::String(percent_decode(v)))
             })
             .collect()
+    }
+}
+
+/// The basis lesson's keys, validated in pairs (`u, v` and `a, b`).
+const BASIS_KEYS: [&str; 4] = ["u", "v", "a", "b"];
+
+/// Parses the `steps` option: a JSON list (or its text) of at most
+/// [`MAX_STEPS`] steps, each checked to have a matrix.
+fn json_steps(key: &str, value: &Value) -> Result<Vec<Step>, OptionError> {
+    let parsed;
+    let value = match value {
+        Value::String(s) => {
+            if s.chars().count() > 64 * parse::MAX_INPUT_CHARS {
+                return Err(OptionError::new(key, "the list of steps is too long"));
+            }
+            parsed = serde_json::from_str::<Value>(s).map_err(|e| {
+                OptionError::new(key, format!("expected a JSON list of steps: {e}"))
+            })?;
+            &parsed
+        }
+        other => other,
+    };
+    let Value::Array(items) = value else {
+        return Err(OptionError::new(
+            key,
+            format!("expected a list of steps, got {}", describe(value)),
+        ));
+    };
+    if items.len() > MAX_STEPS {
+        return Err(OptionError::new(
+            key,
+            format!("{} steps given; at most {MAX_STEPS} are allowed", items.len()),
+        ));
+    }
+    let n = items.len();
+    let mut steps = Vec::with_capacity(n);
+    for (index, item) in items.iter().enumerate() {
+        let step = step_from_json(item).map_err(|e| {
+            OptionError::new(key, format!("step {} of {n}: {}", index + 1, e.message))
+        })?;
+        if let Err(e) = step.matrix() {
+            return Err(OptionError::new(
+                key,
+                format!("step {} of {n} ({}): {e}", index + 1, step.kind()),
+            ));
+        }
+        steps.push(step);
+    }
+    Ok(steps)
+}
+
+/// Reads one step from its JSON form (DESIGN.md section 4):
+/// `{"kind": "axis-angle", "axis": […], "angle": …}`, `{"kind": "translate",
+/// "translation": […]}`, `{"kind": "basis", "u": …, "v": …, "a": …, "b": …}`,
+/// `{"kind": "matrix", "m": [[…] × 4]}` or `{"kind": "inverse", "of": <step>}`.
+/// Values may be text as typed (`"0 0 1"`, `"30deg"`).
+///
+/// This checks shapes only; [`Step::matrix`] checks the math.
+///
+/// ```
+/// use mat4lab_core::options::{step_from_json, step_to_json};
+/// use serde_json::json;
+/// let s = step_from_json(&json!({"kind": "axis-angle", "axis": "0 0 1", "angle": "90deg"})).unwrap();
+/// assert_eq!(step_to_json(&s)["angle"], json!(std::f64::consts::FRAC_PI_2));
+/// assert!(step_from_json(&json!({"kind": "shear"})).is_err());
+/// ```
+pub fn step_from_json(value: &Value) -> Result<Step, OptionError> {
+    step_from_json_at(value, 0)
+}
+
+fn step_from_json_at(value: &Value, depth: usize) -> Result<Step, OptionError> {
+    if depth > MAX_STEP_DEPTH {
+        return Err(OptionError::new(
+            "steps",
+            format!("inverse steps are nested more than {MAX_STEP_DEPTH} deep"),
+        ));
+    }
+    let Value::Object(map) = value else {
+        return Err(OptionError::new(
+            "steps",
+            format!(
+                "expected a step such as {{\"kind\": \"translate\", \"translation\": [1, 0, 0]}}, got {}",
+                describe(value)
+            ),
+        ));
+    };
+    let kind = match map.get("kind") {
+        Some(Value::String(k)) => k.as_str(),
+        Some(other) => {
+            return Err(OptionError::new(
+                "steps",
+                format!("\"kind\" must be text, got {}", describe(other)),
+            ));
+        }
+        None => {
+            return Err(OptionError::new(
+                "steps",
+                "a step needs a \"kind\": axis-angle, translate, basis, matrix or inverse",
+            ));
+        }
+    };
+    let fields: &[&str] = match kind {
+        "axis-angle" => &["axis", "angle"],
+        "translate" => &["translation"],
+        "basis" => &["u", "v", "a", "b"],
+        "matrix" => &["m"],
+        "inverse" => &["of"],
+        other => {
+            return Err(OptionError::new(
+                "steps",
+                format!(
+                    "unknown step kind \"{}\"; expected axis-angle, translate, basis, matrix or inverse",
+                    short(other, 40)
+                ),
+            ));
+        }
+    };
+    for name in map.keys() {
+        if name != "kind" && !fields.contains(&name.as_str()) {
+            return Err(OptionError::new(
+                "steps",
+                format!(
+                    "a {kind} step has no field \"{}\"; its fields are kind, {}",
+                    short(name, 40),
+                    fields.join(", ")
+                ),
+            ));
+        }
+    }
+    let field = |name: &str| {
+        map.get(name).ok_or_else(|| {
+            OptionError::new("steps", format!("a {kind} step needs \"{name}\""))
+        })
+    };
+    // Errors from the value parsers name the field as their key; fold it into the message.
+    let named = |name: &str, e: OptionError| OptionError::new("steps", format!("{name}: {}", e.message));
+    let vec3 = |name: &str| -> Result<DVec3, OptionError> {
+        json_vector::<3>(name, field(name)?)
+            .map(DVec3::from_array)
+            .map_err(|e| named(name, e))
+    };
+    Ok(match kind {
+        "axis-angle" => Step::AxisAngle {
+            axis: vec3("axis")?,
+            angle_rad: json_angle("angle", field("angle")?).map_err(|e| named("angle", e))?,
+        },
+        "translate" => Step::Translate {
+            translation: vec3("translation")?,
+        },
+        "basis" => Step::Basis {
+            u: vec3("u")?,
+            v: vec3("v")?,
+            a: vec3("a")?,
+            b: vec3("b")?,
+        },
+        "matrix" => Step::Matrix {
+            m: json_matrix("m", field("m")?).map_err(|e| named("m", e))?,
+        },
+        _ => Step::Inverse {
+            of: Box::new(
+                step_from_json_at(field("of")?, depth + 1)
+                    .map_err(|e| OptionError::new("steps", format!("of: {}", e.message)))?,
+            ),
+        },
+    })
+}
+
+/// Writes a step in the JSON form [`step_from_json`] reads, so that reading it
+/// back gives the same step bit for bit.
+pub fn step_to_json(step: &Step) -> Value {
+    match step {
+        Step::AxisAngle { axis, angle_rad } => {
+            json!({"kind": "axis-angle", "axis": axis.to_array(), "angle": angle_rad})
+        }
+        Step::Translate { translation } => {
+            json!({"kind": "translate", "translation": translation.to_array()})
+        }
+        Step::Basis { u, v, a, b } => json!({
+            "kind": "basis",
+            "u": u.to_array(),
+            "v": v.to_array(),
+            "a": a.to_array(),
+            "b": b.to_array(),
+        }),
+        Step::Matrix { m } => json!({"kind": "matrix", "m": m}),
+        Step::Inverse { of } => json!({"kind": "inverse", "of": step_to_json(of)}),
     }
 }
 
@@ -732,5 +1028,120 @@ mod tests {
         assert_eq!(errors[0].key, "axis");
         assert_eq!(o.axis, Options::default().axis);
         assert_approx_eq!(o.angle_rad, std::f64::consts::FRAC_PI_4);
+    }
+
+    fn basis_options() -> Options {
+        let mut o = Options::default();
+        o.set("lesson", &json!("basis")).unwrap();
+        o
+    }
+
+    #[test]
+    fn basis_pairs_are_checked_as_wholes() {
+        let mut o = basis_options();
+        // Swapping u and v one key at a time passes through u = v: rejected …
+        let e = o.set("u", &json!("0 1 0")).unwrap_err();
+        assert_eq!(e.key, "u");
+        assert!(e.message.contains("not perpendicular") && e.message.contains("1.000e0"), "{e}");
+        assert_eq!(o, basis_options());
+        // … but together in one set_all it is fine.
+        let (y, x) = (json!("0 1 0"), json!([1, 0, 0]));
+        o.set_all([("u", &y), ("v", &x)]).unwrap();
+        assert_eq!((o.u, o.v), (DVec3::Y, DVec3::X));
+        // A bad pair set together names both keys.
+        let e = o.set_all([("a", &x), ("b", &x)]).unwrap_err();
+        assert_eq!(e.key, "a, b");
+        let e = o.set("b", &json!("0 0 2")).unwrap_err();
+        assert_eq!(e.key, "b");
+        assert!(e.message.contains("length 2"), "{e}");
+        // Lenient (query strings) also applies a pair as a whole.
+        let pairs = Options::pairs_from_query("lesson=basis&u=0,1,0&v=1,0,0&a=0,0,3");
+        let (o, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
+        assert_eq!((o.u, o.v), (DVec3::Y, DVec3::X));
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        assert_eq!(errors[0].key, "a");
+        assert_eq!(o.a, Options::default().a);
+        assert_approx_eq!(o.result().unwrap() * glam::DVec4::Y, glam::DVec4::new(0.0, 1.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn every_lesson_has_a_result() {
+        for lesson in Lesson::ALL {
+            let mut o = Options::default();
+            o.set("lesson", &json!(lesson.id())).unwrap();
+            assert!(o.result_rows().is_some(), "{lesson:?}");
+        }
+        let mut o = Options::default();
+        o.set_all([
+            ("lesson", &json!("homogeneous")),
+            ("axis", &json!("0 0 1")),
+            ("angle", &json!("90deg")),
+            ("translation", &json!("1 2 3")),
+        ])
+        .unwrap();
+        let tm = o.result_rows().unwrap();
+        assert_approx_eq!(
+            tm,
+            [[0.0, -1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0], [0.0, 0.0, 0.0, 1.0]]
+        );
+        o.set("lesson", &json!("inverse")).unwrap();
+        let inv = crate::from_rows(o.result_rows().unwrap());
+        assert_approx_eq!(crate::from_rows(tm) * inv, DMat4::IDENTITY);
+        let mut o = Options::default();
+        let m = json!("1 2 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1");
+        let n = json!("1 0 0 0; 3 1 0 0; 0 0 1 0; 0 0 0 1");
+        o.set_all([("lesson", &json!("multiply")), ("m", &m), ("n", &n)]).unwrap();
+        assert_approx_eq!(o.result_rows().unwrap()[0][0], 7.0);
+    }
+
+    #[test]
+    fn steps_are_typed_validated_and_round_trip() {
+        let steps = json!([
+            {"kind": "axis-angle", "axis": "0 0 2", "angle": "30deg"},
+            {"kind": "translate", "translation": [1, 2, 3]},
+            {"kind": "basis", "u": "1 0 0", "v": "0 1 0", "a": "0 1 0", "b": "0 0 1"},
+            {"kind": "matrix", "m": "2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1"},
+            {"kind": "inverse", "of": {"kind": "translate", "translation": "0.1 0 0"}}
+        ]);
+        let mut o = Options::default();
+        o.set_all([("lesson", &json!("explore")), ("steps", &steps)]).unwrap();
+        assert_eq!(o.steps.len(), 5);
+        assert!(matches!(o.steps[4], Step::Inverse { .. }));
+        let back = Options::from_json(&o.to_json().to_string()).unwrap();
+        assert_eq!(back, o);
+        assert_eq!(back.to_json(), o.to_json());
+        assert_approx_eq!(
+            o.result().unwrap(),
+            crate::pipeline::composite(&o.steps).unwrap()
+        );
+        // As text too (data-steps, query strings).
+        let mut p = o.clone();
+        p.set("steps", &json!(steps.to_string())).unwrap();
+        assert_eq!(p, o);
+
+        let before = o.clone();
+        for (bad, needle) in [
+            (json!([{"kind": "inverse", "of": {"kind": "matrix", "m": [[1,1,1,1],[1,1,1,1],[0,0,1,0],[0,0,0,1]]}}]), "step 1 of 1 (inverse)"),
+            (json!([{"kind": "translate", "translation": [0, 0, 0]}, {"kind": "axis-angle", "axis": "0 0 0", "angle": 1}]), "step 2 of 2 (axis-angle)"),
+            (json!([{"kind": "shear"}]), "unknown step kind"),
+            (json!([{"kind": "translate", "t": [1, 0, 0]}]), "no field \"t\""),
+            (json!([{"kind": "translate"}]), "needs \"translation\""),
+            (json!([{"kind": "basis", "u": "1 0 0", "v": "1 0 0", "a": "0 1 0", "b": "0 0 1"}]), "not perpendicular"),
+            (json!([{"kind": "axis-angle", "axis": "0 0 1", "angle": "1 furlong"}]), "angle:"),
+            (json!({"kind": "translate"}), "expected a list"),
+            (json!("[1,"), "JSON"),
+            (Value::Array(vec![json!({"kind": "translate", "translation": [1, 0, 0]}); MAX_STEPS + 1]), "at most"),
+        ] {
+            let e = o.set("steps", &bad).unwrap_err();
+            assert_eq!(e.key, "steps");
+            assert!(e.message.contains(needle), "{needle}: {e}");
+            assert_eq!(o, before);
+        }
+        let mut deep = json!({"kind": "translate", "translation": [1, 0, 0]});
+        for _ in 0..=MAX_STEP_DEPTH + 1 {
+            deep = json!({"kind": "inverse", "of": deep});
+        }
+        let e = o.set("steps", &json!([deep])).unwrap_err();
+        assert!(e.message.contains("nested"), "{e}");
     }
 }
