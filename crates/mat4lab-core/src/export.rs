@@ -135,7 +135,7 @@ fn groups(values: &[f64], f: fn(f64) -> String, sep: &str) -> Vec<String> {
 /// use mat4lab_core::{DMat4, DVec3};
 /// let t = DMat4::from_translation(DVec3::new(1.0, 2.0, 3.0));
 /// let glsl = export(&t, ExportFormat::Glsl).unwrap();
-/// assert!(glsl.contains("1.0, 2.0, 3.0, 1.0)")); // the last column, written last
+/// assert!(glsl.ends_with("1.0, 2.0, 3.0, 1.0\n)")); // the last column, written last
 /// let set = export(&t, ExportFormat::ThreeSet).unwrap();
 /// assert!(set.contains("1.0, 0.0, 0.0, 1.0,")); // row 0: t_0 at its end
 /// ```

@@ -392,13 +392,21 @@ pub fn parse_number(input: &str) -> Result<f64, ParseError> {
 /// ```
 pub fn parse_angle(input: &str) -> Result<f64, ParseError> {
     check_length(input)?;
-    let trimmed = input.trim_end();
-    let lower = trimmed.to_lowercase();
+    let trimmed: Vec<char> = input.trim_end().chars().collect();
     for (unit, factor) in UNITS {
-        if let Some(head) = lower.strip_suffix(unit) {
-            // Keep the original text (and so the character positions) of the head.
-            let head_chars = head.chars().count();
-            let original_head: String = trimmed.chars().take(head_chars).collect();
+        let unit_chars: Vec<char> = unit.chars().collect();
+        // Compare the tail char by char (ASCII case-insensitive), so the head keeps
+        // the original text and character positions; `to_lowercase` can change
+        // the number of characters (İ becomes two).
+        let Some(head_chars) = trimmed.len().checked_sub(unit_chars.len()) else {
+            continue;
+        };
+        let matches = trimmed[head_chars..]
+            .iter()
+            .zip(&unit_chars)
+            .all(|(a, b)| a.to_ascii_lowercase() == *b);
+        if matches {
+            let original_head: String = trimmed[..head_chars].iter().collect();
             if original_head.trim().is_empty() {
                 return Err(ParseError::whole(format!(
                     "'{unit}' needs a number before it, as in 30{unit}"
@@ -523,12 +531,15 @@ fn example_vector(n: usize) -> &'static str {
 }
 
 /// Parses a 4 × 4 matrix typed as rows split by `;` (entries by spaces or
-/// commas). Returns rows: `result[i][j]` is `M_ij`.
+/// commas), or, when there is no `;`, as one row per line (pasted CSV).
+/// Returns rows: `result[i][j]` is `M_ij`.
 ///
 /// ```
 /// use mat4lab_core::parse::parse_matrix4;
 /// let m = parse_matrix4("1 0 0 2; 0 1 0 0; 0 0 1 0; 0 0 0 1").unwrap();
 /// assert_eq!(m[0][3], 2.0);
+/// let csv = parse_matrix4("1,0,0,2\n0,1,0,0\n0,0,1,0\n0,0,0,1\n").unwrap();
+/// assert_eq!(csv, m);
 /// assert!(parse_matrix4("1 0; 0 1").is_err());
 /// ```
 pub fn parse_matrix4(input: &str) -> Result<[[f64; 4]; 4], ParseError> {
@@ -538,24 +549,36 @@ pub fn parse_matrix4(input: &str) -> Result<[[f64; 4]; 4], ParseError> {
             4 * MAX_INPUT_CHARS
         )));
     }
-    let rows: Vec<&str> = input.trim().trim_end_matches(';').split(';').collect();
+    let separator = if input.contains(';') { ';' } else { '\n' };
+    // Character offsets of each row in `input`, so errors point into the original text.
+    let mut rows: Vec<(usize, &str)> = Vec::new();
+    let mut offset = 0;
+    for row in input.split(separator) {
+        rows.push((offset, row));
+        offset += row.chars().count() + 1;
+    }
+    // Empty rows at the ends (a trailing `;` or newline, blank lines) are not rows.
+    while rows.last().is_some_and(|(_, r)| r.trim().is_empty()) {
+        rows.pop();
+    }
+    let first = rows.iter().position(|(_, r)| !r.trim().is_empty()).unwrap_or(0);
+    let rows = &rows[first..];
     if rows.len() != 4 {
+        let how = if separator == ';' { "separated by ';'" } else { "one per line" };
         return Err(ParseError::whole(format!(
-            "expected 4 rows separated by ';', found {}",
+            "expected 4 rows {how}, found {}",
             rows.len()
         )));
     }
     let mut out = [[0.0; 4]; 4];
-    let mut offset = 0;
-    for (i, row) in rows.iter().enumerate() {
+    for (i, (offset, row)) in rows.iter().enumerate() {
         out[i] = parse_vector::<4>(row).map_err(|e| {
-            let e = e.shifted(offset);
+            let e = e.shifted(*offset);
             ParseError {
                 message: format!("row {i}: {}", e.message),
                 position: e.position,
             }
         })?;
-        offset += row.chars().count() + 1;
     }
     Ok(out)
 }
@@ -648,5 +671,20 @@ mod tests {
         assert_eq!(m[3][3], 1.0);
         let e = parse_matrix4("1 0 0 0; 0 1 0 0; 0 0 1; 0 0 0 1").unwrap_err();
         assert!(e.message.starts_with("row 2"), "{e}");
+        // Positions point into the original text, leading blanks included.
+        let e = parse_matrix4("  1 0 0 0; 0 x 0 0; 0 0 1 0; 0 0 0 1").unwrap_err();
+        assert_eq!(e.position, Some(13), "{e}");
+        let e = parse_matrix4("1 0 0 0\n0 1 0 0\n0 0 1 0").unwrap_err();
+        assert!(e.message.contains("one per line"), "{e}");
+    }
+
+    #[test]
+    fn unit_suffix_keeps_positions() {
+        // İ lowercases to two characters; the head must still be the original text.
+        let e = parse_angle("İ30deg").unwrap_err();
+        assert_eq!(e.position, Some(0), "{e}");
+        let e = parse_angle("1+x deg").unwrap_err();
+        assert_eq!(e.position, Some(2), "{e}");
+        assert_approx_eq!(parse_angle("90 Deg").unwrap(), std::f64::consts::FRAC_PI_2);
     }
 }
