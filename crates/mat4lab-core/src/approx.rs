@@ -107,6 +107,14 @@ impl ApproxEq for [[f64; 4]; 4] {
     }
 }
 
+impl<const N: usize> ApproxEq for [f64; N] {
+    fn approx_eq(&self, other: &Self, tol: f64) -> bool {
+        self.iter()
+            .zip(other.iter())
+            .all(|(a, b)| approx_eq(*a, *b, tol))
+    }
+}
+
 /// Asserts that two values are approximately equal (see [`ApproxEq`]), with
 /// [`DEFAULT_TOL`] or a given tolerance, printing both on failure.
 ///

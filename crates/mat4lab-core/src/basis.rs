@@ -53,7 +53,9 @@ pub enum BasisError {
         tol: f64,
     },
     /// Gram–Schmidt cannot fix a zero vector or a parallel pair.
-    #[error("{name} is zero or parallel to the first vector, so no perpendicular direction can be made from it")]
+    #[error(
+        "{name} is zero or parallel to the first vector, so no perpendicular direction can be made from it"
+    )]
     Degenerate {
         /// The vector that cannot be used.
         name: &'static str,
@@ -274,9 +276,12 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::approx_constant)] // 0.7071 is the student's rounding of 1/√2, on purpose.
     fn errors_carry_the_measured_error() {
         match BasisRotation::new(DVec3::X * 2.0, DVec3::Y, DVec3::Y, DVec3::Z) {
-            Err(BasisError::NotUnit { name: "u", error, .. }) => assert_approx_eq!(error, 1.0),
+            Err(BasisError::NotUnit {
+                name: "u", error, ..
+            }) => assert_approx_eq!(error, 1.0),
             other => panic!("{other:?}"),
         }
         let s = 0.6;
@@ -288,8 +293,13 @@ mod tests {
             other => panic!("{other:?}"),
         }
         // Four-digit roundings are rejected with the error shown …
-        let e = BasisRotation::new(DVec3::new(0.7071, 0.7071, 0.0), DVec3::Z, DVec3::X, DVec3::Y)
-            .unwrap_err();
+        let e = BasisRotation::new(
+            DVec3::new(0.7071, 0.7071, 0.0),
+            DVec3::Z,
+            DVec3::X,
+            DVec3::Y,
+        )
+        .unwrap_err();
         assert!(matches!(e, BasisError::NotUnit { name: "u", .. }), "{e}");
         // … and Gram–Schmidt fixes them.
         let (u, v) = gram_schmidt(("u", DVec3::new(0.7071, 0.7071, 0.0)), ("v", DVec3::Z)).unwrap();

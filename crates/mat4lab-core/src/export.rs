@@ -251,14 +251,19 @@ pub const MAX_IMPORT_CHARS: usize = 4000;
 pub fn import(text: &str, format: ExportFormat) -> Result<DMat4, ParseError> {
     if !format.importable() {
         return Err(ParseError {
-            message: format!("{} cannot be read back; paste the rows instead", format.label()),
+            message: format!(
+                "{} cannot be read back; paste the rows instead",
+                format.label()
+            ),
             position: None,
         });
     }
     let n = text.chars().count();
     if n > MAX_IMPORT_CHARS {
         return Err(ParseError {
-            message: format!("the text is {n} characters long; at most {MAX_IMPORT_CHARS} are accepted"),
+            message: format!(
+                "the text is {n} characters long; at most {MAX_IMPORT_CHARS} are accepted"
+            ),
             position: None,
         });
     }
@@ -378,11 +383,17 @@ mod tests {
         assert!(glam_text.contains("1.0, 5.0, 9.0, 0.0,"), "{glam_text}");
         assert!(glam_text.contains("column-major"));
         let wgsl = export(&m, ExportFormat::Wgsl).unwrap();
-        assert!(wgsl.contains("mat4x4<f32>(") && wgsl.contains("4.0, 8.0, 12.0, 1.0\n)"), "{wgsl}");
+        assert!(
+            wgsl.contains("mat4x4<f32>(") && wgsl.contains("4.0, 8.0, 12.0, 1.0\n)"),
+            "{wgsl}"
+        );
         let set = export(&m, ExportFormat::ThreeSet).unwrap();
         assert!(set.contains("takes rows"), "{set}");
         let el = export(&m, ExportFormat::ThreeElements).unwrap();
-        assert!(el.contains("fromArray") && el.contains("column-major"), "{el}");
+        assert!(
+            el.contains("fromArray") && el.contains("column-major"),
+            "{el}"
+        );
         assert_eq!(
             export(&m, ExportFormat::Csv).unwrap(),
             "1.0,2.0,3.0,4.0\n5.0,6.0,7.0,8.0\n9.0,10.0,11.0,12.0\n0.0,0.0,0.0,1.0"

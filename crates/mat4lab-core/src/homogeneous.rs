@@ -101,6 +101,7 @@ impl BlockForm {
     }
 
     /// True when the last row is exactly `0 0 0 1`, as for every `T M`.
+    #[allow(clippy::float_cmp)] // Exact on purpose: a T M has these exact entries.
     pub fn is_homogeneous_affine(&self) -> bool {
         self.last_row == [0.0, 0.0, 0.0, 1.0]
     }

@@ -178,7 +178,10 @@ pub fn general_inverse(m: &DMat4) -> Result<DMat4, InverseError> {
         return Err(InverseError::NonFinite);
     }
     let det = m.determinant();
-    let scale = m.to_cols_array().iter().fold(0.0_f64, |s, x| s.max(x.abs()));
+    let scale = m
+        .to_cols_array()
+        .iter()
+        .fold(0.0_f64, |s, x| s.max(x.abs()));
     if !(det.abs() > 1e-12 * scale.powi(4)) || !det.is_finite() {
         return Err(InverseError::Singular { det });
     }
@@ -250,9 +253,9 @@ mod tests {
         let inv = rigid_inverse(&tm, 1e-9).unwrap();
         // Entry by entry as in the tutorial: −M_00 t_0 − M_10 t_1 − M_20 t_2, …
         let rows = crate::rows3(&r);
-        for i in 0..3 {
+        for (i, got) in inv.last_column.to_array().into_iter().enumerate() {
             let expected = -(rows[0][i] * t.x + rows[1][i] * t.y + rows[2][i] * t.z);
-            assert_approx_eq!(inv.last_column[i], expected);
+            assert_approx_eq!(got, expected);
         }
         assert_approx_eq!(inv.inverse, homogenize_t(&inv.m_transpose) * inv.t_inverse);
         assert_approx_eq!(inv.inverse, general_inverse(&tm).unwrap());
@@ -302,7 +305,15 @@ mod tests {
         let c = compare_inverses(&m, 1e-9);
         assert!(c.rigid.is_err());
         assert!(c.rigid_residual.is_none());
-        let singular = crate::from_rows([[1.0, 2.0, 0.0, 0.0], [2.0, 4.0, 0.0, 0.0], [0.0; 4], [0.0, 0.0, 0.0, 1.0]]);
-        assert!(matches!(general_inverse(&singular), Err(InverseError::Singular { .. })));
+        let singular = crate::from_rows([
+            [1.0, 2.0, 0.0, 0.0],
+            [2.0, 4.0, 0.0, 0.0],
+            [0.0; 4],
+            [0.0, 0.0, 0.0, 1.0],
+        ]);
+        assert!(matches!(
+            general_inverse(&singular),
+            Err(InverseError::Singular { .. })
+        ));
     }
 }

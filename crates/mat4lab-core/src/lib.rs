@@ -21,6 +21,10 @@
 //! Depends on glam (f64 linear algebra), serde/serde_json (options and state),
 //! thiserror (typed errors).
 
+// `!(error <= tol)` is deliberate throughout: unlike `error > tol`, it also
+// rejects NaN, which is how a non-finite input must fail a check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod approx;
 pub mod basis;
 pub mod convert;

@@ -115,8 +115,8 @@ mod tests {
         // Row 1: 5·1 + 6·(−1) + 7·2 + 8·0.5 = 17.
         assert_approx_eq!(mv.y, 17.0);
         assert_approx_eq!(mv, m * v);
-        assert_eq!(mv_products(&m, v, 1), [5.0, -6.0, 14.0, 4.0]);
-        assert_eq!(mv_products(&m, v, 7), [0.0; 4]);
+        assert_approx_eq!(mv_products(&m, v, 1), [5.0, -6.0, 14.0, 4.0]);
+        assert_approx_eq!(mv_products(&m, v, 7), [0.0; 4]);
     }
 
     #[test]

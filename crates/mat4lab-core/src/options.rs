@@ -332,9 +332,8 @@ fn json_matrix(key: &str, value: &Value) -> Result<[[f64; 4]; 4], OptionError> {
             }
             let mut out = [[0.0; 4]; 4];
             for (i, row) in rows.iter().enumerate() {
-                out[i] = json_vector::<4>(key, row).map_err(|e| {
-                    OptionError::new(key, format!("row {i}: {}", e.message))
-                })?;
+                out[i] = json_vector::<4>(key, row)
+                    .map_err(|e| OptionError::new(key, format!("row {i}: {}", e.message)))?;
             }
             Ok(out)
         }
@@ -445,7 +444,11 @@ impl Options {
                     let ids: Vec<&str> = Lesson::ALL.iter().map(|l| l.id()).collect();
                     OptionError::new(
                         key,
-                        format!("unknown lesson \"{}\"; expected one of {}", short(id, 40), ids.join(", ")),
+                        format!(
+                            "unknown lesson \"{}\"; expected one of {}",
+                            short(id, 40),
+                            ids.join(", ")
+                        ),
                     )
                 })?;
             }
@@ -625,7 +628,10 @@ impl Options {
         let Value::Object(map) = value else {
             return Err(OptionError::new(
                 "(state)",
-                format!("expected a JSON object of options, got {}", describe(&value)),
+                format!(
+                    "expected a JSON object of options, got {}",
+                    describe(&value)
+                ),
             ));
         };
         let mut o = Self::default();
@@ -778,7 +784,10 @@ fn json_steps(key: &str, value: &Value) -> Result<Vec<Step>, OptionError> {
     if items.len() > MAX_STEPS {
         return Err(OptionError::new(
             key,
-            format!("{} steps given; at most {MAX_STEPS} are allowed", items.len()),
+            format!(
+                "{} steps given; at most {MAX_STEPS} are allowed",
+                items.len()
+            ),
         ));
     }
     let n = items.len();
@@ -877,12 +886,12 @@ fn step_from_json_at(value: &Value, depth: usize) -> Result<Step, OptionError> {
         }
     }
     let field = |name: &str| {
-        map.get(name).ok_or_else(|| {
-            OptionError::new("steps", format!("a {kind} step needs \"{name}\""))
-        })
+        map.get(name)
+            .ok_or_else(|| OptionError::new("steps", format!("a {kind} step needs \"{name}\"")))
     };
     // Errors from the value parsers name the field as their key; fold it into the message.
-    let named = |name: &str, e: OptionError| OptionError::new("steps", format!("{name}: {}", e.message));
+    let named =
+        |name: &str, e: OptionError| OptionError::new("steps", format!("{name}: {}", e.message));
     let vec3 = |name: &str| -> Result<DVec3, OptionError> {
         json_vector::<3>(name, field(name)?)
             .map(DVec3::from_array)
@@ -1042,7 +1051,10 @@ mod tests {
         // Swapping u and v one key at a time passes through u = v: rejected …
         let e = o.set("u", &json!("0 1 0")).unwrap_err();
         assert_eq!(e.key, "u");
-        assert!(e.message.contains("not perpendicular") && e.message.contains("1.000e0"), "{e}");
+        assert!(
+            e.message.contains("not perpendicular") && e.message.contains("1.000e0"),
+            "{e}"
+        );
         assert_eq!(o, basis_options());
         // … but together in one set_all it is fine.
         let (y, x) = (json!("0 1 0"), json!([1, 0, 0]));
@@ -1061,7 +1073,10 @@ mod tests {
         assert_eq!(errors.len(), 1, "{errors:?}");
         assert_eq!(errors[0].key, "a");
         assert_eq!(o.a, Options::default().a);
-        assert_approx_eq!(o.result().unwrap() * glam::DVec4::Y, glam::DVec4::new(0.0, 1.0, 0.0, 0.0));
+        assert_approx_eq!(
+            o.result().unwrap() * glam::DVec4::Y,
+            glam::DVec4::new(0.0, 1.0, 0.0, 0.0)
+        );
     }
 
     #[test]
@@ -1082,7 +1097,12 @@ mod tests {
         let tm = o.result_rows().unwrap();
         assert_approx_eq!(
             tm,
-            [[0.0, -1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0], [0.0, 0.0, 0.0, 1.0]]
+            [
+                [0.0, -1.0, 0.0, 1.0],
+                [1.0, 0.0, 0.0, 2.0],
+                [0.0, 0.0, 1.0, 3.0],
+                [0.0, 0.0, 0.0, 1.0]
+            ]
         );
         o.set("lesson", &json!("inverse")).unwrap();
         let inv = crate::from_rows(o.result_rows().unwrap());
@@ -1090,7 +1110,8 @@ mod tests {
         let mut o = Options::default();
         let m = json!("1 2 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1");
         let n = json!("1 0 0 0; 3 1 0 0; 0 0 1 0; 0 0 0 1");
-        o.set_all([("lesson", &json!("multiply")), ("m", &m), ("n", &n)]).unwrap();
+        o.set_all([("lesson", &json!("multiply")), ("m", &m), ("n", &n)])
+            .unwrap();
         assert_approx_eq!(o.result_rows().unwrap()[0][0], 7.0);
     }
 
@@ -1104,7 +1125,8 @@ mod tests {
             {"kind": "inverse", "of": {"kind": "translate", "translation": "0.1 0 0"}}
         ]);
         let mut o = Options::default();
-        o.set_all([("lesson", &json!("explore")), ("steps", &steps)]).unwrap();
+        o.set_all([("lesson", &json!("explore")), ("steps", &steps)])
+            .unwrap();
         assert_eq!(o.steps.len(), 5);
         assert!(matches!(o.steps[4], Step::Inverse { .. }));
         let back = Options::from_json(&o.to_json().to_string()).unwrap();
@@ -1121,16 +1143,37 @@ mod tests {
 
         let before = o.clone();
         for (bad, needle) in [
-            (json!([{"kind": "inverse", "of": {"kind": "matrix", "m": [[1,1,1,1],[1,1,1,1],[0,0,1,0],[0,0,0,1]]}}]), "step 1 of 1 (inverse)"),
-            (json!([{"kind": "translate", "translation": [0, 0, 0]}, {"kind": "axis-angle", "axis": "0 0 0", "angle": 1}]), "step 2 of 2 (axis-angle)"),
+            (
+                json!([{"kind": "inverse", "of": {"kind": "matrix", "m": [[1,1,1,1],[1,1,1,1],[0,0,1,0],[0,0,0,1]]}}]),
+                "step 1 of 1 (inverse)",
+            ),
+            (
+                json!([{"kind": "translate", "translation": [0, 0, 0]}, {"kind": "axis-angle", "axis": "0 0 0", "angle": 1}]),
+                "step 2 of 2 (axis-angle)",
+            ),
             (json!([{"kind": "shear"}]), "unknown step kind"),
-            (json!([{"kind": "translate", "t": [1, 0, 0]}]), "no field \"t\""),
+            (
+                json!([{"kind": "translate", "t": [1, 0, 0]}]),
+                "no field \"t\"",
+            ),
             (json!([{"kind": "translate"}]), "needs \"translation\""),
-            (json!([{"kind": "basis", "u": "1 0 0", "v": "1 0 0", "a": "0 1 0", "b": "0 0 1"}]), "not perpendicular"),
-            (json!([{"kind": "axis-angle", "axis": "0 0 1", "angle": "1 furlong"}]), "angle:"),
+            (
+                json!([{"kind": "basis", "u": "1 0 0", "v": "1 0 0", "a": "0 1 0", "b": "0 0 1"}]),
+                "not perpendicular",
+            ),
+            (
+                json!([{"kind": "axis-angle", "axis": "0 0 1", "angle": "1 furlong"}]),
+                "angle:",
+            ),
             (json!({"kind": "translate"}), "expected a list"),
             (json!("[1,"), "JSON"),
-            (Value::Array(vec![json!({"kind": "translate", "translation": [1, 0, 0]}); MAX_STEPS + 1]), "at most"),
+            (
+                Value::Array(vec![
+                    json!({"kind": "translate", "translation": [1, 0, 0]});
+                    MAX_STEPS + 1
+                ]),
+                "at most",
+            ),
         ] {
             let e = o.set("steps", &bad).unwrap_err();
             assert_eq!(e.key, "steps");

@@ -241,7 +241,10 @@ mod tests {
         ];
         let e = composite(&steps).unwrap_err();
         assert_eq!(e.index, 1);
-        assert!(e.to_string().starts_with("step 2 (inverse): cannot invert"), "{e}");
+        assert!(
+            e.to_string().starts_with("step 2 (inverse): cannot invert"),
+            "{e}"
+        );
         let mut deep = Step::Translate {
             translation: DVec3::X,
         };

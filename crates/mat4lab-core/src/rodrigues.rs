@@ -7,7 +7,9 @@ use glam::{DMat3, DMat4, DVec3};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AxisAngleError {
     /// The axis has length zero (or too small to normalize reliably).
-    #[error("the axis has length {length:e}; a rotation axis needs a non-zero direction, such as 0 0 1")]
+    #[error(
+        "the axis has length {length:e}; a rotation axis needs a non-zero direction, such as 0 0 1"
+    )]
     ZeroAxis {
         /// The measured length.
         length: f64,

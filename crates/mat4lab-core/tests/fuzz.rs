@@ -15,9 +15,9 @@ use serde_json::{Value, json};
 /// Pieces of the grammar, so that generated text often gets deep into the parser.
 fn grammar_text() -> impl Strategy<Value = String> {
     let token = prop::sample::select(vec![
-        "0", "1", "2.5", "-", "+", "*", "/", "^", "(", ")", "pi", "π", "tau", "sqrt", "sin",
-        "cos", "tan", "abs", "e", "1e-3", "1e308", "deg", "°", "rad", "degrees", " ", ",", ";",
-        "[", "]", "√", "²", "−", "×", "÷", "·", ".", "\n", "0.", ".5", "9e9", "E",
+        "0", "1", "2.5", "-", "+", "*", "/", "^", "(", ")", "pi", "π", "tau", "sqrt", "sin", "cos",
+        "tan", "abs", "e", "1e-3", "1e308", "deg", "°", "rad", "degrees", " ", ",", ";", "[", "]",
+        "√", "²", "−", "×", "÷", "·", ".", "\n", "0.", ".5", "9e9", "E",
     ]);
     prop::collection::vec(token, 0..24).prop_map(|t| t.concat())
 }
@@ -46,8 +46,29 @@ fn any_json() -> impl Strategy<Value = Value> {
     leaf.prop_recursive(4, 32, 6, |inner| {
         prop_oneof![
             prop::collection::vec(inner.clone(), 0..6).prop_map(Value::Array),
-            prop::collection::vec((prop_oneof![prop::sample::select(vec!["kind", "axis", "angle", "translation", "u", "v", "a", "b", "m", "of"]).prop_map(str::to_owned), any::<String>()], inner), 0..5)
-                .prop_map(|kv| Value::Object(kv.into_iter().collect())),
+            prop::collection::vec(
+                (
+                    prop_oneof![
+                        prop::sample::select(vec![
+                            "kind",
+                            "axis",
+                            "angle",
+                            "translation",
+                            "u",
+                            "v",
+                            "a",
+                            "b",
+                            "m",
+                            "of"
+                        ])
+                        .prop_map(str::to_owned),
+                        any::<String>()
+                    ],
+                    inner
+                ),
+                0..5
+            )
+            .prop_map(|kv| Value::Object(kv.into_iter().collect())),
         ]
     })
 }
@@ -61,7 +82,9 @@ fn option_value() -> impl Strategy<Value = Value> {
         Just(json!("30deg")),
         Just(json!("explore")),
         Just(json!("basis")),
-        Just(json!([{"kind": "inverse", "of": {"kind": "matrix", "m": "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 0"}}])),
+        Just(
+            json!([{"kind": "inverse", "of": {"kind": "matrix", "m": "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 0"}}])
+        ),
         Just(json!([{"kind": "axis-angle", "axis": "0 1 0", "angle": "pi/2"}])),
         grammar_text().prop_map(Value::String),
     ]
@@ -76,10 +99,14 @@ fn option_key() -> impl Strategy<Value = String> {
 
 /// Every accepted state keeps the invariants the UI relies on.
 fn check_state(o: &Options) -> Result<(), TestCaseError> {
-    prop_assert!(o.result_rows().is_some(), "accepted state without a result: {o:?}");
+    prop_assert!(
+        o.result_rows().is_some(),
+        "accepted state without a result: {o:?}"
+    );
     prop_assert!(o.angle_rad.is_finite() && o.axis.is_finite() && o.translation.is_finite());
     let text = o.to_json().to_string();
-    let back = Options::from_json(&text).map_err(|e| TestCaseError::fail(format!("{e}\n{text}")))?;
+    let back =
+        Options::from_json(&text).map_err(|e| TestCaseError::fail(format!("{e}\n{text}")))?;
     // Only the current lesson's keys are in the JSON; compare what it holds.
     prop_assert_eq!(back.to_json(), o.to_json());
     Ok(())
@@ -208,10 +235,18 @@ proptest! {
 /// large angle came back 1 ulp off; core enables `float_roundtrip`.
 #[test]
 fn regression_state_floats_round_trip_exactly() {
-    for angle in [-9.766556690857276e17, 3.1765011361510732e128, 95510701342894441.0, 1.9812579044508717e284] {
+    for angle in [
+        -9.766556690857276e17,
+        3.1765011361510732e128,
+        95510701342894441.0,
+        1.9812579044508717e284,
+    ] {
         let mut o = Options::default();
         assert!(o.set("angle", &json!(angle)).is_ok());
         let back = Options::from_json(&o.to_json().to_string());
-        assert_eq!(back.map(|b| b.angle_rad.to_bits()), Ok(o.angle_rad.to_bits()));
+        assert_eq!(
+            back.map(|b| b.angle_rad.to_bits()),
+            Ok(o.angle_rad.to_bits())
+        );
     }
 }

@@ -267,7 +267,15 @@ fn rodrigues_special_cases() {
     let a = 0.8_f64;
     let (s, c) = a.sin_cos();
     let rz = rows(&rotation(DVec3::Z, a).unwrap_or(DMat4::NAN));
-    assert_approx_eq!(rz, [[c, -s, 0.0, 0.0], [s, c, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]);
+    assert_approx_eq!(
+        rz,
+        [
+            [c, -s, 0.0, 0.0],
+            [s, c, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0]
+        ]
+    );
     assert!(rotation(DVec3::ZERO, 1.0).is_err());
     assert!(rotation(DVec3::new(f64::NAN, 0.0, 1.0), 1.0).is_err());
     assert!(rotation(DVec3::Z, f64::INFINITY).is_err());
@@ -276,14 +284,25 @@ fn rodrigues_special_cases() {
 
 #[test]
 fn inverse_rodrigues_at_exactly_pi_and_zero() {
-    for u in [DVec3::X, DVec3::Y, DVec3::Z, DVec3::new(1.0, -1.0, 0.5).normalize()] {
+    for u in [
+        DVec3::X,
+        DVec3::Y,
+        DVec3::Z,
+        DVec3::new(1.0, -1.0, 0.5).normalize(),
+    ] {
         let m = axis_angle_to_matrix(u, std::f64::consts::PI).unwrap_or(DMat3::NAN);
-        let aa = matrix_to_axis_angle(&m).unwrap_or(mat4lab_core::convert::AxisAngle { axis: DVec3::NAN, angle_rad: f64::NAN });
+        let aa = matrix_to_axis_angle(&m).unwrap_or(mat4lab_core::convert::AxisAngle {
+            axis: DVec3::NAN,
+            angle_rad: f64::NAN,
+        });
         assert_approx_eq!(aa.angle_rad, std::f64::consts::PI);
         assert_approx_eq!(aa.axis.dot(u).abs(), 1.0);
     }
-    let aa = matrix_to_axis_angle(&DMat3::IDENTITY).unwrap_or(mat4lab_core::convert::AxisAngle { axis: DVec3::NAN, angle_rad: f64::NAN });
-    assert_eq!(aa.angle_rad, 0.0);
+    let aa = matrix_to_axis_angle(&DMat3::IDENTITY).unwrap_or(mat4lab_core::convert::AxisAngle {
+        axis: DVec3::NAN,
+        angle_rad: f64::NAN,
+    });
+    assert_approx_eq!(aa.angle_rad, 0.0);
     assert!(matrix_to_axis_angle(&DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0))).is_err());
     assert!(matrix_to_quat(&DMat3::from_diagonal(DVec3::splat(2.0))).is_err());
     assert!(matrix_to_euler(&DMat3::ZERO, EulerOrder::ALL[0], EulerFrame::Intrinsic).is_err());
