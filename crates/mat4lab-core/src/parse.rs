@@ -501,6 +501,7 @@ fn strip_brackets(input: &str) -> (usize, &str) {
 ///
 /// ```
 /// use mat4lab_core::parse::parse_vector;
+/// use mat4lab_core::assert_approx_eq;
 /// assert_approx_eq!(parse_vector::<3>("0 0 1").unwrap(), [0.0, 0.0, 1.0]);
 /// assert_eq!(parse_vector::<3>("0,0,1").unwrap(), [0.0, 0.0, 1.0]);
 /// assert_eq!(parse_vector::<3>("[1, sqrt(4), -3]").unwrap(), [1.0, 2.0, -3.0]);
