@@ -1,0 +1,640 @@
+//! Triangle meshes of the scene, built on the CPU in f64 and uploaded as f32.
+//!
+//! Lines are thin cylinders, so they have real width on every backend (wgpu's
+//! line primitives are 1 px wide). Triangles are wound counter-clockwise seen
+//! from outside (checked against the vertex normals as they are added), so the
+//! ghost can cull back faces.
+
+use glam::{DVec3, Vec3};
+use std::f64::consts::{PI, TAU};
+
+/// Model-space positions of the model's three axis markers: the centers of the
+/// balls at the tips of its +x, +y and +z arrows.
+///
+/// Under `world_from_model = M` the marker j sits at `M · MODEL_MARKERS[j]`
+/// (w = 1), i.e. on the image of model axis j, column j of M.
+pub const MODEL_MARKERS: [DVec3; 3] = [
+    DVec3::new(ARROW_LENGTH, 0.0, 0.0),
+    DVec3::new(0.0, ARROW_LENGTH, 0.0),
+    DVec3::new(0.0, 0.0, ARROW_LENGTH),
+];
+
+/// Radius of the marker balls in model units (about 11 px across at the default
+/// camera and 320 × 240, big enough to sample a pixel neighborhood).
+pub const MARKER_RADIUS: f64 = 0.1;
+
+/// Display colors (gamma-space RGB) of the model's x, y and z arrows: red, green, blue.
+pub const ARROW_COLORS: [[f32; 3]; 3] =
+    [[0.91, 0.20, 0.18], [0.20, 0.74, 0.24], [0.22, 0.44, 0.96]];
+
+/// Display color of the rotation axis and its arc: magenta, distinct from the
+/// axis colors and the model's faces on dark and light backgrounds.
+pub const ROTATION_AXIS_COLOR: [f32; 3] = [0.86, 0.22, 0.80];
+
+/// Background color (gamma-space RGB) for the dark or the light theme.
+pub fn background_color(dark_background: bool) -> [f32; 3] {
+    if dark_background {
+        [0.105, 0.114, 0.133]
+    } else {
+        [0.965, 0.965, 0.972]
+    }
+}
+
+/// Length of the model's axis arrows (model units), to the marker centers.
+const ARROW_LENGTH: f64 = 1.2;
+/// Radius of the model's arrow shafts; the highlighted one is thicker.
+const ARROW_RADIUS: f64 = 0.026;
+const HIGHLIGHT_ARROW_RADIUS: f64 = 0.05;
+/// Half length of the world axes and of the rotation axis line.
+const WORLD_AXIS_HALF_LENGTH: f64 = 2.2;
+const WORLD_AXIS_RADIUS: f64 = 0.012;
+const ROTATION_AXIS_HALF_LENGTH: f64 = 2.15;
+const ROTATION_AXIS_RADIUS: f64 = 0.02;
+/// The right-hand-rule arc: centered on the axis at this distance from the origin
+/// (beyond the model's markers, so it never hides the model), with this radius.
+const ARC_CENTER_DISTANCE: f64 = 1.72;
+const ARC_RADIUS: f64 = 0.5;
+const ARC_TUBE_RADIUS: f64 = 0.02;
+const ARC_HEAD_LENGTH: f64 = 0.17;
+const ARC_HEAD_RADIUS: f64 = 0.06;
+
+/// How much of a surface's color comes from lighting: 1 = fully lit solid, 0 = flat color.
+const SOLID_SHADING: f32 = 1.0;
+const ARROW_SHADING: f32 = 0.55;
+const FLAT: f32 = 0.0;
+
+/// One vertex: position, normal (w = how much lighting applies), display color (a = alpha).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub(crate) struct Vertex {
+    pub position: [f32; 3],
+    pub normal_and_shading: [f32; 4],
+    pub color: [f32; 4],
+}
+
+impl Vertex {
+    /// The vertex buffer layout matching `scene.wgsl`'s `VertexInput`.
+    pub(crate) const ATTRIBUTES: [wgpu::VertexAttribute; 3] =
+        wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4, 2 => Float32x4];
+}
+
+/// An indexed triangle list.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(crate) struct Mesh {
+    pub vertices: Vec<Vertex>,
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    fn push_vertex(
+        &mut self,
+        position: DVec3,
+        normal: DVec3,
+        color: [f32; 4],
+        shading: f32,
+    ) -> u32 {
+        let index = self.vertices.len() as u32;
+        let n = normal.normalize_or_zero().as_vec3();
+        self.vertices.push(Vertex {
+            position: position.as_vec3().to_array(),
+            normal_and_shading: [n.x, n.y, n.z, shading],
+            color,
+        });
+        index
+    }
+
+    /// Adds a triangle, flipped if needed so it is counter-clockwise seen from the
+    /// side its vertex normals point to.
+    fn triangle(&mut self, a: u32, b: u32, c: u32) {
+        let vertex = |i: u32| self.vertices.get(i as usize).copied();
+        let (Some(va), Some(vb), Some(vc)) = (vertex(a), vertex(b), vertex(c)) else {
+            return;
+        };
+        let (pa, pb, pc) = (
+            Vec3::from(va.position),
+            Vec3::from(vb.position),
+            Vec3::from(vc.position),
+        );
+        let normal_sum = [va, vb, vc]
+            .iter()
+            .map(|v| {
+                Vec3::new(
+                    v.normal_and_shading[0],
+                    v.normal_and_shading[1],
+                    v.normal_and_shading[2],
+                )
+            })
+            .sum::<Vec3>();
+        if (pb - pa).cross(pc - pa).dot(normal_sum) < 0.0 {
+            self.indices.extend_from_slice(&[a, c, b]);
+        } else {
+            self.indices.extend_from_slice(&[a, b, c]);
+        }
+    }
+
+    /// A flat quad `a b c d` (in order around its edge) facing `normal`.
+    fn quad(&mut self, corners: [DVec3; 4], normal: DVec3, color: [f32; 4], shading: f32) {
+        let [a, b, c, d] = corners.map(|p| self.push_vertex(p, normal, color, shading));
+        self.triangle(a, b, c);
+        self.triangle(a, c, d);
+    }
+
+    /// A closed cylinder from `a` to `b`.
+    fn cylinder(&mut self, a: DVec3, b: DVec3, radius: f64, color: [f32; 4], shading: f32) {
+        let axis = b - a;
+        let Some(direction) = axis.try_normalize() else {
+            return;
+        };
+        let (u, v) = direction.any_orthonormal_pair();
+        const SIDES: u32 = 12;
+        let ring = |i: u32| {
+            let t = TAU * f64::from(i) / f64::from(SIDES);
+            u * t.cos() + v * t.sin()
+        };
+        for i in 0..SIDES {
+            let (n0, n1) = (ring(i), ring(i + 1));
+            let i0 = self.push_vertex(a + n0 * radius, n0, color, shading);
+            let i1 = self.push_vertex(a + n1 * radius, n1, color, shading);
+            let i2 = self.push_vertex(b + n1 * radius, n1, color, shading);
+            let i3 = self.push_vertex(b + n0 * radius, n0, color, shading);
+            self.triangle(i0, i1, i2);
+            self.triangle(i0, i2, i3);
+        }
+        self.disc(a, -direction, (u, v), radius, color, shading);
+        self.disc(b, direction, (u, v), radius, color, shading);
+    }
+
+    /// A flat disc at `center` facing `normal`, spanned by the unit vectors `(u, v)`.
+    fn disc(
+        &mut self,
+        center: DVec3,
+        normal: DVec3,
+        (u, v): (DVec3, DVec3),
+        radius: f64,
+        color: [f32; 4],
+        shading: f32,
+    ) {
+        const SIDES: u32 = 12;
+        let c = self.push_vertex(center, normal, color, shading);
+        let first = self.vertices.len() as u32;
+        for i in 0..SIDES {
+            let t = TAU * f64::from(i) / f64::from(SIDES);
+            self.push_vertex(
+                center + (u * t.cos() + v * t.sin()) * radius,
+                normal,
+                color,
+                shading,
+            );
+        }
+        for i in 0..SIDES {
+            self.triangle(c, first + i, first + (i + 1) % SIDES);
+        }
+    }
+
+    /// A cone with its base disc at `base` and its point at `tip`.
+    fn cone(&mut self, base: DVec3, tip: DVec3, radius: f64, color: [f32; 4], shading: f32) {
+        let Some(direction) = (tip - base).try_normalize() else {
+            return;
+        };
+        let height = (tip - base).length();
+        let (u, v) = direction.any_orthonormal_pair();
+        const SIDES: u32 = 16;
+        for i in 0..SIDES {
+            let t0 = TAU * f64::from(i) / f64::from(SIDES);
+            let t1 = TAU * f64::from(i + 1) / f64::from(SIDES);
+            let tm = 0.5 * (t0 + t1);
+            let radial = |t: f64| u * t.cos() + v * t.sin();
+            // The side normal tilts toward the tip by the cone's half angle.
+            let side_normal =
+                |t: f64| (radial(t) * height + direction * radius).normalize_or_zero();
+            let i0 = self.push_vertex(base + radial(t0) * radius, side_normal(t0), color, shading);
+            let i1 = self.push_vertex(base + radial(t1) * radius, side_normal(t1), color, shading);
+            let i2 = self.push_vertex(tip, side_normal(tm), color, shading);
+            self.triangle(i0, i1, i2);
+        }
+        self.disc(base, -direction, (u, v), radius, color, shading);
+    }
+
+    /// A UV sphere.
+    fn sphere(&mut self, center: DVec3, radius: f64, color: [f32; 4], shading: f32) {
+        const STACKS: u32 = 10;
+        const SLICES: u32 = 16;
+        let first = self.vertices.len() as u32;
+        for stack in 0..=STACKS {
+            let polar = PI * f64::from(stack) / f64::from(STACKS);
+            for slice in 0..=SLICES {
+                let azimuth = TAU * f64::from(slice) / f64::from(SLICES);
+                let n = DVec3::new(
+                    polar.sin() * azimuth.cos(),
+                    polar.cos(),
+                    polar.sin() * azimuth.sin(),
+                );
+                self.push_vertex(center + n * radius, n, color, shading);
+            }
+        }
+        let row = SLICES + 1;
+        for stack in 0..STACKS {
+            for slice in 0..SLICES {
+                let i0 = first + stack * row + slice;
+                let (i1, i2, i3) = (i0 + 1, i0 + row + 1, i0 + row);
+                if stack != 0 {
+                    self.triangle(i0, i1, i2);
+                }
+                if stack != STACKS - 1 {
+                    self.triangle(i0, i2, i3);
+                }
+            }
+        }
+    }
+
+    /// A tube along a polyline (no caps), of `radius`, with smooth normals.
+    fn tube(&mut self, points: &[DVec3], radius: f64, color: [f32; 4], shading: f32) {
+        const SIDES: u32 = 10;
+        if points.len() < 2 {
+            return;
+        }
+        let mut previous_ring: Option<u32> = None;
+        let mut reference = None;
+        for (i, &p) in points.iter().enumerate() {
+            let before = points.get(i.wrapping_sub(1)).copied().unwrap_or(p);
+            let after = points.get(i + 1).copied().unwrap_or(p);
+            let Some(tangent) = (after - before).try_normalize() else {
+                continue;
+            };
+            // Parallel transport of the ring frame, so the tube does not twist.
+            let seed: DVec3 = reference.unwrap_or_else(|| tangent.any_orthogonal_vector());
+            let u =
+                (seed - tangent * seed.dot(tangent)).normalize_or(tangent.any_orthogonal_vector());
+            let v = tangent.cross(u);
+            reference = Some(u);
+            let ring_start = self.vertices.len() as u32;
+            for side in 0..=SIDES {
+                let t = TAU * f64::from(side) / f64::from(SIDES);
+                let n = u * t.cos() + v * t.sin();
+                self.push_vertex(p + n * radius, n, color, shading);
+            }
+            if let Some(prev) = previous_ring {
+                for side in 0..SIDES {
+                    let (a, b) = (prev + side, prev + side + 1);
+                    let (c, d) = (ring_start + side + 1, ring_start + side);
+                    self.triangle(a, b, c);
+                    self.triangle(a, c, d);
+                }
+            }
+            previous_ring = Some(ring_start);
+        }
+    }
+
+    /// An arrow: a shaft from `from` to near `to`, and a cone head ending at `to`.
+    fn arrow(
+        &mut self,
+        from: DVec3,
+        to: DVec3,
+        radius: f64,
+        head: (f64, f64),
+        color: [f32; 4],
+        shading: f32,
+    ) {
+        let (head_length, head_radius) = head;
+        let Some(direction) = (to - from).try_normalize() else {
+            return;
+        };
+        let head_length = head_length.min((to - from).length() * 0.5);
+        let head_base = to - direction * head_length;
+        self.cylinder(from, head_base, radius, color, shading);
+        self.cone(head_base, to, head_radius, color, shading);
+    }
+
+    /// Number of indices so far: the end of a draw range.
+    pub(crate) fn index_count(&self) -> u32 {
+        self.indices.len() as u32
+    }
+}
+
+fn rgba(rgb: [f32; 3], alpha: f32) -> [f32; 4] {
+    [rgb[0], rgb[1], rgb[2], alpha]
+}
+
+/// `a + (b - a) t` per channel.
+fn mix(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
+    std::array::from_fn(|i| a[i] + (b[i] - a[i]) * t)
+}
+
+/// Display colors of the F's faces, by the direction they face in model space.
+mod face_color {
+    /// Facing +x: teal.
+    pub const POS_X: [f32; 3] = [0.24, 0.68, 0.62];
+    /// Facing −x: deep blue-gray.
+    pub const NEG_X: [f32; 3] = [0.20, 0.36, 0.50];
+    /// Facing +y: pale yellow.
+    pub const POS_Y: [f32; 3] = [0.96, 0.86, 0.46];
+    /// Facing −y: brown.
+    pub const NEG_Y: [f32; 3] = [0.52, 0.34, 0.22];
+    /// Facing +z (the front, where the F reads correctly): orange.
+    pub const POS_Z: [f32; 3] = [0.96, 0.60, 0.18];
+    /// Facing −z (the back, where the F reads mirrored): violet.
+    pub const NEG_Z: [f32; 3] = [0.50, 0.40, 0.72];
+}
+
+/// The F's outline in the xy plane, counter-clockwise seen from +z.
+const F_OUTLINE: [[f64; 2]; 10] = [
+    [-0.40, -0.60],
+    [-0.12, -0.60],
+    [-0.12, -0.04],
+    [0.28, -0.04],
+    [0.28, 0.20],
+    [-0.12, 0.20],
+    [-0.12, 0.34],
+    [0.45, 0.34],
+    [0.45, 0.60],
+    [-0.40, 0.60],
+];
+/// The F's outline as three non-overlapping rectangles `[x0, y0, x1, y1]`, for the caps.
+const F_RECTANGLES: [[f64; 4]; 3] = [
+    [-0.40, -0.60, -0.12, 0.60],
+    [-0.12, 0.34, 0.45, 0.60],
+    [-0.12, -0.04, 0.28, 0.20],
+];
+/// Half the F's thickness along z.
+const F_HALF_DEPTH: f64 = 0.16;
+
+/// The extruded letter F, about 1.2 units tall, centered near the origin.
+fn letter_f(mesh: &mut Mesh) {
+    let z = F_HALF_DEPTH;
+    for [x0, y0, x1, y1] in F_RECTANGLES {
+        for (zc, normal, color) in [
+            (z, DVec3::Z, face_color::POS_Z),
+            (-z, DVec3::NEG_Z, face_color::NEG_Z),
+        ] {
+            let corners = [
+                DVec3::new(x0, y0, zc),
+                DVec3::new(x1, y0, zc),
+                DVec3::new(x1, y1, zc),
+                DVec3::new(x0, y1, zc),
+            ];
+            mesh.quad(corners, normal, rgba(color, 1.0), SOLID_SHADING);
+        }
+    }
+    for (i, [x0, y0]) in F_OUTLINE.iter().copied().enumerate() {
+        let [x1, y1] = F_OUTLINE[(i + 1) % F_OUTLINE.len()];
+        // The outward normal of a counter-clockwise edge is the edge turned clockwise.
+        let normal = DVec3::new(y1 - y0, x0 - x1, 0.0).normalize_or_zero();
+        let color = if normal.x > 0.5 {
+            face_color::POS_X
+        } else if normal.x < -0.5 {
+            face_color::NEG_X
+        } else if normal.y > 0.5 {
+            face_color::POS_Y
+        } else {
+            face_color::NEG_Y
+        };
+        let corners = [
+            DVec3::new(x0, y0, -z),
+            DVec3::new(x1, y1, -z),
+            DVec3::new(x1, y1, z),
+            DVec3::new(x0, y0, z),
+        ];
+        mesh.quad(corners, normal, rgba(color, 1.0), SOLID_SHADING);
+    }
+}
+
+/// The model in model space: the F (indices `0..body_index_count`), then its three
+/// axis arrows with marker balls, arrow `highlight_column` thicker and brighter.
+pub(crate) struct ModelMesh {
+    pub mesh: Mesh,
+    /// The F's indices come first; the ghost draws only these.
+    pub body_index_count: u32,
+}
+
+pub(crate) fn model_mesh(highlight_column: Option<usize>) -> ModelMesh {
+    let mut mesh = Mesh::default();
+    letter_f(&mut mesh);
+    let body_index_count = mesh.index_count();
+    for (j, (marker, color)) in MODEL_MARKERS.iter().zip(ARROW_COLORS).enumerate() {
+        let highlighted = highlight_column == Some(j);
+        let (radius, color, ball) = if highlighted {
+            (
+                HIGHLIGHT_ARROW_RADIUS,
+                mix(color, [1.0; 3], 0.3),
+                MARKER_RADIUS * 1.35,
+            )
+        } else {
+            (ARROW_RADIUS, color, MARKER_RADIUS)
+        };
+        mesh.cylinder(
+            DVec3::ZERO,
+            *marker,
+            radius,
+            rgba(color, 1.0),
+            ARROW_SHADING,
+        );
+        mesh.sphere(*marker, ball, rgba(color, 1.0), ARROW_SHADING);
+    }
+    ModelMesh {
+        mesh,
+        body_index_count,
+    }
+}
+
+/// What the world mesh depends on, to rebuild it only when one of these changes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct WorldKey {
+    pub rotation_axis: Option<DVec3>,
+    pub arc_angle_rad: Option<f64>,
+    pub dark_background: bool,
+}
+
+/// The world-space geometry: the grid on the y = 0 plane, the world axes, and the
+/// rotation axis with its right-hand-rule arc.
+pub(crate) fn world_mesh(key: &WorldKey) -> Mesh {
+    let mut mesh = Mesh::default();
+    let background = background_color(key.dark_background);
+
+    // The ground grid, every 0.5 units; the lines through the origin are the axes.
+    let grid_color = if key.dark_background {
+        mix(background, [1.0; 3], 0.12)
+    } else {
+        mix(background, [0.0; 3], 0.12)
+    };
+    let half_width = 0.006;
+    for step in -4_i32..=4 {
+        if step == 0 {
+            continue;
+        }
+        let c = f64::from(step) * 0.5;
+        let extent = 2.0;
+        mesh.quad(
+            [
+                DVec3::new(c - half_width, 0.0, -extent),
+                DVec3::new(c + half_width, 0.0, -extent),
+                DVec3::new(c + half_width, 0.0, extent),
+                DVec3::new(c - half_width, 0.0, extent),
+            ],
+            DVec3::Y,
+            rgba(grid_color, 1.0),
+            FLAT,
+        );
+        mesh.quad(
+            [
+                DVec3::new(-extent, 0.0, c - half_width),
+                DVec3::new(extent, 0.0, c - half_width),
+                DVec3::new(extent, 0.0, c + half_width),
+                DVec3::new(-extent, 0.0, c + half_width),
+            ],
+            DVec3::Y,
+            rgba(grid_color, 1.0),
+            FLAT,
+        );
+    }
+
+    // The world axes: muted versions of the model's arrow colors, with a small head at +.
+    let muted = if key.dark_background { 0.35 } else { 0.4 };
+    // The negative half is fainter, so the + direction reads at a glance.
+    for (axis, color) in [DVec3::X, DVec3::Y, DVec3::Z].into_iter().zip(ARROW_COLORS) {
+        let positive = rgba(mix(color, background, muted), 1.0);
+        let negative = rgba(mix(color, background, muted + 0.3), 1.0);
+        mesh.cylinder(
+            -axis * WORLD_AXIS_HALF_LENGTH,
+            DVec3::ZERO,
+            WORLD_AXIS_RADIUS,
+            negative,
+            FLAT,
+        );
+        mesh.arrow(
+            DVec3::ZERO,
+            axis * WORLD_AXIS_HALF_LENGTH,
+            WORLD_AXIS_RADIUS,
+            (0.14, 0.04),
+            positive,
+            FLAT,
+        );
+    }
+
+    // The rotation axis through the origin, with a head on the + side (the axis u).
+    if let Some(axis) = key.rotation_axis.and_then(DVec3::try_normalize) {
+        let color = rgba(ROTATION_AXIS_COLOR, 1.0);
+        mesh.arrow(
+            -axis * ROTATION_AXIS_HALF_LENGTH,
+            axis * ROTATION_AXIS_HALF_LENGTH,
+            ROTATION_AXIS_RADIUS,
+            (0.2, 0.065),
+            color,
+            ARROW_SHADING,
+        );
+        if let Some(angle_rad) = key.arc_angle_rad {
+            right_hand_arc(&mut mesh, axis, angle_rad, background);
+        }
+    }
+    mesh
+}
+
+/// The point of the right-hand-rule arc about the unit `axis` at angle `t`:
+/// `c + r (cos t e1 + sin t e2)`, with `c` on the axis, `e1 ⟂ axis`, `e2 = axis × e1`.
+///
+/// That is where the rotation by `t` about `axis` (Rodrigues, tutorial §5) takes
+/// the arc's start `c + r e1`, so a positive `t` turns counter-clockwise seen from
+/// the axis' tip looking toward the origin.
+pub(crate) fn arc_point(axis: DVec3, t: f64) -> DVec3 {
+    let (e1, _) = axis.any_orthonormal_pair();
+    let e2 = axis.cross(e1);
+    axis * ARC_CENTER_DISTANCE + (e1 * t.cos() + e2 * t.sin()) * ARC_RADIUS
+}
+
+/// The arc of `angle_rad` about the unit `axis`, counter-clockwise seen from the
+/// axis' tip looking toward the origin (right-hand rule), ending in an arrowhead.
+/// (see [`arc_point`]).
+fn right_hand_arc(mesh: &mut Mesh, axis: DVec3, angle_rad: f64, background: [f32; 3]) {
+    if !angle_rad.is_finite() || angle_rad.abs() < 1e-4 {
+        return;
+    }
+    // More than a full turn would overlap itself; show at most one turn.
+    let sweep = angle_rad.clamp(-TAU, TAU);
+    let center = axis * ARC_CENTER_DISTANCE;
+    let at = |t: f64| arc_point(axis, t);
+    let color = rgba(ROTATION_AXIS_COLOR, 1.0);
+
+    // The head takes the last part of the sweep; tiny angles get a smaller head.
+    let arc_length = sweep.abs() * ARC_RADIUS;
+    let head_length = ARC_HEAD_LENGTH.min(arc_length * 0.6);
+    let head_radius = ARC_HEAD_RADIUS * head_length / ARC_HEAD_LENGTH;
+    let body_sweep = sweep - sweep.signum() * head_length / ARC_RADIUS;
+    let segments = ((body_sweep.abs() / TAU * 96.0).ceil() as u32).max(1);
+    let points: Vec<DVec3> = (0..=segments)
+        .map(|i| at(body_sweep * f64::from(i) / f64::from(segments)))
+        .collect();
+    mesh.tube(&points, ARC_TUBE_RADIUS, color, ARROW_SHADING);
+    mesh.sphere(at(0.0), ARC_TUBE_RADIUS, color, ARROW_SHADING);
+    mesh.cone(
+        at(body_sweep),
+        at(sweep),
+        head_radius.max(ARC_TUBE_RADIUS * 1.5),
+        color,
+        ARROW_SHADING,
+    );
+
+    // Faint spokes from the center to the start and the end make the angle readable.
+    let spoke_color = rgba(mix(ROTATION_AXIS_COLOR, background, 0.5), 1.0);
+    mesh.cylinder(center, at(0.0), ARC_TUBE_RADIUS * 0.45, spoke_color, FLAT);
+    mesh.cylinder(center, at(sweep), ARC_TUBE_RADIUS * 0.45, spoke_color, FLAT);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every triangle of a closed solid faces away from its center.
+    #[test]
+    fn letter_f_is_wound_outward() {
+        let mut mesh = Mesh::default();
+        letter_f(&mut mesh);
+        for tri in mesh.indices.chunks(3) {
+            let p = |i: u32| Vec3::from(mesh.vertices[i as usize].position);
+            let (a, b, c) = (p(tri[0]), p(tri[1]), p(tri[2]));
+            let n = (b - a).cross(c - a);
+            let stored = Vec3::from_slice(&mesh.vertices[tri[0] as usize].normal_and_shading[..3]);
+            assert!(n.dot(stored) > 0.0, "triangle {tri:?} is wound inward");
+        }
+    }
+
+    /// The arc turns the way the rotation does: the right-hand rule.
+    #[test]
+    fn arc_follows_the_rotation_by_the_same_angle() {
+        for axis in [
+            DVec3::Z,
+            DVec3::X,
+            DVec3::new(1.0, 1.0, 1.0).normalize(),
+            DVec3::new(-0.3, 0.2, -0.9).normalize(),
+        ] {
+            let center = axis * ARC_CENTER_DISTANCE;
+            for t in [0.3, 1.0, -2.0, 3.0] {
+                let rotation = mat4lab_core::rodrigues::rotation(axis, t).expect("unit axis");
+                let rotated_start = rotation.transform_vector3(arc_point(axis, 0.0) - center);
+                mat4lab_core::assert_approx_eq!(arc_point(axis, t) - center, rotated_start, 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn world_mesh_has_arc_only_with_axis() {
+        let base = WorldKey {
+            rotation_axis: None,
+            arc_angle_rad: Some(1.0),
+            dark_background: true,
+        };
+        let without = world_mesh(&base).indices.len();
+        let with_axis = world_mesh(&WorldKey {
+            rotation_axis: Some(DVec3::Z),
+            arc_angle_rad: None,
+            ..base
+        })
+        .indices
+        .len();
+        let with_arc = world_mesh(&WorldKey {
+            rotation_axis: Some(DVec3::Z),
+            ..base
+        })
+        .indices
+        .len();
+        assert!(without < with_axis && with_axis < with_arc);
+    }
+}

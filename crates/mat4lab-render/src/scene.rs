@@ -1,0 +1,640 @@
+//! The scene renderer: pipelines, buffers, the offscreen target and the blit.
+
+use crate::camera::OrbitCamera;
+use crate::mesh::{self, Mesh, Vertex, WorldKey};
+use glam::{DMat3, DMat4, DVec3, Vec3};
+use wgpu::util::DeviceExt as _;
+
+/// The format of the offscreen color target (and of [`SceneRenderer::color_texture`]).
+pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// Depth format of the offscreen target; `Depth24Plus` multisamples on WebGL2 too.
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+/// Samples per pixel of the offscreen target (4× MSAA, always supported by these formats).
+pub const SAMPLE_COUNT: u32 = 4;
+
+/// How faint the ghost is: its alpha, and how much of its colors' saturation stays.
+const GHOST_ALPHA: f32 = 0.38;
+const GHOST_SATURATION: f32 = 0.75;
+
+/// What to draw. All transforms in f64 from the core; converted to f32 here.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneParams {
+    /// The model's transform (the lesson's matrix, possibly animated).
+    pub world_from_model: DMat4,
+    /// Draws a faint, translucent copy of the model (the F, without arrows) at the identity.
+    pub show_ghost: bool,
+    /// Unit axis drawn as a magenta line through the origin (both directions), with
+    /// a head at its + end. It is normalized here; a zero axis draws nothing.
+    pub rotation_axis: Option<DVec3>,
+    /// When `Some` and `rotation_axis` is `Some`: the right-hand-rule arc of this
+    /// angle (radians) around the axis, ending in an arrowhead (at most one turn shown).
+    pub arc_angle_rad: Option<f64>,
+    /// 0, 1 or 2: emphasizes the image of model axis j (thicker, brighter arrow and
+    /// marker). Other values highlight nothing.
+    pub highlight_column: Option<usize>,
+    /// The camera.
+    pub camera: OrbitCamera,
+    /// Dark (`true`) or light background, for the dark and light themes.
+    pub dark_background: bool,
+}
+
+impl Default for SceneParams {
+    /// The model at the identity, ghost on, no rotation axis, default camera, dark background.
+    fn default() -> Self {
+        Self {
+            world_from_model: DMat4::IDENTITY,
+            show_ghost: true,
+            rotation_axis: None,
+            arc_angle_rad: None,
+            highlight_column: None,
+            camera: OrbitCamera::default(),
+            dark_background: true,
+        }
+    }
+}
+
+/// The render pass [`SceneRenderer::paint`] draws into: its color format, its
+/// sample count and its depth format, which the blit pipeline must match.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PaintTarget {
+    /// Color format of the pass (egui's `target_format`), sRGB or not.
+    pub format: wgpu::TextureFormat,
+    /// Samples per pixel of the pass (egui's `msaa_samples`, usually 1).
+    pub sample_count: u32,
+    /// Depth format of the pass, if it has a depth attachment (egui's `depth_format`).
+    pub depth_format: Option<wgpu::TextureFormat>,
+}
+
+impl PaintTarget {
+    /// A pass with one color attachment of `format`, 1 sample, no depth: eframe's default.
+    pub fn color_only(format: wgpu::TextureFormat) -> Self {
+        Self {
+            format,
+            sample_count: 1,
+            depth_format: None,
+        }
+    }
+}
+
+/// Per-draw uniforms, as `DrawUniforms` in `scene.wgsl` (column-major matrices).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+struct DrawUniforms {
+    clip_from_world: [[f32; 4]; 4],
+    world_from_model: [[f32; 4]; 4],
+    normal_from_model: [[f32; 4]; 4],
+    light_dir_in_world: [f32; 4],
+    style: [f32; 4],
+}
+
+impl DrawUniforms {
+    fn new(
+        clip_from_world: glam::Mat4,
+        world_from_model: &DMat4,
+        light: Vec3,
+        style: [f32; 2],
+    ) -> Self {
+        // Normals transform by the inverse transpose of the 3×3 block; a singular
+        // block (a projection onto a plane) keeps the block itself, which is as good
+        // as any choice for a flattened model.
+        let block = DMat3::from_mat4(*world_from_model);
+        let det = block.determinant();
+        let normal_block = if det.is_finite() && det.abs() > 1e-12 {
+            block.inverse().transpose()
+        } else {
+            block
+        };
+        Self {
+            clip_from_world: clip_from_world.to_cols_array_2d(),
+            world_from_model: world_from_model.as_mat4().to_cols_array_2d(),
+            normal_from_model: DMat4::from_mat3(normal_block).as_mat4().to_cols_array_2d(),
+            light_dir_in_world: [light.x, light.y, light.z, 0.0],
+            style: [style[0], style[1], 0.0, 0.0],
+        }
+    }
+}
+
+/// A mesh on the GPU, in buffers that grow when needed and are rewritten in place.
+struct GpuMesh {
+    label: &'static str,
+    vertex_buffer: wgpu::Buffer,
+    index_buffer: wgpu::Buffer,
+    index_count: u32,
+}
+
+impl GpuMesh {
+    fn new(device: &wgpu::Device, label: &'static str, mesh: &Mesh) -> Self {
+        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents: bytemuck::cast_slice(&mesh.vertices),
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        });
+        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents: bytemuck::cast_slice(&mesh.indices),
+            usage: wgpu::BufferUsages::INDEX | wgpu::BufferUsages::COPY_DST,
+        });
+        Self {
+            label,
+            vertex_buffer,
+            index_buffer,
+            index_count: mesh.index_count(),
+        }
+    }
+
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) {
+        let vertices: &[u8] = bytemuck::cast_slice(&mesh.vertices);
+        let indices: &[u8] = bytemuck::cast_slice(&mesh.indices);
+        if vertices.len() as u64 > self.vertex_buffer.size()
+            || indices.len() as u64 > self.index_buffer.size()
+        {
+            *self = Self::new(device, self.label, mesh);
+            return;
+        }
+        queue.write_buffer(&self.vertex_buffer, 0, vertices);
+        queue.write_buffer(&self.index_buffer, 0, indices);
+        self.index_count = mesh.index_count();
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>, indices: std::ops::Range<u32>) {
+        if indices.is_empty() {
+            return;
+        }
+        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(indices, 0, 0..1);
+    }
+}
+
+/// One draw's uniform buffer and its bind group.
+struct DrawBinding {
+    buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl DrawBinding {
+    fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, label: &str) -> Self {
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: size_of::<DrawUniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(label),
+            layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            }],
+        });
+        Self { buffer, bind_group }
+    }
+}
+
+/// The offscreen targets at one size, and the blit's bind group reading them.
+struct Targets {
+    size_px: [u32; 2],
+    msaa_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+    resolved: wgpu::Texture,
+    resolved_view: wgpu::TextureView,
+    blit_bind_group: wgpu::BindGroup,
+}
+
+/// GPU resources of the scene; created once per device.
+///
+/// Each frame: [`SceneRenderer::render`] (in egui-wgpu's `prepare`) draws into the
+/// renderer's own 4× MSAA target, resolved to an `Rgba8Unorm` texture; then
+/// [`SceneRenderer::paint`] (in `paint`) copies that texture into egui's pass.
+pub struct SceneRenderer {
+    blit_layout: wgpu::BindGroupLayout,
+    opaque_pipeline: wgpu::RenderPipeline,
+    ghost_pipeline: wgpu::RenderPipeline,
+    blit_pipeline: wgpu::RenderPipeline,
+    sampler: wgpu::Sampler,
+    model_binding: DrawBinding,
+    ghost_binding: DrawBinding,
+    world_binding: DrawBinding,
+    model_mesh: GpuMesh,
+    model_body_index_count: u32,
+    model_highlight: Option<usize>,
+    world_mesh: GpuMesh,
+    world_key: WorldKey,
+    targets: Option<Targets>,
+}
+
+impl SceneRenderer {
+    /// Creates the pipelines and buffers.
+    ///
+    /// `output_format`: the format of the render pass that [`SceneRenderer::paint`]
+    /// draws into (egui's target format, may be `*Srgb` or not), with 1 sample and
+    /// no depth attachment. For other passes use [`SceneRenderer::for_paint_target`].
+    pub fn new(device: &wgpu::Device, output_format: wgpu::TextureFormat) -> Self {
+        Self::for_paint_target(device, PaintTarget::color_only(output_format))
+    }
+
+    /// Like [`SceneRenderer::new`], for a paint pass with any sample count and depth attachment.
+    pub fn for_paint_target(device: &wgpu::Device, paint_target: PaintTarget) -> Self {
+        let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mat4lab scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("scene.wgsl").into()),
+        });
+        let blit_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mat4lab blit.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+        });
+
+        let scene_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("mat4lab scene uniforms layout"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(size_of::<DrawUniforms>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let scene_pipeline_layout =
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("mat4lab scene pipeline layout"),
+                bind_group_layouts: &[Some(&scene_layout)],
+                immediate_size: 0,
+            });
+        let vertex_layout = wgpu::VertexBufferLayout {
+            array_stride: size_of::<Vertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &Vertex::ATTRIBUTES,
+        };
+        let scene_pipeline =
+            |label: &str, depth_write: bool, blend: Option<wgpu::BlendState>, cull_mode| {
+                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(label),
+                    layout: Some(&scene_pipeline_layout),
+                    vertex: wgpu::VertexState {
+                        module: &scene_shader,
+                        entry_point: Some("vs_main"),
+                        compilation_options: wgpu::PipelineCompilationOptions::default(),
+                        buffers: &[Some(vertex_layout.clone())],
+                    },
+                    primitive: wgpu::PrimitiveState {
+                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        front_face: wgpu::FrontFace::Ccw,
+                        cull_mode,
+                        ..Default::default()
+                    },
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: DEPTH_FORMAT,
+                        depth_write_enabled: Some(depth_write),
+                        depth_compare: Some(wgpu::CompareFunction::Less),
+                        stencil: wgpu::StencilState::default(),
+                        bias: wgpu::DepthBiasState::default(),
+                    }),
+                    multisample: wgpu::MultisampleState {
+                        count: SAMPLE_COUNT,
+                        ..Default::default()
+                    },
+                    fragment: Some(wgpu::FragmentState {
+                        module: &scene_shader,
+                        entry_point: Some("fs_main"),
+                        compilation_options: wgpu::PipelineCompilationOptions::default(),
+                        targets: &[Some(wgpu::ColorTargetState {
+                            format: OFFSCREEN_FORMAT,
+                            blend,
+                            write_mask: wgpu::ColorWrites::ALL,
+                        })],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
+                })
+            };
+        // Opaque geometry culls nothing: a matrix with negative determinant (a
+        // reflection) turns the winding around, and the model must still show.
+        let opaque_pipeline = scene_pipeline("mat4lab scene opaque pipeline", true, None, None);
+        // The ghost is always at the identity, so culling back faces is safe, and it
+        // keeps the translucent F from showing its far side through its near side.
+        let ghost_pipeline = scene_pipeline(
+            "mat4lab scene ghost pipeline",
+            false,
+            Some(wgpu::BlendState::ALPHA_BLENDING),
+            Some(wgpu::Face::Back),
+        );
+
+        let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("mat4lab blit layout"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let blit_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("mat4lab blit pipeline layout"),
+            bind_group_layouts: &[Some(&blit_layout)],
+            immediate_size: 0,
+        });
+        // The offscreen image holds display values; an sRGB target would encode
+        // them again on write, so its entry point decodes them first.
+        let blit_fragment_entry = if paint_target.format.is_srgb() {
+            "fs_to_srgb_target"
+        } else {
+            "fs_to_unorm_target"
+        };
+        let blit_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("mat4lab blit pipeline"),
+            layout: Some(&blit_pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &blit_shader,
+                entry_point: Some("vs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: paint_target
+                .depth_format
+                .map(|format| wgpu::DepthStencilState {
+                    format,
+                    depth_write_enabled: Some(false),
+                    depth_compare: Some(wgpu::CompareFunction::Always),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+            multisample: wgpu::MultisampleState {
+                count: paint_target.sample_count.max(1),
+                ..Default::default()
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &blit_shader,
+                entry_point: Some(blit_fragment_entry),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: paint_target.format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("mat4lab blit sampler"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            address_mode_w: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+
+        let model = mesh::model_mesh(None);
+        let world_key = WorldKey {
+            rotation_axis: None,
+            arc_angle_rad: None,
+            dark_background: true,
+        };
+        Self {
+            model_binding: DrawBinding::new(device, &scene_layout, "mat4lab model uniforms"),
+            ghost_binding: DrawBinding::new(device, &scene_layout, "mat4lab ghost uniforms"),
+            world_binding: DrawBinding::new(device, &scene_layout, "mat4lab world uniforms"),
+            model_mesh: GpuMesh::new(device, "mat4lab model mesh", &model.mesh),
+            model_body_index_count: model.body_index_count,
+            model_highlight: None,
+            world_mesh: GpuMesh::new(device, "mat4lab world mesh", &mesh::world_mesh(&world_key)),
+            world_key,
+            blit_layout,
+            opaque_pipeline,
+            ghost_pipeline,
+            blit_pipeline,
+            sampler,
+            targets: None,
+        }
+    }
+
+    /// Renders the scene at `size_px` (physical pixels; a zero side counts as 1,
+    /// and sides are capped at the device's texture limit) into the renderer's own
+    /// 4× multisampled color and depth target, resolved to an `Rgba8Unorm` texture,
+    /// recording into `encoder`. Recreates the targets when the size changes.
+    ///
+    /// Uniforms and changed meshes are written with `queue.write_buffer`, so call
+    /// this once per submission of `encoder` (as egui-wgpu's `prepare` does).
+    pub fn render(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        size_px: [u32; 2],
+        params: &SceneParams,
+    ) {
+        let max_side = device.limits().max_texture_dimension_2d.max(1);
+        let size_px = size_px.map(|side| side.clamp(1, max_side));
+        self.ensure_targets(device, size_px);
+        self.update_meshes(device, queue, params);
+
+        let [width, height] = size_px;
+        let camera = &params.camera;
+        let clip_from_world = camera.clip_from_world(width as f32 / height as f32);
+        let (right, up, back) = camera.basis_in_world();
+        let light = (-0.3 * right + 0.6 * up + 0.7 * back).normalize_or(Vec3::Y);
+        let uniforms = [
+            (&self.model_binding, &params.world_from_model, [1.0, 1.0]),
+            (
+                &self.ghost_binding,
+                &DMat4::IDENTITY,
+                [GHOST_ALPHA, GHOST_SATURATION],
+            ),
+            (&self.world_binding, &DMat4::IDENTITY, [1.0, 1.0]),
+        ];
+        for (binding, world_from_model, style) in uniforms {
+            let u = DrawUniforms::new(clip_from_world, world_from_model, light, style);
+            queue.write_buffer(&binding.buffer, 0, bytemuck::bytes_of(&u));
+        }
+
+        let Some(targets) = &self.targets else {
+            return;
+        };
+        let [r, g, b] = mesh::background_color(params.dark_background).map(f64::from);
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("mat4lab scene pass"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &targets.msaa_view,
+                depth_slice: None,
+                resolve_target: Some(&targets.resolved_view),
+                ops: wgpu::Operations {
+                    // Rgba8Unorm: the clear color is stored as given, a display value.
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                    // Only the resolved image is kept.
+                    store: wgpu::StoreOp::Discard,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &targets.depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        // Opaque first: the world (grid, axes, rotation axis), then the model.
+        pass.set_pipeline(&self.opaque_pipeline);
+        pass.set_bind_group(0, &self.world_binding.bind_group, &[]);
+        self.world_mesh
+            .draw(&mut pass, 0..self.world_mesh.index_count);
+        pass.set_bind_group(0, &self.model_binding.bind_group, &[]);
+        self.model_mesh
+            .draw(&mut pass, 0..self.model_mesh.index_count);
+        // Then the translucent ghost: depth-tested against the opaque scene, not writing depth.
+        if params.show_ghost {
+            pass.set_pipeline(&self.ghost_pipeline);
+            pass.set_bind_group(0, &self.ghost_binding.bind_group, &[]);
+            self.model_mesh
+                .draw(&mut pass, 0..self.model_body_index_count);
+        }
+    }
+
+    /// Draws the last rendered image as a full-viewport triangle into `pass`
+    /// (whose target has the output format given to [`SceneRenderer::new`]).
+    ///
+    /// egui sets the viewport to the widget's rect, so this fills it. The displayed
+    /// colors equal the offscreen image's bytes for sRGB and non-sRGB formats alike.
+    /// Draws nothing before the first [`SceneRenderer::render`].
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some(targets) = &self.targets else {
+            return;
+        };
+        pass.set_pipeline(&self.blit_pipeline);
+        pass.set_bind_group(0, &targets.blit_bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+
+    /// The resolved color texture of the last render (`Rgba8Unorm`, `COPY_SRC`,
+    /// `TEXTURE_BINDING`), for readback; `None` before the first render.
+    pub fn color_texture(&self) -> Option<&wgpu::Texture> {
+        self.targets.as_ref().map(|targets| &targets.resolved)
+    }
+
+    /// The size in pixels of the last render, if any.
+    pub fn size_px(&self) -> Option<[u32; 2]> {
+        self.targets.as_ref().map(|targets| targets.size_px)
+    }
+
+    fn update_meshes(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, params: &SceneParams) {
+        let highlight = params.highlight_column.filter(|&j| j < 3);
+        if highlight != self.model_highlight {
+            let model = mesh::model_mesh(highlight);
+            self.model_mesh.upload(device, queue, &model.mesh);
+            self.model_body_index_count = model.body_index_count;
+            self.model_highlight = highlight;
+        }
+        let world_key = WorldKey {
+            rotation_axis: params.rotation_axis,
+            arc_angle_rad: params.arc_angle_rad,
+            dark_background: params.dark_background,
+        };
+        if world_key != self.world_key {
+            self.world_mesh
+                .upload(device, queue, &mesh::world_mesh(&world_key));
+            self.world_key = world_key;
+        }
+    }
+
+    fn ensure_targets(&mut self, device: &wgpu::Device, size_px: [u32; 2]) {
+        if self.targets.as_ref().is_some_and(|t| t.size_px == size_px) {
+            return;
+        }
+        let size = wgpu::Extent3d {
+            width: size_px[0],
+            height: size_px[1],
+            depth_or_array_layers: 1,
+        };
+        let texture = |label: &str, format, sample_count, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let view = |texture: &wgpu::Texture, label: &str| {
+            texture.create_view(&wgpu::TextureViewDescriptor {
+                label: Some(label),
+                ..Default::default()
+            })
+        };
+        let msaa = texture(
+            "mat4lab scene msaa color",
+            OFFSCREEN_FORMAT,
+            SAMPLE_COUNT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let depth = texture(
+            "mat4lab scene msaa depth",
+            DEPTH_FORMAT,
+            SAMPLE_COUNT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let resolved = texture(
+            "mat4lab scene resolved color",
+            OFFSCREEN_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+        );
+        let resolved_view = view(&resolved, "mat4lab scene resolved color view");
+        let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("mat4lab blit bind group"),
+            layout: &self.blit_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&resolved_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        });
+        self.targets = Some(Targets {
+            size_px,
+            msaa_view: view(&msaa, "mat4lab scene msaa color view"),
+            depth_view: view(&depth, "mat4lab scene msaa depth view"),
+            resolved,
+            resolved_view,
+            blit_bind_group,
+        });
+    }
+}
+
+impl std::fmt::Debug for SceneRenderer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SceneRenderer")
+            .field("size_px", &self.size_px())
+            .field("model_highlight", &self.model_highlight)
+            .finish_non_exhaustive()
+    }
+}

@@ -1,0 +1,82 @@
+//! Lavapipe renders of the scene at fixed angles, compared with the reference
+//! images in `tests/reference/` (`UPDATE_REFERENCES=1` rewrites them).
+
+mod common;
+
+use glam::{DMat4, DVec3};
+use mat4lab_core::rodrigues::rotation;
+use mat4lab_render::SceneParams;
+
+const SIZE: [u32; 2] = [320, 240];
+
+/// The scene of the axis-angle lesson: the model rotated by `angle_deg` about
+/// `axis`, the axis and its arc drawn, the ghost at the identity.
+fn axis_angle_scene(axis: DVec3, angle_deg: f64) -> SceneParams {
+    let angle_rad = angle_deg.to_radians();
+    SceneParams {
+        world_from_model: rotation(axis, angle_rad).expect("a valid axis"),
+        rotation_axis: Some(axis.normalize()),
+        arc_angle_rad: Some(angle_rad),
+        ..SceneParams::default()
+    }
+}
+
+fn check(name: &str, params: &SceneParams) {
+    let image = common::lavapipe()
+        .render_image(SIZE, params)
+        .expect("render");
+    assert_eq!(image.dimensions(), (SIZE[0], SIZE[1]));
+    common::assert_matches_reference(name, &image);
+}
+
+#[test]
+fn identity_matches_reference() {
+    check("identity", &SceneParams::default());
+}
+
+#[test]
+fn rotation_z_30deg_matches_reference() {
+    check("rot_z_30deg", &axis_angle_scene(DVec3::Z, 30.0));
+}
+
+#[test]
+fn rotation_z_90deg_matches_reference() {
+    check("rot_z_90deg", &axis_angle_scene(DVec3::Z, 90.0));
+}
+
+#[test]
+fn rotation_111_120deg_matches_reference() {
+    check("rot_111_120deg", &axis_angle_scene(DVec3::ONE, 120.0));
+}
+
+#[test]
+fn light_theme_translation_highlight_matches_reference() {
+    // A translated, non-uniformly scaled model with column 0 highlighted, on the light background.
+    let params = SceneParams {
+        world_from_model: DMat4::from_translation(DVec3::new(0.6, 0.2, -0.4))
+            * DMat4::from_scale(DVec3::new(1.3, 0.8, 1.0)),
+        highlight_column: Some(0),
+        dark_background: false,
+        ..SceneParams::default()
+    };
+    check("light_translate_scale_highlight_x", &params);
+}
+
+#[test]
+fn render_sizes_are_exact_including_odd_widths() {
+    // 61 * 4 bytes is not a multiple of 256: the readback must drop the row padding.
+    for size in [[61, 37], [1, 1], [257, 3]] {
+        let image = common::lavapipe()
+            .render_image(size, &SceneParams::default())
+            .expect("render");
+        assert_eq!(image.dimensions(), (size[0], size[1]));
+    }
+}
+
+#[test]
+fn zero_size_is_an_error() {
+    let error = common::lavapipe()
+        .render_image([0, 10], &SceneParams::default())
+        .expect_err("a zero width");
+    assert!(error.to_string().contains("0x10"), "{error}");
+}
