@@ -1,1 +1,74 @@
-fn main() {}
+//! # xtask
+//!
+//! The project's build and test driver: `cargo xtask build | serve | test`.
+//!
+//! - `build`: the wasm (`mat4lab-web`, profile `wasm-release`), wasm-bindgen run as
+//!   a library (target `web`), and the static site in `dist/`; prints sizes.
+//! - `serve [--port N]`: `build`, then serves `dist/` on `http://127.0.0.1:N`.
+//! - `test`: every check of the project (fmt, clippy, native tests, the build, the
+//!   browser tests with WebGPU and with WebGL2), with a summary at the end.
+//!
+//! Depends on wasm-bindgen-cli-support (pinned to the workspace's wasm-bindgen),
+//! tiny_http (the static server), flate2 (gzip sizes), anyhow (errors).
+
+mod build;
+mod serve;
+mod test;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const HELP: &str = "\
+cargo xtask: build and test Mat4 Lab
+
+USAGE:
+    cargo xtask build            build the wasm and the site into dist/
+    cargo xtask serve [--port N] build, then serve dist/ on http://127.0.0.1:N (default 8080)
+    cargo xtask test             run every test: fmt, clippy, native tests, build, browser tests
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("build") => build::build().map(|_| ExitCode::SUCCESS),
+        Some("serve") => serve::serve_command(&args[1..]).map(|()| ExitCode::SUCCESS),
+        Some("test") => test::test(),
+        Some("-h" | "--help" | "help") | None => {
+            print!("{HELP}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(other) => {
+            eprint!("unknown command '{other}'\n\n{HELP}");
+            Ok(ExitCode::from(2))
+        }
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("xtask: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The workspace root (two levels above this crate).
+fn workspace_root() -> PathBuf {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.ancestors()
+        .nth(2)
+        .map_or_else(|| here.clone(), PathBuf::from)
+}
+
+/// The cargo that runs us (so `cargo +toolchain xtask` stays on that toolchain).
+fn cargo() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned())
+}
+
+/// Cargo's target directory.
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .map_or_else(|| workspace_root().join("target"), |p| {
+            if p.is_absolute() { p } else { workspace_root().join(p) }
+        })
+}

@@ -1,0 +1,351 @@
+//! The wasm32 side: [`start`], [`start_from_query`] and the [`Widget`] handle.
+
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+
+use eframe::egui;
+use mat4lab_core::options::{OptionError, Options};
+use mat4lab_ui::Mat4LabApp;
+use serde_json::Value;
+use wasm_bindgen::prelude::*;
+
+thread_local! {
+    /// The loader's panic listener (one per page: all widgets share one wasm instance).
+    static PANIC_LISTENER: RefCell<Option<js_sys::Function>> = const { RefCell::new(None) };
+}
+
+static INIT: std::sync::Once = std::sync::Once::new();
+
+/// Routes `log` to the console and installs the panic hook, once per page.
+fn init_once() {
+    INIT.call_once(|| {
+        // A second logger can only come from another copy of this crate; keep theirs.
+        if eframe::WebLogger::init(log::LevelFilter::Info).is_err() {
+            web_sys::console::warn_1(&"Mat4 Lab: a logger was already installed".into());
+        }
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            let message = info.to_string();
+            PANIC_LISTENER.with(|cell| {
+                // A panic inside the listener itself must not recurse.
+                if let Ok(listener) = cell.try_borrow()
+                    && let Some(f) = listener.as_ref()
+                {
+                    // An error thrown by the listener has nowhere better to go.
+                    let _ = f.call1(&JsValue::NULL, &JsValue::from_str(&message));
+                }
+            });
+            previous(info);
+        }));
+    });
+}
+
+/// Registers the function called with the panic message when the wasm code
+/// panics (the loader then shows a message in every widget: after a panic the
+/// shared wasm instance cannot be trusted).
+#[wasm_bindgen(js_name = setPanicListener)]
+pub fn set_panic_listener(listener: js_sys::Function) {
+    init_once();
+    PANIC_LISTENER.with(|cell| {
+        if let Ok(mut slot) = cell.try_borrow_mut() {
+            *slot = Some(listener);
+        }
+    });
+}
+
+/// State shared between the handle and the running app.
+#[derive(Default)]
+struct Shared {
+    /// `performance.now()` at the end of the first UI pass (its paint follows in
+    /// the same animation frame).
+    first_frame_ms: Cell<Option<f64>>,
+    /// The loader's change dispatcher, called with the state JSON text.
+    on_change: RefCell<Option<js_sys::Function>>,
+    /// The egui context, to request a repaint after `set()`.
+    ctx: RefCell<Option<egui::Context>>,
+    /// `"webgpu"`, `"webgl2"`, or `"none"`: the wgpu backend in use.
+    backend: RefCell<String>,
+}
+
+impl Shared {
+    fn notify(&self, options: &Options) {
+        let Ok(slot) = self.on_change.try_borrow() else {
+            return;
+        };
+        if let Some(f) = slot.as_ref()
+            && let Err(e) = f.call1(&JsValue::NULL, &JsValue::from_str(&crate::state_json(options)))
+        {
+            log::error!("Mat4 Lab: the change listener threw: {e:?}");
+        }
+    }
+
+    fn request_repaint(&self) {
+        if let Ok(ctx) = self.ctx.try_borrow()
+            && let Some(ctx) = ctx.as_ref()
+        {
+            ctx.request_repaint();
+        }
+    }
+}
+
+/// The app eframe runs: [`Mat4LabApp`] plus what the web handle needs
+/// (`as_any_mut` for [`eframe::WebRunner::app_mut`], the first-frame time).
+struct WebApp {
+    app: Mat4LabApp,
+    shared: Rc<Shared>,
+}
+
+impl eframe::App for WebApp {
+    fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
+        self.app.logic(ctx, frame);
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.app.ui(ui, frame);
+        if self.shared.first_frame_ms.get().is_none() {
+            let now = now_ms();
+            self.shared.first_frame_ms.set(Some(now));
+            log::info!("Mat4 Lab: first frame at {now:.0} ms after navigation");
+        }
+    }
+
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        self.app.clear_color(visuals)
+    }
+
+    fn raw_input_hook(&mut self, ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        self.app.raw_input_hook(ctx, raw_input);
+    }
+}
+
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+fn backend_name(backend: eframe::wgpu::Backend) -> &'static str {
+    match backend {
+        eframe::wgpu::Backend::BrowserWebGpu => "webgpu",
+        eframe::wgpu::Backend::Gl => "webgl2",
+        _ => "other",
+    }
+}
+
+/// JS value → JSON, through `JSON.stringify` (`undefined` becomes `null`).
+fn js_to_json(value: &JsValue) -> Result<Value, OptionError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(Value::Null);
+    }
+    let bad = |message: String| OptionError {
+        key: "(options)".to_owned(),
+        message,
+    };
+    let text = js_sys::JSON::stringify(value)
+        .map_err(|e| bad(format!("cannot be written as JSON: {}", js_error_text(&e))))?;
+    let text: String = text.into();
+    serde_json::from_str(&text).map_err(|e| bad(format!("not valid JSON: {e}")))
+}
+
+fn js_error_text(e: &JsValue) -> String {
+    if let Some(s) = e.as_string() {
+        return s;
+    }
+    if let Some(err) = e.dyn_ref::<js_sys::Error>() {
+        return err.message().into();
+    }
+    format!("{e:?}")
+}
+
+fn web_options() -> eframe::WebOptions {
+    let mut options = eframe::WebOptions::default();
+    if let eframe::egui_wgpu::WgpuSetup::CreateNew(create_new) = &mut options.wgpu_options.wgpu_setup {
+        // WebGPU when the browser gives an adapter, else WebGL2; a backend whose
+        // Cargo feature is off is simply not compiled in.
+        create_new.instance_descriptor.backends =
+            eframe::wgpu::Backends::BROWSER_WEBGPU | eframe::wgpu::Backends::GL;
+    }
+    options
+}
+
+/// Starts a widget on `canvas` (already in the document) with `options`, a JS
+/// object of options (as `mount()` takes them; `data-*` values arrive as strings).
+///
+/// Bad options never fail the start: each keeps its default and is listed in
+/// [`Widget::messages`] (and shown in the widget, and logged). The promise
+/// rejects with an `Error` only when the widget cannot run at all (no WebGPU
+/// adapter and no WebGL2).
+#[wasm_bindgen]
+pub async fn start(canvas: web_sys::HtmlCanvasElement, options: JsValue) -> Result<Widget, JsValue> {
+    init_once();
+    let (options, rejected) = match js_to_json(&options) {
+        Ok(value) => crate::options_from_value(&value),
+        Err(e) => (Options::default(), vec![e]),
+    };
+    start_with(canvas, options, rejected).await
+}
+
+/// Starts a widget on `canvas` from a query string (`?lesson=axis-angle&angle=30deg`,
+/// as `embed.html` receives it); the values are parsed as text, like `data-*`.
+#[wasm_bindgen(js_name = startFromQuery)]
+pub async fn start_from_query(
+    canvas: web_sys::HtmlCanvasElement,
+    query: String,
+) -> Result<Widget, JsValue> {
+    init_once();
+    let (options, rejected) = crate::options_from_query(&query);
+    start_with(canvas, options, rejected).await
+}
+
+async fn start_with(
+    canvas: web_sys::HtmlCanvasElement,
+    options: Options,
+    rejected: Vec<OptionError>,
+) -> Result<Widget, JsValue> {
+    let messages: Vec<String> = rejected.iter().map(crate::rejected_message).collect();
+    let shared = Rc::new(Shared::default());
+    let runner = eframe::WebRunner::new();
+    let creator: eframe::AppCreator<'static> = Box::new({
+        let shared = Rc::clone(&shared);
+        move |cc| {
+            let (name, adapter) = match cc.wgpu_render_state.as_ref() {
+                Some(rs) => {
+                    let info = rs.adapter.get_info();
+                    (backend_name(info.backend), info.name)
+                }
+                None => ("none", String::new()),
+            };
+            log::info!("Mat4 Lab: rendering with {name} (adapter \"{adapter}\")");
+            *shared.backend.borrow_mut() = name.to_owned();
+            *shared.ctx.borrow_mut() = Some(cc.egui_ctx.clone());
+            let mut app = Mat4LabApp::new(cc, options, rejected);
+            let notify = Rc::clone(&shared);
+            app.set_on_change(Box::new(move |o: &Options| notify.notify(o)));
+            Ok(Box::new(WebApp { app, shared }))
+        }
+    });
+    if let Err(e) = runner.start(canvas.clone(), web_options(), creator).await {
+        runner.destroy();
+        let why = js_error_text(&e);
+        let message = format!(
+            "Mat4 Lab could not start its graphics: {why}. It needs a browser with WebGPU or WebGL2 \
+             (and hardware acceleration switched on)."
+        );
+        log::error!("{message}");
+        return Err(js_sys::Error::new(&message).into());
+    }
+    let backend = shared.backend.borrow().clone();
+    Ok(Widget {
+        runner,
+        canvas,
+        backend,
+        messages,
+        shared,
+    })
+}
+
+/// One running widget, as returned by [`start`]. `web/mat4lab.js` wraps it in
+/// the public handle.
+#[wasm_bindgen]
+pub struct Widget {
+    runner: eframe::WebRunner,
+    canvas: web_sys::HtmlCanvasElement,
+    backend: String,
+    messages: Vec<String>,
+    shared: Rc<Shared>,
+}
+
+impl Widget {
+    fn stopped(&self) -> JsError {
+        match self.runner.panic_summary() {
+            Some(p) => JsError::new(&format!("Mat4 Lab has crashed: {}", p.message())),
+            None => JsError::new("Mat4 Lab: this widget was destroyed"),
+        }
+    }
+}
+
+#[wasm_bindgen]
+impl Widget {
+    /// The lesson's result matrix as 4 rows (`m[i][j]` is `M_ij`), or `null` for a
+    /// lesson that has no result yet.
+    pub fn matrix(&self) -> Result<JsValue, JsError> {
+        let app = self.runner.app_mut::<WebApp>().ok_or_else(|| self.stopped())?;
+        let Some(rows) = app.app.matrix_rows() else {
+            return Ok(JsValue::NULL);
+        };
+        let out = js_sys::Array::new();
+        for row in rows {
+            let r = js_sys::Array::new();
+            for x in row {
+                r.push(&JsValue::from_f64(x));
+            }
+            out.push(&r);
+        }
+        Ok(out.into())
+    }
+
+    /// Sets options strictly: on an error nothing changes and the thrown `Error`
+    /// names the key and what was expected.
+    pub fn set(&self, options: JsValue) -> Result<(), JsError> {
+        let value = js_to_json(&options).map_err(|e| JsError::new(&e.to_string()))?;
+        {
+            let mut app = self.runner.app_mut::<WebApp>().ok_or_else(|| self.stopped())?;
+            app.app.set(&value).map_err(|e| JsError::new(&e.to_string()))?;
+        }
+        self.shared.request_repaint();
+        Ok(())
+    }
+
+    /// The options that reproduce this view exactly, as JSON text (numbers in
+    /// shortest round-trip form).
+    pub fn state(&self) -> Result<String, JsError> {
+        let app = self.runner.app_mut::<WebApp>().ok_or_else(|| self.stopped())?;
+        Ok(crate::state_json(app.app.options()))
+    }
+
+    /// Registers the one change dispatcher, called with the state JSON text after
+    /// each change the student makes in the widget (`null` removes it).
+    #[wasm_bindgen(js_name = setChangeListener)]
+    pub fn set_change_listener(&self, listener: Option<js_sys::Function>) {
+        if let Ok(mut slot) = self.shared.on_change.try_borrow_mut() {
+            *slot = listener;
+        }
+    }
+
+    /// The wgpu backend in use: `"webgpu"` or `"webgl2"`.
+    pub fn backend(&self) -> String {
+        self.backend.clone()
+    }
+
+    /// The messages about options rejected at start (each names the option).
+    pub fn messages(&self) -> Vec<String> {
+        self.messages.clone()
+    }
+
+    /// `performance.now()` (ms since navigation) of the first rendered frame, if any yet.
+    #[wasm_bindgen(js_name = firstFrameMs)]
+    pub fn first_frame_ms(&self) -> Option<f64> {
+        self.shared.first_frame_ms.get()
+    }
+
+    /// The panic message, if the wasm code has panicked.
+    #[wasm_bindgen(js_name = panicMessage)]
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|p| p.message())
+    }
+
+    /// Stops the widget: unsubscribes its events, drops its GPU resources and
+    /// removes its canvas from the page.
+    pub fn destroy(&self) {
+        self.set_change_listener(None);
+        self.runner.destroy();
+        if let Ok(mut ctx) = self.shared.ctx.try_borrow_mut() {
+            *ctx = None;
+        }
+        self.canvas.remove();
+    }
+}

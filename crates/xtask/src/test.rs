@@ -1,0 +1,225 @@
+//! `cargo xtask test`: every check of the project, in one command, with a summary.
+//!
+//! Steps run in order; a failing step does not stop the later independent ones,
+//! so one run shows everything that is wrong. Steps that need an earlier one
+//! (the browser tests need the build) are counted as failed when it failed.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+use std::time::Instant;
+
+use anyhow::{Context as _, bail};
+
+use crate::{cargo, workspace_root};
+
+/// The Debian packages the tests need, and how each is detected.
+const SYSTEM_PACKAGES: [(&str, &str); 3] = [
+    // Headless Chromium for the browser tests (playwright-core drives it).
+    ("chromium", "/usr/bin/chromium"),
+    // lavapipe: the Vulkan software driver for the native render tests.
+    ("mesa-vulkan-drivers", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"),
+    // An X server for tests that need a display.
+    ("xvfb", "/usr/bin/Xvfb"),
+];
+
+struct Outcome {
+    name: String,
+    ok: bool,
+    seconds: f64,
+    note: String,
+}
+
+/// Runs every step and prints the summary; fails if any step failed.
+pub fn test() -> anyhow::Result<ExitCode> {
+    let root = workspace_root();
+    let all_started = Instant::now();
+    let mut outcomes: Vec<Outcome> = Vec::new();
+    let mut run = |name: &str, f: &mut dyn FnMut() -> anyhow::Result<String>| -> bool {
+        println!("\n==> {name}");
+        let started = Instant::now();
+        let result = f();
+        let seconds = started.elapsed().as_secs_f64();
+        let (ok, note) = match result {
+            Ok(note) => (true, note),
+            Err(e) => (false, format!("{e:#}")),
+        };
+        println!("<== {name}: {} in {seconds:.1} s", if ok { "passed" } else { "FAILED" });
+        outcomes.push(Outcome {
+            name: name.to_owned(),
+            ok,
+            seconds,
+            note,
+        });
+        ok
+    };
+
+    let have_system = run("system packages", &mut system_packages);
+    let have_npm = run("npm ci (tests/)", &mut || npm_install(&root.join("tests")));
+    run("cargo fmt --check", &mut || {
+        cmd(Command::new(cargo()).current_dir(&root).args(["fmt", "--all", "--check"]))
+    });
+    run("cargo clippy (native)", &mut || {
+        cmd(Command::new(cargo()).current_dir(&root).args([
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]))
+    });
+    run("cargo clippy (mat4lab-web, wasm32)", &mut || {
+        cmd(Command::new(cargo()).current_dir(&root).args([
+            "clippy",
+            "-p",
+            "mat4lab-web",
+            "--target",
+            "wasm32-unknown-unknown",
+            "--",
+            "-D",
+            "warnings",
+        ]))
+    });
+    run("cargo test --workspace", &mut || {
+        let mut c = Command::new(cargo());
+        c.current_dir(&root).args(["test", "--workspace"]);
+        // The native render tests use lavapipe; no GL or X fallbacks.
+        if std::env::var_os("WGPU_BACKEND").is_none() {
+            c.env("WGPU_BACKEND", "vulkan");
+        }
+        cmd(&mut c)
+    });
+    let mut sizes = Vec::new();
+    let built = run("cargo xtask build", &mut || {
+        sizes = crate::build::build()?;
+        Ok(String::new())
+    });
+
+    let output = root.join("tests").join("output");
+    let mut url = String::new();
+    let served = built
+        && run("serve dist/", &mut || {
+            url = crate::serve::spawn(root.join("dist"))?;
+            Ok(url.clone())
+        });
+    for gpu in ["webgpu", "webgl2"] {
+        let name = format!("browser tests ({gpu})");
+        run(&name, &mut || {
+            if !served {
+                bail!("skipped: the build or the server failed");
+            }
+            if !have_system || !have_npm {
+                bail!("skipped: chromium or playwright-core is missing (see above)");
+            }
+            browser_tests(&root, &url, gpu)
+        });
+    }
+
+    // Summary.
+    let total = all_started.elapsed().as_secs_f64();
+    println!("\n================ summary ================");
+    for o in &outcomes {
+        let status = if o.ok { "pass" } else { "FAIL" };
+        let note = o.note.lines().next().unwrap_or_default();
+        println!("{status}  {:>7.1} s  {:<38} {note}", o.seconds, o.name);
+    }
+    if !sizes.is_empty() {
+        crate::build::print_sizes(&sizes);
+    }
+    for gpu in ["webgpu", "webgl2"] {
+        if let Ok(text) = std::fs::read_to_string(output.join(format!("timings-{gpu}.json"))) {
+            println!("first frame ({gpu}): {}", text.trim());
+        }
+    }
+    println!("total wall time: {total:.0} s");
+    let passed = outcomes.iter().filter(|o| o.ok).count();
+    let failed = outcomes.len() - passed;
+    println!("{passed} passed, {failed} failed");
+    Ok(if failed == 0 { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+}
+
+/// Runs a command with inherited output; an error if it fails.
+fn cmd(command: &mut Command) -> anyhow::Result<String> {
+    let status = command
+        .status()
+        .with_context(|| format!("starting {command:?}"))?;
+    if !status.success() {
+        bail!("{command:?} exited with {status}");
+    }
+    Ok(String::new())
+}
+
+fn is_root() -> bool {
+    Command::new("id")
+        .arg("-u")
+        .output()
+        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
+}
+
+/// Checks the Debian packages; installs the missing ones when running as root.
+fn system_packages() -> anyhow::Result<String> {
+    let missing: Vec<&str> = SYSTEM_PACKAGES
+        .iter()
+        .filter(|(_, probe)| !Path::new(probe).exists())
+        .map(|(name, _)| *name)
+        .collect();
+    if missing.is_empty() {
+        return Ok("all present".to_owned());
+    }
+    let list = missing.join(" ");
+    if !is_root() {
+        bail!(
+            "missing system packages: {list}; install them with: \
+             sudo apt-get update && sudo apt-get install -y {list}"
+        );
+    }
+    println!("installing {list} (apt-get)");
+    cmd(Command::new("apt-get").arg("update"))?;
+    cmd(Command::new("apt-get")
+        .args(["install", "-y", "--no-install-recommends"])
+        .args(&missing)
+        .env("DEBIAN_FRONTEND", "noninteractive"))?;
+    Ok(format!("installed {list}"))
+}
+
+/// `npm ci` (or `npm install` when there is no lock file yet) in `tests/`.
+fn npm_install(dir: &Path) -> anyhow::Result<String> {
+    let lock = dir.join("package-lock.json").exists();
+    let verb = if lock { "ci" } else { "install" };
+    let mut c = Command::new("npm");
+    c.current_dir(dir)
+        .args([verb, "--no-audit", "--no-fund"])
+        // playwright-core downloads no browser; this only makes sure of it.
+        .env("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1");
+    cmd(&mut c)?;
+    Ok(format!("npm {verb}"))
+}
+
+/// The `*.test.mjs` files of `tests/`.
+fn test_files(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.to_str().is_some_and(|s| s.ends_with(".test.mjs")))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        bail!("no *.test.mjs files in {}", dir.display());
+    }
+    Ok(files)
+}
+
+/// The browser tests against `url`, with Chromium's flags for `gpu`.
+fn browser_tests(root: &Path, url: &str, gpu: &str) -> anyhow::Result<String> {
+    let dir = root.join("tests");
+    let files = test_files(&dir)?;
+    let mut c = Command::new("node");
+    c.current_dir(&dir)
+        .arg("--test")
+        .arg("--test-reporter=spec")
+        .args(&files)
+        .env("MAT4LAB_URL", url)
+        .env("MAT4LAB_GPU", gpu);
+    cmd(&mut c)?;
+    Ok(String::new())
+}

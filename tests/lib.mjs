@@ -1,0 +1,173 @@
+// Shared helpers of the browser tests: launching the system Chromium with the
+// flags of one graphics backend, collecting console output, decoding screenshots.
+
+import { mkdtemp, rm, mkdir, writeFile } from "node:fs/promises";
+import { tmpdir } from "node:os";
+import { join, dirname } from "node:path";
+import { fileURLToPath } from "node:url";
+import { inflateSync } from "node:zlib";
+import { chromium } from "playwright-core";
+
+/** "webgpu" (Chromium with SwiftShader WebGPU) or "webgl2" (no WebGPU flags). */
+export const GPU = process.env.MAT4LAB_GPU ?? "webgpu";
+/** Where `cargo xtask test` serves dist/. */
+export const BASE = process.env.MAT4LAB_URL ?? "http://127.0.0.1:8080/";
+/** Where the tests write their measurements (read back by xtask). */
+export const OUTPUT = join(dirname(fileURLToPath(import.meta.url)), "output");
+
+const COMMON_ARGS = [
+  "--headless=new",
+  "--no-sandbox",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--no-first-run",
+];
+// WebGPU only draws in headless Chromium on this stack through SwiftShader's Vulkan.
+const WEBGPU_ARGS = [
+  "--enable-unsafe-webgpu",
+  "--enable-features=Vulkan",
+  "--use-vulkan=swiftshader",
+  "--use-angle=swiftshader",
+  "--enable-unsafe-swiftshader",
+];
+
+/** Launches Chromium with a fresh profile; `close()` also deletes the profile. */
+export async function launch(gpu = GPU) {
+  const profile = await mkdtemp(join(tmpdir(), "mat4lab-chromium-"));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    // The brief's exact headless mode is passed in args, so Playwright adds none of its own.
+    headless: false,
+    args: [...COMMON_ARGS, ...(gpu === "webgpu" ? WEBGPU_ARGS : [])],
+    viewport: { width: 1200, height: 900 },
+  });
+  return {
+    context,
+    async close() {
+      await context.close();
+      await rm(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/** Records console messages, page errors and requests leaving the origin of `BASE`. */
+export function watch(page) {
+  const log = { errors: [], warnings: [], all: [], foreign: [] };
+  const origin = new URL(BASE).origin;
+  page.on("console", (m) => {
+    const line = `[${m.type()}] ${m.text()}`;
+    log.all.push(line);
+    if (m.type() === "error") log.errors.push(line);
+    if (m.type() === "warning") log.warnings.push(line);
+  });
+  page.on("pageerror", (e) => {
+    log.errors.push(`[pageerror] ${e.message}`);
+    log.all.push(`[pageerror] ${e.message}`);
+  });
+  page.on("request", (r) => {
+    const url = r.url();
+    if (!url.startsWith(origin) && !url.startsWith("data:") && !url.startsWith("blob:")) log.foreign.push(url);
+  });
+  return log;
+}
+
+/** Waits until `element.mat4lab` has drawn its first frame (or the element shows an error). */
+export async function waitForWidget(page, selector, timeout = 60_000) {
+  await page.waitForFunction(
+    (sel) => {
+      const el = document.querySelector(sel);
+      return el && ((el.mat4lab && el.mat4lab.firstFrameMs !== undefined) || el.querySelector(".mat4lab-error"));
+    },
+    selector,
+    { timeout },
+  );
+  // Let a few more frames land (fonts, the offscreen 3D pass, the present).
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 200)))));
+}
+
+/** Decodes a PNG (8-bit RGB or RGBA, not interlaced, as Chromium writes them) to RGBA pixels. */
+export function decodePng(buf) {
+  const sig = buf.subarray(0, 8).toString("hex");
+  if (sig !== "89504e470d0a1a0a") throw new Error("not a PNG");
+  let pos = 8;
+  let width = 0, height = 0, colorType = 0;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos);
+    const type = buf.toString("ascii", pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === "IHDR") {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      const depth = data[8];
+      colorType = data[9];
+      if (depth !== 8 || (colorType !== 2 && colorType !== 6) || data[12] !== 0) {
+        throw new Error(`unsupported PNG: depth ${depth}, color type ${colorType}, interlace ${data[12]}`);
+      }
+    } else if (type === "IDAT") idat.push(data);
+    else if (type === "IEND") break;
+    pos += 12 + len;
+  }
+  const bpp = colorType === 6 ? 4 : 3;
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * bpp;
+  const out = new Uint8Array(width * height * 4);
+  let prev = new Uint8Array(stride);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    const cur = new Uint8Array(stride);
+    for (let x = 0; x < stride; x++) {
+      const a = x >= bpp ? cur[x - bpp] : 0;
+      const b = prev[x];
+      const c = x >= bpp ? prev[x - bpp] : 0;
+      let v = line[x];
+      if (filter === 1) v += a;
+      else if (filter === 2) v += b;
+      else if (filter === 3) v += (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      cur[x] = v & 0xff;
+    }
+    for (let x = 0; x < width; x++) {
+      out.set([cur[x * bpp], cur[x * bpp + 1], cur[x * bpp + 2], bpp === 4 ? cur[x * bpp + 3] : 255], (y * width + x) * 4);
+    }
+    prev = cur;
+  }
+  return { width, height, pixels: out };
+}
+
+/**
+ * Statistics of a region of an image (fractions of its size): the standard
+ * deviation of luma and the number of distinct colours. A blank or one-colour
+ * canvas has a deviation near 0 and a handful of colours.
+ */
+export function pixelStats(img, region = { x0: 0, y0: 0, x1: 1, y1: 1 }) {
+  const xa = Math.floor(region.x0 * img.width), xb = Math.ceil(region.x1 * img.width);
+  const ya = Math.floor(region.y0 * img.height), yb = Math.ceil(region.y1 * img.height);
+  let n = 0, sum = 0, sum2 = 0;
+  const colours = new Set();
+  for (let y = ya; y < yb; y++) {
+    for (let x = xa; x < xb; x++) {
+      const i = (y * img.width + x) * 4;
+      const r = img.pixels[i], g = img.pixels[i + 1], b = img.pixels[i + 2];
+      const l = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+      n++;
+      sum += l;
+      sum2 += l * l;
+      colours.add((r << 16) | (g << 8) | b);
+    }
+  }
+  const mean = sum / n;
+  return { std: Math.sqrt(Math.max(0, sum2 / n - mean * mean)), colours: colours.size, mean };
+}
+
+/** Writes a measurement file for xtask's summary. */
+export async function writeOutput(name, data) {
+  await mkdir(OUTPUT, { recursive: true });
+  await writeFile(join(OUTPUT, name), JSON.stringify(data) + "\n");
+}

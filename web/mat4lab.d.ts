@@ -1,0 +1,100 @@
+// Types of the Mat4 Lab loader (mat4lab.js). See DESIGN.md section 4 for the
+// option keys; every key also accepts the text form used in data-* attributes.
+
+/** A 3-vector: `[x, y, z]`, or text `"x y z"` / `"x,y,z"`. */
+export type Vec3Option = [number, number, number] | string;
+/** A 4x4 matrix by rows: `m[i][j]` is M_ij; or text, rows split by `;`. */
+export type Mat4Option = number[][] | string;
+/** An angle: a number in radians, or text such as `"30deg"`, `"30°"`, `"pi/6"`, `"0.5236"`. */
+export type AngleOption = number | string;
+/** A lesson id. */
+export type Lesson = "multiply" | "homogeneous" | "inverse" | "basis" | "axis-angle" | "explore";
+/** A panel of the widget. */
+export type PanelId = "matrix" | "view" | "text" | "checks";
+
+/** One step of the explore lesson, in time order. */
+export type Step =
+  | { kind: "axis-angle"; axis: Vec3Option; angle: AngleOption }
+  | { kind: "translate"; translation: Vec3Option }
+  | { kind: "basis"; u: Vec3Option; v: Vec3Option; a: Vec3Option; b: Vec3Option }
+  | { kind: "matrix"; m: Mat4Option }
+  | { kind: "inverse"; of: Step };
+
+/** The options of a widget: what mount() and set() take, what state() returns. */
+export interface Mat4LabOptions {
+  lesson?: Lesson;
+  axis?: Vec3Option;
+  angle?: AngleOption;
+  translation?: Vec3Option;
+  m?: Mat4Option;
+  n?: Mat4Option;
+  vector?: [number, number, number, number] | string;
+  u?: Vec3Option;
+  v?: Vec3Option;
+  a?: Vec3Option;
+  b?: Vec3Option;
+  steps?: Step[] | string;
+  theme?: "auto" | "light" | "dark";
+  animate?: boolean | "true" | "false";
+  editable?: boolean | "true" | "false";
+  panels?: PanelId[] | string;
+}
+
+/** The state of a widget: JSON options that reproduce its view exactly (numbers bit for bit). */
+export type Mat4LabState = Mat4LabOptions & { lesson: Lesson };
+
+/** A running widget. */
+export interface Mat4LabWidget {
+  /** The element the widget lives in. */
+  readonly element: Element;
+  /**
+   * The lesson's result matrix as 4 rows (`matrix()[i][j]` is M_ij), at the set
+   * values (not the animated ones); `null` for a lesson without a result yet.
+   */
+  matrix(): number[][] | null;
+  /**
+   * Sets options strictly. Throws an `Error` whose message names the key and what
+   * was expected (e.g. `option 'angle': …`); on error nothing changes. Does not
+   * fire "change".
+   */
+  set(options: Mat4LabOptions): void;
+  /** JSON options that reproduce this view exactly; `mount(el, w.state())` makes a twin. */
+  state(): Mat4LabState;
+  /**
+   * Calls `callback` with the new state after each change the student makes in
+   * the widget (not after `set()`). Returns the function that unsubscribes.
+   */
+  on(event: "change", callback: (state: Mat4LabState) => void): () => void;
+  /** The graphics backend in use. */
+  readonly backend: "webgpu" | "webgl2";
+  /** Messages about options rejected at start (each names the option; the default was used). */
+  readonly messages: string[];
+  /** `performance.now()` of the first rendered frame, `undefined` before it. */
+  readonly firstFrameMs: number | undefined;
+  /** Stops the widget and frees its canvas and GPU resources. */
+  destroy(): void;
+}
+
+/**
+ * Starts a widget in `element` (or the element a selector finds). Never rejects
+ * for a bad option: that option keeps its default, and the widget shows and logs
+ * a message naming it. Rejects only when the widget cannot run at all (no WebGPU
+ * and no WebGL2, or a crash), after showing a readable message in the element.
+ */
+export function mount(element: Element | string, options?: Mat4LabOptions): Promise<Mat4LabWidget>;
+
+/** Like `mount()`, with options from a query string (`"?lesson=axis-angle&angle=30deg"`), parsed as text. */
+export function mountFromQuery(element: Element | string, query?: string): Promise<Mat4LabWidget>;
+
+/** Mounts every `[data-mat4lab]` element under `root` that has no widget yet. */
+export function autoMount(root?: ParentNode): Promise<Mat4LabWidget[]>;
+
+/** Resolves with the auto-mounted widgets once every `[data-mat4lab]` element of the page has started or failed. */
+export const ready: Promise<Mat4LabWidget[]>;
+
+declare global {
+  interface Element {
+    /** The widget of an auto-mounted (or mounted) element. */
+    mat4lab?: Mat4LabWidget;
+  }
+}
