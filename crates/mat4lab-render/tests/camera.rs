@@ -1,5 +1,10 @@
 //! The orbit camera and the CPU projection.
 
+#![allow(
+    clippy::expect_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
 use glam::{DVec3, Vec4};
 use mat4lab_core::assert_approx_eq;
 use mat4lab_render::{OrbitCamera, project_to_screen};

@@ -1,6 +1,11 @@
 //! The blit into egui's pass: the widget shows the offscreen image's colors exactly,
 //! whether egui's target is sRGB or not, and fills exactly the viewport egui sets.
 
+#![allow(
+    clippy::expect_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
 mod common;
 
 use mat4lab_render::{SceneParams, SceneRenderer};

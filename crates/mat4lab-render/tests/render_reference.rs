@@ -1,6 +1,11 @@
 //! Lavapipe renders of the scene at fixed angles, compared with the reference
 //! images in `tests/reference/` (`UPDATE_REFERENCES=1` rewrites them).
 
+#![allow(
+    clippy::expect_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
 mod common;
 
 use glam::{DMat4, DVec3};

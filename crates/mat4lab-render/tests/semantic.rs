@@ -1,6 +1,11 @@
 //! Checks of what the picture means, valid on any rasterizer: markers land where
 //! the matrix sends them, both by the CPU projection and by the rendered pixels.
 
+#![allow(
+    clippy::expect_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
 mod common;
 
 use glam::{DMat4, DVec3};

@@ -1,6 +1,11 @@
 //! Every `.wgsl` file of the crate parses and validates with naga (the WGSL front
 //! end wgpu uses), so a broken shader fails here rather than at pipeline creation.
 
+#![allow(
+    clippy::expect_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
 use std::path::{Path, PathBuf};
 
 fn wgsl_files(dir: &Path, found: &mut Vec<PathBuf>) {
