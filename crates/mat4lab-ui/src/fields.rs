@@ -1,0 +1,84 @@
+//! Typed input fields: text in, a parsed value out, a visible reason when the text
+//! is rejected (the last good value stays in use).
+
+use egui::{Color32, RichText, Ui};
+
+/// A text field bound to a value of type `T` parsed by the core.
+#[derive(Debug, Clone, Default)]
+pub struct ParsedField {
+    /// What the user typed.
+    pub text: String,
+    /// Why the text was rejected, if it was.
+    pub error: Option<String>,
+}
+
+impl ParsedField {
+    /// A field showing `text` with no error.
+    pub fn new(text: impl Into<String>) -> Self {
+        Self {
+            text: text.into(),
+            error: None,
+        }
+    }
+
+    /// Shows the field with an accessible `label`; when the text changed and
+    /// `parse` accepts it, returns the new value. A rejection is kept and shown.
+    pub fn ui<T>(
+        &mut self,
+        ui: &mut Ui,
+        label: &str,
+        width: f32,
+        enabled: bool,
+        parse: impl Fn(&str) -> Result<T, String>,
+    ) -> Option<T> {
+        let mut out = None;
+        ui.horizontal(|ui| {
+            let label_response = ui.label(label);
+            let mut edit = egui::TextEdit::singleline(&mut self.text)
+                .id_salt(("parsed_field", label))
+                .desired_width(width)
+                .char_limit(400);
+            if self.error.is_some() {
+                edit = edit.text_color(ui.visuals().error_fg_color);
+            }
+            let response = ui
+                .add_enabled(enabled, edit)
+                .labelled_by(label_response.id);
+            if self.error.is_some() {
+                ui.painter().rect_stroke(
+                    response.rect.expand(1.0),
+                    2.0,
+                    egui::Stroke::new(1.5, ui.visuals().error_fg_color),
+                    egui::StrokeKind::Outside,
+                );
+            }
+            if response.changed() {
+                match parse(&self.text) {
+                    Ok(v) => {
+                        self.error = None;
+                        out = Some(v);
+                    }
+                    Err(e) => self.error = Some(e),
+                }
+            }
+        });
+        if let Some(e) = &self.error {
+            ui.label(
+                RichText::new(format!("⚠ {label}: {e}"))
+                    .color(ui.visuals().error_fg_color)
+                    .small(),
+            );
+        }
+        out
+    }
+}
+
+/// A small colored note (for "the axis was normalized" and such).
+pub fn note(ui: &mut Ui, text: &str) {
+    let color = if ui.visuals().dark_mode {
+        Color32::from_rgb(150, 190, 255)
+    } else {
+        Color32::from_rgb(20, 80, 170)
+    };
+    ui.label(RichText::new(text).color(color).small());
+}

@@ -1,0 +1,37 @@
+//! The fonts Mat4 Lab ships: subsets of DejaVu Sans and DejaVu Sans Mono that
+//! hold what the lessons write (Latin, Greek, superscripts and subscripts, arrows,
+//! math operators, ×, ·, −, ✔, ✘, ⚠), about 200 kB in all.
+//!
+//! The subsets were made from Debian's fonts-dejavu-core with fonttools:
+//! `pyftsubset DejaVuSans.ttf --unicodes=U+0020-007E,U+00A0-00FF,U+0370-03FF,
+//! U+1D00-1DBF,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+2300-23FF,
+//! U+25A0-25FF,U+26A0,U+2713-2718,U+275A,U+27F2-27F3,U+FFFD --no-hinting
+//! --desubroutinize` (the same for the Mono face). License: fonts/LICENSE-DejaVu.txt.
+
+use std::sync::Arc;
+
+use egui::{FontData, FontDefinitions, FontFamily};
+
+const SANS: &[u8] = include_bytes!("../fonts/DejaVuSans-subset.ttf");
+const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
+
+/// The font definitions of Mat4 Lab: DejaVu first, egui's own fonts (when the
+/// `default_fonts` feature is on) as fallback for egui's built-in icons.
+pub fn font_definitions() -> FontDefinitions {
+    let mut defs = FontDefinitions::default();
+    defs.font_data
+        .insert("dejavu-sans".to_owned(), Arc::new(FontData::from_static(SANS)));
+    defs.font_data
+        .insert("dejavu-mono".to_owned(), Arc::new(FontData::from_static(MONO)));
+    let prop = defs.families.entry(FontFamily::Proportional).or_default();
+    prop.insert(0, "dejavu-sans".to_owned());
+    let mono = defs.families.entry(FontFamily::Monospace).or_default();
+    mono.insert(0, "dejavu-mono".to_owned());
+    mono.insert(1, "dejavu-sans".to_owned());
+    defs
+}
+
+/// Installs [`font_definitions`] into `ctx`.
+pub fn install(ctx: &egui::Context) {
+    ctx.set_fonts(font_definitions());
+}

@@ -1,0 +1,108 @@
+//! The axis-angle lesson through the accessibility tree, rendered on lavapipe.
+
+mod common;
+
+use common::{harness, shown_entry, still};
+use egui_kittest::kittest::Queryable as _;
+use mat4lab_core::assert_approx_eq;
+
+/// Entries are shown with 3 decimals, so they match the core to half a unit in
+/// the last place.
+const SHOWN_TOL: f64 = 5e-4;
+
+#[test]
+fn typed_angle_updates_every_entry_of_m() {
+    let mut h = harness(still([0.0, 0.0, 1.0], "30deg"), [1100.0, 720.0]);
+    h.run();
+    assert_approx_eq!(shown_entry(&h, "M", 0, 0), (30f64).to_radians().cos(), SHOWN_TOL);
+
+    h.get_by_label("Angle").set_text_value_accesskit("45deg");
+    h.run();
+
+    let expected = h.state().matrix_rows().expect("axis-angle has a matrix");
+    assert_approx_eq!(h.state().options().angle_rad, std::f64::consts::FRAC_PI_4);
+    for (i, row) in expected.iter().enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            assert_approx_eq!(shown_entry(&h, "M", i, j), *v, SHOWN_TOL);
+        }
+    }
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    assert_approx_eq!(shown_entry(&h, "M", 0, 1), -s, SHOWN_TOL);
+    assert_approx_eq!(shown_entry(&h, "M", 1, 0), s, SHOWN_TOL);
+    assert_approx_eq!(shown_entry(&h, "sin α U", 1, 0), s, SHOWN_TOL);
+    assert_approx_eq!(shown_entry(&h, "(1 − cos α) U²", 0, 0), -(1.0 - s), SHOWN_TOL);
+}
+
+#[test]
+fn bad_angle_is_marked_and_the_last_good_value_stays() {
+    let mut h = harness(still([0.0, 0.0, 1.0], "30deg"), [1100.0, 720.0]);
+    h.run();
+    h.get_by_label("Angle").set_text_value_accesskit("30 furlongs");
+    h.run();
+    assert_approx_eq!(h.state().options().angle_rad, std::f64::consts::FRAC_PI_6);
+    h.get_by_label_contains("Angle: unknown name 'furlongs'");
+    assert_approx_eq!(shown_entry(&h, "M", 0, 0), (30f64).to_radians().cos(), SHOWN_TOL);
+}
+
+#[test]
+fn zero_axis_is_rejected_and_non_unit_axis_is_normalized_with_a_note() {
+    let mut h = harness(still([0.0, 0.0, 1.0], "90deg"), [1100.0, 720.0]);
+    h.run();
+    h.get_by_label("Axis z").set_text_value_accesskit("0");
+    h.run();
+    assert_eq!(h.state().options().axis, glam::DVec3::Z);
+    assert!(!h.get_all_by_label_contains("needs a non-zero direction").collect::<Vec<_>>().is_empty());
+
+    h.get_by_label("Axis z").set_text_value_accesskit("2");
+    h.run();
+    assert_eq!(h.state().options().axis, glam::DVec3::new(0.0, 0.0, 2.0));
+    h.get_by_label_contains("normalized to u = (0.000, 0.000, 1.000)");
+    assert_approx_eq!(shown_entry(&h, "M", 1, 0), 1.0, SHOWN_TOL);
+}
+
+#[test]
+fn play_and_pause_follow_the_animated_angle() {
+    let mut options = still([0.0, 0.0, 1.0], "90deg");
+    options.animate = true;
+    let mut h = harness(options, [1100.0, 720.0]);
+    for _ in 0..30 {
+        h.step();
+    }
+    assert!(h.state().is_animating());
+    let shown = h.state().shown_angle_rad();
+    assert!(shown > 0.0 && shown < std::f64::consts::FRAC_PI_2, "animated angle {shown}");
+    assert_approx_eq!(shown_entry(&h, "M", 0, 0), shown.cos(), SHOWN_TOL);
+    // matrix() reports the set angle, not the animated one.
+    assert_approx_eq!(h.state().matrix_rows().expect("matrix")[1][0], 1.0);
+
+    h.get_by_label("❚❚ Pause").click();
+    h.run();
+    assert!(!h.state().is_animating());
+    assert_approx_eq!(shown_entry(&h, "M", 1, 0), 1.0, SHOWN_TOL);
+}
+
+#[test]
+fn typed_radians_are_kept_exactly() {
+    let mut h = harness(still([0.0, 0.0, 1.0], "30deg"), [1100.0, 720.0]);
+    h.run();
+    h.get_by_label("Angle").set_text_value_accesskit("0.5236");
+    h.run();
+    h.run();
+    assert_eq!(h.state().options().angle_rad.to_bits(), 0.5236f64.to_bits());
+}
+
+#[test]
+fn snapshot_axis_angle() {
+    let mut h = harness(still([1.0, 1.0, 1.0], "120deg"), [1100.0, 720.0]);
+    h.run();
+    h.snapshot("axis_angle_1100x720");
+}
+
+#[test]
+fn small_layout_still_shows_view_and_matrix() {
+    let mut h = harness(still([0.0, 0.0, 1.0], "30deg"), [600.0, 400.0]);
+    h.run();
+    h.get_by_label("Angle");
+    h.get_by_label_contains("3D view");
+    h.snapshot("axis_angle_600x400");
+}
