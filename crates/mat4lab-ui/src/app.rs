@@ -318,7 +318,11 @@ impl Mat4LabApp {
     fn controls_ui(&mut self, ui: &mut Ui) {
         let panels = self.options.panels.clone();
         if panels.contains(&Panel::Text) {
-            Self::lesson_text_ui(ui);
+            // Open by default when there is room; on a small embed it folds away.
+            let roomy = ui.ctx().content_rect().height() > 560.0;
+            egui::CollapsingHeader::new("What to look at")
+                .default_open(roomy)
+                .show(ui, Self::lesson_text_ui);
             ui.separator();
         }
         match self.options.lesson {
