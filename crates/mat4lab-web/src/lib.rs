@@ -116,8 +116,12 @@ mod tests {
 
     #[test]
     fn bad_options_keep_defaults_and_are_reported() {
-        let (o, bad) = options_from_value(&json!({ "angle": "45 furlongs", "lesson": "axis-angle" }));
-        assert_eq!(o.angle_rad.to_bits(), Options::default().angle_rad.to_bits());
+        let (o, bad) =
+            options_from_value(&json!({ "angle": "45 furlongs", "lesson": "axis-angle" }));
+        assert_eq!(
+            o.angle_rad.to_bits(),
+            Options::default().angle_rad.to_bits()
+        );
         assert_eq!(bad.len(), 1);
         assert_eq!(bad[0].key, "angle");
         assert!(rejected_message(&bad[0]).contains("angle"));
@@ -133,10 +137,12 @@ mod tests {
 
     #[test]
     fn state_round_trips_bit_exactly() {
-        let (o, bad) = options_from_value(&json!({ "angle": 0.1_f64 + 0.2, "axis": [1e-300, 1.0 / 3.0, 2.5] }));
+        let (o, bad) = options_from_value(
+            &json!({ "angle": 0.1_f64 + 0.2, "axis": [1e-300, 1.0 / 3.0, 2.5] }),
+        );
         assert!(bad.is_empty(), "{bad:?}");
         let text = state_json(&o);
-        let back = Options::from_json(&text).unwrap();
+        let back = Options::from_json(&text).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(back.angle_rad.to_bits(), o.angle_rad.to_bits());
         for k in 0..3 {
             assert_eq!(back.axis[k].to_bits(), o.axis[k].to_bits());

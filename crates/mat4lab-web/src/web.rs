@@ -73,7 +73,10 @@ impl Shared {
             return;
         };
         if let Some(f) = slot.as_ref()
-            && let Err(e) = f.call1(&JsValue::NULL, &JsValue::from_str(&crate::state_json(options)))
+            && let Err(e) = f.call1(
+                &JsValue::NULL,
+                &JsValue::from_str(&crate::state_json(options)),
+            )
         {
             log::error!("Mat4 Lab: the change listener threw: {e:?}");
         }
@@ -163,7 +166,9 @@ fn js_error_text(e: &JsValue) -> String {
 
 fn web_options() -> eframe::WebOptions {
     let mut options = eframe::WebOptions::default();
-    if let eframe::egui_wgpu::WgpuSetup::CreateNew(create_new) = &mut options.wgpu_options.wgpu_setup {
+    if let eframe::egui_wgpu::WgpuSetup::CreateNew(create_new) =
+        &mut options.wgpu_options.wgpu_setup
+    {
         // WebGPU when the browser gives an adapter, else WebGL2; a backend whose
         // Cargo feature is off is simply not compiled in.
         create_new.instance_descriptor.backends =
@@ -180,7 +185,10 @@ fn web_options() -> eframe::WebOptions {
 /// rejects with an `Error` only when the widget cannot run at all (no WebGPU
 /// adapter and no WebGL2).
 #[wasm_bindgen]
-pub async fn start(canvas: web_sys::HtmlCanvasElement, options: JsValue) -> Result<Widget, JsValue> {
+pub async fn start(
+    canvas: web_sys::HtmlCanvasElement,
+    options: JsValue,
+) -> Result<Widget, JsValue> {
     init_once();
     let (options, rejected) = match js_to_json(&options) {
         Ok(value) => crate::options_from_value(&value),
@@ -273,7 +281,10 @@ impl Widget {
     /// The lesson's result matrix as 4 rows (`m[i][j]` is `M_ij`), or `null` for a
     /// lesson that has no result yet.
     pub fn matrix(&self) -> Result<JsValue, JsError> {
-        let app = self.runner.app_mut::<WebApp>().ok_or_else(|| self.stopped())?;
+        let app = self
+            .runner
+            .app_mut::<WebApp>()
+            .ok_or_else(|| self.stopped())?;
         let Some(rows) = app.app.matrix_rows() else {
             return Ok(JsValue::NULL);
         };
@@ -293,8 +304,13 @@ impl Widget {
     pub fn set(&self, options: JsValue) -> Result<(), JsError> {
         let value = js_to_json(&options).map_err(|e| JsError::new(&e.to_string()))?;
         {
-            let mut app = self.runner.app_mut::<WebApp>().ok_or_else(|| self.stopped())?;
-            app.app.set(&value).map_err(|e| JsError::new(&e.to_string()))?;
+            let mut app = self
+                .runner
+                .app_mut::<WebApp>()
+                .ok_or_else(|| self.stopped())?;
+            app.app
+                .set(&value)
+                .map_err(|e| JsError::new(&e.to_string()))?;
         }
         self.shared.request_repaint();
         Ok(())
@@ -303,7 +319,10 @@ impl Widget {
     /// The options that reproduce this view exactly, as JSON text (numbers in
     /// shortest round-trip form).
     pub fn state(&self) -> Result<String, JsError> {
-        let app = self.runner.app_mut::<WebApp>().ok_or_else(|| self.stopped())?;
+        let app = self
+            .runner
+            .app_mut::<WebApp>()
+            .ok_or_else(|| self.stopped())?;
         Ok(crate::state_json(app.app.options()))
     }
 

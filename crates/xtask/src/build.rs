@@ -35,15 +35,30 @@ pub fn build() -> anyhow::Result<Vec<FileSize>> {
     println!("xtask build: cargo build -p mat4lab-web --target {WASM_TARGET} --profile {PROFILE}");
     let status = Command::new(cargo())
         .current_dir(&root)
-        .args(["build", "-p", "mat4lab-web", "--lib", "--target", WASM_TARGET, "--profile", PROFILE])
+        .args([
+            "build",
+            "-p",
+            "mat4lab-web",
+            "--lib",
+            "--target",
+            WASM_TARGET,
+            "--profile",
+            PROFILE,
+        ])
         .status()
         .context("running cargo build for wasm32")?;
     if !status.success() {
         bail!("cargo build of mat4lab-web for {WASM_TARGET} failed ({status})");
     }
-    println!("xtask build: wasm compiled in {:.1} s", started.elapsed().as_secs_f64());
+    println!(
+        "xtask build: wasm compiled in {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
 
-    let wasm = target_dir().join(WASM_TARGET).join(PROFILE).join("mat4lab_web.wasm");
+    let wasm = target_dir()
+        .join(WASM_TARGET)
+        .join(PROFILE)
+        .join("mat4lab_web.wasm");
     if dist.exists() {
         std::fs::remove_dir_all(&dist).with_context(|| format!("removing {}", dist.display()))?;
     }
@@ -57,10 +72,14 @@ pub fn build() -> anyhow::Result<Vec<FileSize>> {
         .typescript(true)
         .generate(&dist)
         .with_context(|| format!("running wasm-bindgen on {}", wasm.display()))?;
-    println!("xtask build: wasm-bindgen in {:.1} s", started.elapsed().as_secs_f64());
+    println!(
+        "xtask build: wasm-bindgen in {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
 
     copy_dir(&root.join("web"), &dist)?;
-    std::fs::copy(root.join("index.html"), dist.join("index.html")).context("copying index.html")?;
+    std::fs::copy(root.join("index.html"), dist.join("index.html"))
+        .context("copying index.html")?;
 
     let sizes = sizes(&dist)?;
     print_sizes(&sizes);
@@ -73,10 +92,18 @@ fn ensure_wasm_target() -> anyhow::Result<()> {
         .args(["target", "list", "--installed"])
         .output();
     match installed {
-        Ok(out) if String::from_utf8_lossy(&out.stdout).lines().any(|l| l.trim() == WASM_TARGET) => Ok(()),
+        Ok(out)
+            if String::from_utf8_lossy(&out.stdout)
+                .lines()
+                .any(|l| l.trim() == WASM_TARGET) =>
+        {
+            Ok(())
+        }
         Ok(_) => {
             println!("xtask build: rustup target add {WASM_TARGET}");
-            let status = Command::new("rustup").args(["target", "add", WASM_TARGET]).status()?;
+            let status = Command::new("rustup")
+                .args(["target", "add", WASM_TARGET])
+                .status()?;
             if !status.success() {
                 bail!("`rustup target add {WASM_TARGET}` failed");
             }
@@ -84,7 +111,9 @@ fn ensure_wasm_target() -> anyhow::Result<()> {
         }
         // Without rustup (a distro toolchain) the build below says what is missing.
         Err(_) => {
-            println!("xtask build: rustup not found; assuming the {WASM_TARGET} target is installed");
+            println!(
+                "xtask build: rustup not found; assuming the {WASM_TARGET} target is installed"
+            );
             Ok(())
         }
     }

@@ -68,7 +68,14 @@ fn cargo() -> String {
 fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
-        .map_or_else(|| workspace_root().join("target"), |p| {
-            if p.is_absolute() { p } else { workspace_root().join(p) }
-        })
+        .map_or_else(
+            || workspace_root().join("target"),
+            |p| {
+                if p.is_absolute() {
+                    p
+                } else {
+                    workspace_root().join(p)
+                }
+            },
+        )
 }

@@ -17,7 +17,10 @@ pub fn serve_command(args: &[String]) -> anyhow::Result<()> {
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let value = match arg.as_str() {
-            "--port" | "-p" => it.next().cloned().ok_or_else(|| anyhow!("--port needs a number"))?,
+            "--port" | "-p" => it
+                .next()
+                .cloned()
+                .ok_or_else(|| anyhow!("--port needs a number"))?,
             a if a.starts_with("--port=") => a.trim_start_matches("--port=").to_owned(),
             other => bail!("unknown argument '{other}' (usage: cargo xtask serve [--port N])"),
         };
@@ -28,7 +31,11 @@ pub fn serve_command(args: &[String]) -> anyhow::Result<()> {
     crate::build::build()?;
     let dist = crate::workspace_root().join("dist");
     let server = bind(port)?;
-    println!("Serving {} on {}  (Ctrl-C to stop)", dist.display(), url_of(&server)?);
+    println!(
+        "Serving {} on {}  (Ctrl-C to stop)",
+        dist.display(),
+        url_of(&server)?
+    );
     serve_forever(&server, &dist);
     Ok(())
 }
@@ -118,7 +125,9 @@ fn percent_decode(s: &str) -> String {
     while i < bytes.len() {
         if bytes[i] == b'%'
             && let Some(hex) = bytes.get(i + 1..i + 3)
-            && let Some(b) = std::str::from_utf8(hex).ok().and_then(|h| u8::from_str_radix(h, 16).ok())
+            && let Some(b) = std::str::from_utf8(hex)
+                .ok()
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
         {
             out.push(b);
             i += 3;
@@ -132,7 +141,11 @@ fn percent_decode(s: &str) -> String {
 
 /// The MIME type for a file of the site (`application/wasm` for streaming compilation).
 pub fn mime_type(path: &Path) -> &'static str {
-    match path.extension().and_then(|e| e.to_str()).unwrap_or_default() {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or_default()
+    {
         "html" => "text/html; charset=utf-8",
         "js" | "mjs" => "text/javascript; charset=utf-8",
         "wasm" => "application/wasm",
@@ -153,7 +166,10 @@ mod tests {
 
     #[test]
     fn mime_types() {
-        assert_eq!(mime_type(Path::new("a/mat4lab_web_bg.wasm")), "application/wasm");
+        assert_eq!(
+            mime_type(Path::new("a/mat4lab_web_bg.wasm")),
+            "application/wasm"
+        );
         assert!(mime_type(Path::new("mat4lab.js")).starts_with("text/javascript"));
         assert!(mime_type(Path::new("index.html")).starts_with("text/html"));
     }

@@ -17,7 +17,10 @@ const SYSTEM_PACKAGES: [(&str, &str); 3] = [
     // Headless Chromium for the browser tests (playwright-core drives it).
     ("chromium", "/usr/bin/chromium"),
     // lavapipe: the Vulkan software driver for the native render tests.
-    ("mesa-vulkan-drivers", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"),
+    (
+        "mesa-vulkan-drivers",
+        "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json",
+    ),
     // An X server for tests that need a display.
     ("xvfb", "/usr/bin/Xvfb"),
 ];
@@ -43,7 +46,10 @@ pub fn test() -> anyhow::Result<ExitCode> {
             Ok(note) => (true, note),
             Err(e) => (false, format!("{e:#}")),
         };
-        println!("<== {name}: {} in {seconds:.1} s", if ok { "passed" } else { "FAILED" });
+        println!(
+            "<== {name}: {} in {seconds:.1} s",
+            if ok { "passed" } else { "FAILED" }
+        );
         outcomes.push(Outcome {
             name: name.to_owned(),
             ok,
@@ -56,7 +62,9 @@ pub fn test() -> anyhow::Result<ExitCode> {
     let have_system = run("system packages", &mut system_packages);
     let have_npm = run("npm ci (tests/)", &mut || npm_install(&root.join("tests")));
     run("cargo fmt --check", &mut || {
-        cmd(Command::new(cargo()).current_dir(&root).args(["fmt", "--all", "--check"]))
+        cmd(Command::new(cargo())
+            .current_dir(&root)
+            .args(["fmt", "--all", "--check"]))
     });
     run("cargo clippy (native)", &mut || {
         cmd(Command::new(cargo()).current_dir(&root).args([
@@ -135,7 +143,11 @@ pub fn test() -> anyhow::Result<ExitCode> {
     let passed = outcomes.iter().filter(|o| o.ok).count();
     let failed = outcomes.len() - passed;
     println!("{passed} passed, {failed} failed");
-    Ok(if failed == 0 { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+    Ok(if failed == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
 }
 
 /// Runs a command with inherited output; an error if it fails.
