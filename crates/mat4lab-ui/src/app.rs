@@ -2,13 +2,13 @@
 
 use egui::{RichText, Ui};
 use mat4lab_core::options::{Lesson, OptionError, Options, Panel, Theme};
-use mat4lab_core::parse;
-use mat4lab_core::rodrigues::{RodriguesParts, UnitAxis};
 use mat4lab_render::{OrbitCamera, SceneParams};
 use serde_json::Value;
 
-use crate::fields::{ParsedField, note};
-use crate::matrix_ui::matrix_grid;
+use crate::lessons::{
+    self, LessonCtx, axis_angle::RigidFields, basis::BasisLesson, explore::ExploreLesson,
+    homogeneous::HomogeneousLesson, inverse::InverseLesson, multiply::MultiplyLesson,
+};
 use crate::view3d::view_ui;
 
 /// Called with the new options whenever the student changes something.
@@ -20,8 +20,13 @@ const SWEEP_PERIOD_S: f64 = 4.0;
 /// The Mat4 Lab app: options in, lessons on screen.
 pub struct Mat4LabApp {
     options: Options,
-    axis_fields: [ParsedField; 3],
-    angle_field: ParsedField,
+    /// Axis, angle and translation: shared by axis-angle, homogeneous and inverse.
+    rigid: RigidFields,
+    multiply: MultiplyLesson,
+    homogeneous: HomogeneousLesson,
+    inverse: InverseLesson,
+    basis: BasisLesson,
+    explore: ExploreLesson,
     /// Whether the animation runs (starts from `options.animate`).
     playing: bool,
     /// Time into the animation, seconds.
@@ -53,8 +58,12 @@ impl Mat4LabApp {
             .map(|e| format!("{e}; using the default instead"))
             .collect();
         let mut app = Self {
-            axis_fields: Default::default(),
-            angle_field: ParsedField::new(""),
+            rigid: RigidFields::default(),
+            multiply: MultiplyLesson::default(),
+            homogeneous: HomogeneousLesson::default(),
+            inverse: InverseLesson::default(),
+            basis: BasisLesson::default(),
+            explore: ExploreLesson::default(),
             playing: options.animate,
             anim_time_s: 0.0,
             camera: OrbitCamera::default(),
@@ -89,7 +98,8 @@ impl Mat4LabApp {
                 message: "expected an object of options, such as { angle: \"45deg\" }".to_owned(),
             });
         };
-        self.options.set_all(map.iter().map(|(k, v)| (k.as_str(), v)))?;
+        self.options
+            .set_all(map.iter().map(|(k, v)| (k.as_str(), v)))?;
         if map.contains_key("animate") {
             self.playing = self.options.animate;
         }
@@ -120,9 +130,10 @@ impl Mat4LabApp {
     }
 
     fn refresh_fields(&mut self) {
-        let a = self.options.axis.to_array();
-        self.axis_fields = std::array::from_fn(|k| ParsedField::new(format_number(a[k])));
-        self.angle_field = ParsedField::new(format_angle_deg(self.options.angle_rad));
+        self.rigid.refresh(&self.options);
+        self.multiply.refresh(&self.options);
+        self.basis.refresh(&self.options);
+        self.explore.refresh(&self.options);
     }
 
     fn changed(&mut self) {
@@ -155,17 +166,23 @@ impl Mat4LabApp {
 
     fn top_bar_ui(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.heading(self.options.lesson.title());
-            ui.separator();
-            let label = if self.playing { "❚❚ Pause" } else { "▶ Play" };
-            if ui
-                .button(label)
-                .on_hover_text("Sweep the angle from 0 to α and back")
-                .clicked()
-            {
-                self.playing = !self.playing;
-                self.options.animate = self.playing;
-                self.changed();
+            ui.label(RichText::new("Mat4 Lab").strong());
+            self.lesson_picker_ui(ui);
+            if animation_applies(&self.options) {
+                let label = if self.playing {
+                    "❚❚ Pause"
+                } else {
+                    "▶ Play"
+                };
+                if ui
+                    .button(label)
+                    .on_hover_text("Sweep the angle from 0 to α and back")
+                    .clicked()
+                {
+                    self.playing = !self.playing;
+                    self.options.animate = self.playing;
+                    self.changed();
+                }
             }
             if ui.button("⟲ Reset view").clicked() {
                 self.camera = OrbitCamera::default();
@@ -185,134 +202,41 @@ impl Mat4LabApp {
         }
     }
 
-    fn axis_angle_controls_ui(&mut self, ui: &mut Ui) {
-        let editable = self.options.editable;
-        ui.label(RichText::new("Axis u").strong());
-        let mut new_axis = self.options.axis;
-        let mut axis_edited = false;
-        ui.horizontal_wrapped(|ui| {
-            for (k, name) in ["x", "y", "z"].iter().enumerate() {
-                let label = format!("Axis {name}");
-                if let Some(v) = self.axis_fields[k].ui(ui, &label, 56.0, editable, |t| {
-                    parse::parse_number(t).map_err(|e| e.to_string())
-                }) {
-                    new_axis[k] = v;
-                    axis_edited = true;
+    fn lesson_picker_ui(&mut self, ui: &mut Ui) {
+        let current = self.options.lesson;
+        let mut picked = current;
+        ui.separator();
+        let label = ui.label("Lesson");
+        let picker = egui::ComboBox::from_id_salt("mat4lab_lesson")
+            .selected_text(current.title())
+            .show_ui(ui, |ui| {
+                for lesson in Lesson::ALL {
+                    ui.selectable_value(&mut picked, lesson, lesson.title());
                 }
-            }
-        });
-        if axis_edited {
-            match UnitAxis::new(new_axis) {
-                Ok(_) => {
-                    self.options.axis = new_axis;
+            });
+        // Named "Lesson" for screen readers by the label before it.
+        let _ = picker.response.labelled_by(label.id);
+        if picked != current {
+            // Through the core, so the lesson id is validated in one place.
+            match self.options.set("lesson", &Value::from(picked.id())) {
+                Ok(()) => {
+                    self.refresh_fields();
                     self.changed();
                 }
-                Err(e) => {
-                    // The whole vector is wrong, not one component: mark every field.
-                    for f in &mut self.axis_fields {
-                        f.error = Some(e.to_string());
-                    }
-                }
+                Err(e) => self.notes.push(e.to_string()),
             }
         }
-        if let Ok(unit) = UnitAxis::new(self.options.axis) {
-            if unit.was_normalized() {
-                let u = unit.get();
-                note(
-                    ui,
-                    &format!(
-                        "The axis has length {:.4}, so it is normalized to u = ({:.3}, {:.3}, {:.3}).",
-                        unit.given_length(),
-                        u.x,
-                        u.y,
-                        u.z
-                    ),
-                );
-            }
+    }
+
+    fn lesson_text_ui(&self, ui: &mut Ui) {
+        match self.options.lesson {
+            Lesson::Multiply => lessons::multiply::text_ui(ui),
+            Lesson::Homogeneous => lessons::homogeneous::text_ui(ui),
+            Lesson::Inverse => lessons::inverse::text_ui(ui),
+            Lesson::Basis => lessons::basis::text_ui(ui),
+            Lesson::AxisAngle => lessons::axis_angle::text_ui(ui),
+            Lesson::Explore => lessons::explore::text_ui(ui),
         }
-        ui.add_space(4.0);
-        ui.label(RichText::new("Angle α").strong());
-        if let Some(rad) = self.angle_field.ui(ui, "Angle", 120.0, editable, |t| {
-            parse::parse_angle(t).map_err(|e| e.to_string())
-        }) {
-            self.options.angle_rad = rad;
-            self.changed();
-        }
-        let mut deg = self.options.angle_rad.to_degrees();
-        let slider = egui::Slider::new(&mut deg, -360.0..=360.0)
-            .suffix("°")
-            // Neither snap nor clamp: the slider must never rewrite an angle the
-            // student typed (0.5236 rad, or 720°); it only reports real drags.
-            .clamping(egui::SliderClamping::Never)
-            .text("Angle slider");
-        if ui.add_enabled(editable, slider).changed() {
-            self.options.angle_rad = deg.to_radians();
-            self.angle_field = ParsedField::new(format_angle_deg(self.options.angle_rad));
-            self.changed();
-        }
-        note(ui, "Type 30deg, 30°, pi/6 or 0.5236 (radians).");
-    }
-
-    fn axis_angle_matrices_ui(&self, ui: &mut Ui, parts: &RodriguesParts) {
-        let alpha = parts.angle_rad;
-        ui.label(format!(
-            "α = {:.1}° ({:.4} rad){}:   sin α = {:.4},   1 − cos α = {:.4}",
-            alpha.to_degrees(),
-            alpha,
-            if self.is_animating() { " (animated)" } else { "" },
-            alpha.sin(),
-            1.0 - alpha.cos()
-        ));
-        ui.horizontal_wrapped(|ui| {
-            matrix_grid(ui, "U", "U", &mat4lab_core::rows3(&parts.u), None);
-            matrix_grid(ui, "U²", "U²", &mat4lab_core::rows3(&parts.u2), None);
-            matrix_grid(ui, "sin α U", "(sin α) U", &mat4lab_core::rows3(&parts.sin_u), None);
-            matrix_grid(
-                ui,
-                "(1 − cos α) U²",
-                "(1 − cos α) U²",
-                &mat4lab_core::rows3(&parts.one_minus_cos_u2),
-                None,
-            );
-        });
-    }
-
-    fn axis_angle_result_ui(&self, ui: &mut Ui, parts: &RodriguesParts) {
-        let hl = self.hovered_column.map(|_| ui.visuals().selection.stroke.color);
-        ui.add_space(4.0);
-        ui.label("Their sum, with I, homogenized to 4 × 4:");
-        matrix_grid(
-            ui,
-            "M",
-            "M = I + (sin α) U + (1 − cos α) U²",
-            &mat4lab_core::rows(&parts.m4()),
-            hl,
-        );
-    }
-
-    fn axis_angle_checks_ui(&self, ui: &mut Ui, parts: &RodriguesParts) {
-        let m = parts.m;
-        let u = parts.axis;
-        let tol = 1e-9;
-        let r_mu = (m * u - u).length();
-        let r_orth = mat4lab_core::approx::max_abs_diff3(&(m.transpose() * m), &glam::DMat3::IDENTITY);
-        let r_det = (m.determinant() - 1.0).abs();
-        ui.label(RichText::new("Checks").strong());
-        check_row(ui, "M u = u (the axis does not move)", r_mu, tol);
-        check_row(ui, "Mᵀ M = I (M is orthogonal)", r_orth, tol);
-        check_row(ui, "det M = 1 (no mirror)", r_det, tol);
-    }
-
-    fn lesson_text_ui(ui: &mut Ui) {
-        ui.label(
-            "Pick an axis u and an angle α. The matrix U turns a vector x into the cross product \
-             u × x; U² is that twice. Rodrigues' formula adds three matrices entry by entry: the \
-             identity, U scaled by sin α, and U² scaled by 1 − cos α. Press Play and watch every \
-             entry of M follow the turning model. Try α = 0 (M becomes I) and u = 0 0 1 (the \
-             familiar rotation about z). Point your right thumb along the axis: for α > 0 the \
-             model turns the way your fingers curl.",
-        );
-        ui.label(RichText::new("M = I + (sin α) U + (1 − cos α) U²").monospace().strong());
     }
 
     fn controls_ui(&mut self, ui: &mut Ui) {
@@ -321,38 +245,31 @@ impl Mat4LabApp {
             // Open by default when there is room; on a small embed it folds away.
             let roomy = ui.ctx().content_rect().height() > 560.0;
             egui::CollapsingHeader::new("What to look at")
+                .id_salt(("lesson text", self.options.lesson.id()))
                 .default_open(roomy)
-                .show(ui, Self::lesson_text_ui);
+                .show(ui, |ui| self.lesson_text_ui(ui));
             ui.separator();
         }
-        match self.options.lesson {
-            Lesson::AxisAngle => {
-                if self.options.editable || panels.contains(&Panel::Matrix) {
-                    self.axis_angle_controls_ui(ui);
-                    ui.separator();
-                }
-                let parts = UnitAxis::new(self.options.axis)
-                    .ok()
-                    .and_then(|u| RodriguesParts::new(u, self.shown_angle_rad()).ok());
-                let Some(parts) = parts else {
-                    ui.colored_label(ui.visuals().error_fg_color, "The axis or angle is invalid.");
-                    return;
-                };
-                if panels.contains(&Panel::Matrix) {
-                    self.axis_angle_matrices_ui(ui, &parts);
-                    self.axis_angle_result_ui(ui, &parts);
-                }
-                if panels.contains(&Panel::Checks) {
-                    ui.separator();
-                    self.axis_angle_checks_ui(ui, &parts);
-                }
-            }
-            other => {
-                ui.label(format!(
-                    "The lesson \"{}\" is coming in a later version; showing its options only.",
-                    other.title()
-                ));
-            }
+        let shown_angle_rad = self.shown_angle_rad();
+        let animating = self.is_animating();
+        let lesson = self.options.lesson;
+        let mut cx = LessonCtx {
+            options: &mut self.options,
+            panels,
+            hovered_column: self.hovered_column,
+            shown_angle_rad,
+            animating,
+        };
+        let changed = match lesson {
+            Lesson::AxisAngle => lessons::axis_angle::ui(&mut self.rigid, ui, &mut cx),
+            Lesson::Multiply => self.multiply.ui(ui, &mut cx),
+            Lesson::Homogeneous => self.homogeneous.ui(&mut self.rigid, ui, &mut cx),
+            Lesson::Inverse => self.inverse.ui(&mut self.rigid, ui, &mut cx),
+            Lesson::Basis => self.basis.ui(ui, &mut cx),
+            Lesson::Explore => self.explore.ui(ui, &mut cx),
+        };
+        if changed {
+            self.changed();
         }
     }
 
@@ -361,16 +278,17 @@ impl Mat4LabApp {
             dark_background: ctx.global_style().visuals.dark_mode,
             camera: self.camera,
             highlight_column: self.hovered_column,
+            show_ghost: true,
             ..SceneParams::default()
         };
-        if let Ok(unit) = UnitAxis::new(self.options.axis) {
-            let angle = self.shown_angle_rad();
-            if let Ok(parts) = RodriguesParts::new(unit, angle) {
-                params.world_from_model = parts.m4();
-            }
-            params.rotation_axis = Some(unit.get());
-            params.arc_angle_rad = Some(angle);
-            params.show_ghost = true;
+        let o = &self.options;
+        match o.lesson {
+            Lesson::AxisAngle => lessons::axis_angle::scene(o, self.shown_angle_rad(), &mut params),
+            Lesson::Multiply => self.multiply.scene(o, &mut params),
+            Lesson::Homogeneous => lessons::homogeneous::scene(o, &mut params),
+            Lesson::Inverse => self.inverse.scene(o, &mut params),
+            Lesson::Basis => lessons::basis::scene(o, &mut params),
+            Lesson::Explore => self.explore.scene(o, &mut params),
         }
         params
     }
@@ -379,37 +297,6 @@ impl Mat4LabApp {
 /// Whether animating makes sense for this lesson.
 fn animation_applies(options: &Options) -> bool {
     matches!(options.lesson, Lesson::AxisAngle)
-}
-
-fn check_row(ui: &mut Ui, statement: &str, residual: f64, tol: f64) {
-    let ok = residual <= tol;
-    let (mark, color) = if ok {
-        ("✔", egui::Color32::from_rgb(40, 160, 70))
-    } else {
-        ("✘", ui.visuals().error_fg_color)
-    };
-    ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new(mark).color(color).strong());
-        ui.label(statement);
-        ui.label(
-            RichText::new(format!("residual {residual:.1e} (≤ {tol:.0e}: {})", if ok { "passed" } else { "failed" }))
-                .small()
-                .weak(),
-        );
-    });
-}
-
-/// Formats a number so that typing it back gives (almost) the same value.
-fn format_number(v: f64) -> String {
-    let s = format!("{v}");
-    if s.len() > 12 { format!("{v:.6}") } else { s }
-}
-
-/// Formats an angle in degrees for the angle field: `30°`, `22.5°`.
-fn format_angle_deg(rad: f64) -> String {
-    let deg = rad.to_degrees();
-    let rounded = (deg * 1e6).round() / 1e6;
-    format!("{rounded}°")
 }
 
 impl eframe::App for Mat4LabApp {

@@ -41,9 +41,7 @@ impl ParsedField {
             if self.error.is_some() {
                 edit = edit.text_color(ui.visuals().error_fg_color);
             }
-            let response = ui
-                .add_enabled(enabled, edit)
-                .labelled_by(label_response.id);
+            let response = ui.add_enabled(enabled, edit).labelled_by(label_response.id);
             if self.error.is_some() {
                 ui.painter().rect_stroke(
                     response.rect.expand(1.0),
@@ -70,6 +68,41 @@ impl ParsedField {
             );
         }
         out
+    }
+}
+
+impl ParsedField {
+    /// Shows the bare text field (no visible label, no error line) for a grid
+    /// cell, named `label` for screen readers and tests, outlined in red while
+    /// its text is rejected. The caller parses the text when the response
+    /// reports a change.
+    pub fn cell_ui(
+        &mut self,
+        ui: &mut Ui,
+        label: &str,
+        width: f32,
+        enabled: bool,
+    ) -> egui::Response {
+        let mut edit = egui::TextEdit::singleline(&mut self.text)
+            .id_salt(("parsed_cell", label))
+            .desired_width(width)
+            .char_limit(400);
+        if self.error.is_some() {
+            edit = edit.text_color(ui.visuals().error_fg_color);
+        }
+        let response = ui.add_enabled(enabled, edit);
+        let name = label.to_owned();
+        ui.ctx()
+            .accesskit_node_builder(response.id, move |node| node.set_label(name));
+        if self.error.is_some() {
+            ui.painter().rect_stroke(
+                response.rect.expand(1.0),
+                2.0,
+                egui::Stroke::new(1.5, ui.visuals().error_fg_color),
+                egui::StrokeKind::Outside,
+            );
+        }
+        response
     }
 }
 

@@ -19,10 +19,14 @@ const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
 /// `default_fonts` feature is on) as fallback for egui's built-in icons.
 pub fn font_definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::default();
-    defs.font_data
-        .insert("dejavu-sans".to_owned(), Arc::new(FontData::from_static(SANS)));
-    defs.font_data
-        .insert("dejavu-mono".to_owned(), Arc::new(FontData::from_static(MONO)));
+    defs.font_data.insert(
+        "dejavu-sans".to_owned(),
+        Arc::new(FontData::from_static(SANS)),
+    );
+    defs.font_data.insert(
+        "dejavu-mono".to_owned(),
+        Arc::new(FontData::from_static(MONO)),
+    );
     let prop = defs.families.entry(FontFamily::Proportional).or_default();
     prop.insert(0, "dejavu-sans".to_owned());
     let mono = defs.families.entry(FontFamily::Monospace).or_default();

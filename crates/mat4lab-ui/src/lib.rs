@@ -11,6 +11,7 @@
 mod app;
 mod fields;
 pub mod fonts;
+mod lessons;
 mod matrix_ui;
 mod view3d;
 

@@ -1,6 +1,8 @@
 //! Matrices drawn as grids of entries, row by row as in the tutorial.
 
-use egui::{Color32, RichText, Ui};
+use egui::{Color32, RichText, Sense, Ui};
+
+use crate::fields::ParsedField;
 
 /// Formats one entry for display: 3 decimals, no negative zero.
 ///
@@ -20,6 +22,60 @@ pub fn entry_label(name: &str, i: usize, j: usize) -> String {
     format!("{name} row {i} column {j}")
 }
 
+/// Which entries of a grid are marked: a whole row, a whole column, or both
+/// (their crossing is where the hovered product's factors meet).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Marks {
+    /// The marked row, if any.
+    pub row: Option<usize>,
+    /// The marked column, if any.
+    pub col: Option<usize>,
+}
+
+impl Marks {
+    /// Marks row `i`.
+    pub fn row(i: usize) -> Self {
+        Self {
+            row: Some(i),
+            col: None,
+        }
+    }
+
+    /// Marks column `j`.
+    pub fn col(j: usize) -> Self {
+        Self {
+            row: None,
+            col: Some(j),
+        }
+    }
+
+    /// Marks the single entry `(i, j)`.
+    pub fn cell(i: usize, j: usize) -> Self {
+        Self {
+            row: Some(i),
+            col: Some(j),
+        }
+    }
+
+    fn marks(&self, i: usize, j: usize) -> bool {
+        match (self.row, self.col) {
+            (Some(r), Some(c)) => r == i && c == j,
+            (Some(r), None) => r == i,
+            (None, Some(c)) => c == j,
+            (None, None) => false,
+        }
+    }
+}
+
+/// The fill behind a marked entry.
+pub fn mark_color(ui: &Ui) -> Color32 {
+    if ui.visuals().dark_mode {
+        Color32::from_rgba_unmultiplied(255, 200, 60, 70)
+    } else {
+        Color32::from_rgba_unmultiplied(255, 190, 40, 110)
+    }
+}
+
 /// Shows a read-only matrix given by rows, with a caption, as a grid.
 ///
 /// Each entry's accessible label is `"<name> row i column j: <value>"`.
@@ -30,6 +86,21 @@ pub fn matrix_grid<const R: usize, const C: usize>(
     rows: &[[f64; C]; R],
     highlight: Option<Color32>,
 ) {
+    matrix_grid_marked(ui, name, caption, rows, highlight, Marks::default());
+}
+
+/// Like [`matrix_grid`], with `marks` filled in, and every entry sensing the
+/// pointer: returns the entry `(i, j)` the pointer is over, if any.
+pub fn matrix_grid_marked<const R: usize, const C: usize>(
+    ui: &mut Ui,
+    name: &str,
+    caption: &str,
+    rows: &[[f64; C]; R],
+    highlight: Option<Color32>,
+    marks: Marks,
+) -> Option<(usize, usize)> {
+    let mut hovered = None;
+    let fill = mark_color(ui);
     ui.vertical(|ui| {
         ui.label(RichText::new(caption).strong());
         let frame = egui::Frame::group(ui.style()).inner_margin(egui::Margin::symmetric(6, 4));
@@ -46,17 +117,113 @@ pub fn matrix_grid<const R: usize, const C: usize>(
                         for (j, v) in row.iter().enumerate() {
                             let text = format_entry(*v);
                             let label = format!("{}: {text}", entry_label(name, i, j));
+                            // Reserve the background's place before the text, so it is painted below.
+                            let background = ui.painter().add(egui::Shape::Noop);
                             let response = ui.with_layout(
                                 egui::Layout::right_to_left(egui::Align::Center),
-                                |ui| ui.label(RichText::new(&text).monospace()),
+                                |ui| {
+                                    ui.add(
+                                        egui::Label::new(RichText::new(&text).monospace())
+                                            .selectable(false)
+                                            .sense(Sense::hover()),
+                                    )
+                                },
                             );
-                            response
-                                .inner
-                                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &label));
+                            if marks.marks(i, j) {
+                                ui.painter().set(
+                                    background,
+                                    egui::Shape::rect_filled(
+                                        response.response.rect.expand2(egui::vec2(4.0, 1.0)),
+                                        2.0,
+                                        fill,
+                                    ),
+                                );
+                            }
+                            if response.inner.hovered() || response.response.contains_pointer() {
+                                hovered = Some((i, j));
+                            }
+                            response.inner.widget_info(|| {
+                                egui::WidgetInfo::labeled(egui::Role::Label, true, &label)
+                            });
                         }
                         ui.end_row();
                     }
                 });
         });
     });
+    hovered
+}
+
+/// Shows an editable matrix: one [`ParsedField`] per entry, each with the
+/// accessible label `"<name> row i column j"`. When an entry's text changed and
+/// `parse` accepts it, returns `(i, j, value)`. Rejected texts are listed under
+/// the grid with their reasons; `marks` are outlined.
+pub fn editable_grid<const R: usize, const C: usize>(
+    ui: &mut Ui,
+    name: &str,
+    caption: &str,
+    fields: &mut [[ParsedField; C]; R],
+    enabled: bool,
+    marks: Marks,
+    parse: impl Fn(&str) -> Result<f64, String>,
+) -> Option<(usize, usize, f64)> {
+    let mut out = None;
+    let stroke = egui::Stroke::new(2.0, Color32::from_rgb(230, 160, 20));
+    ui.vertical(|ui| {
+        ui.label(RichText::new(caption).strong());
+        let frame = egui::Frame::group(ui.style()).inner_margin(egui::Margin::symmetric(6, 4));
+        frame.show(ui, |ui| {
+            egui::Grid::new(("editable matrix", name))
+                .spacing([4.0, 2.0])
+                .show(ui, |ui| {
+                    for (i, row) in fields.iter_mut().enumerate() {
+                        for (j, field) in row.iter_mut().enumerate() {
+                            let label = entry_label(name, i, j);
+                            let response = field.cell_ui(ui, &label, 48.0, enabled);
+                            if marks.marks(i, j) {
+                                ui.painter().rect_stroke(
+                                    response.rect.expand(1.0),
+                                    2.0,
+                                    stroke,
+                                    egui::StrokeKind::Outside,
+                                );
+                            }
+                            if response.changed() {
+                                match parse(&field.text) {
+                                    Ok(v) => {
+                                        field.error = None;
+                                        out = Some((i, j, v));
+                                    }
+                                    Err(e) => field.error = Some(e),
+                                }
+                            }
+                        }
+                        ui.end_row();
+                    }
+                });
+        });
+        for (i, row) in fields.iter().enumerate() {
+            for (j, field) in row.iter().enumerate() {
+                if let Some(e) = &field.error {
+                    ui.label(
+                        RichText::new(format!("⚠ {}: {e}", entry_label(name, i, j)))
+                            .color(ui.visuals().error_fg_color)
+                            .small(),
+                    );
+                }
+            }
+        }
+    });
+    out
+}
+
+/// Subscript digits for indices in formulas: `sub(12)` is `"₁₂"`.
+pub fn sub(n: usize) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| match c.to_digit(10) {
+            Some(d) => char::from_u32(0x2080 + d).unwrap_or(c),
+            None => c,
+        })
+        .collect()
 }

@@ -86,10 +86,10 @@ pub fn view_ui(
     }
     if response.hovered() {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-        if scroll != 0.0 {
+        if scroll.abs() > f32::EPSILON {
             camera.zoom((-scroll * 0.002).exp());
         }
-        if zoom != 1.0 {
+        if (zoom - 1.0).abs() > f32::EPSILON {
             camera.zoom(1.0 / zoom);
         }
     }
@@ -157,7 +157,8 @@ pub fn view_ui(
             SceneCallback { params, size_px },
         ));
     } else {
-        ui.painter().rect_filled(rect, 4.0, ui.visuals().extreme_bg_color);
+        ui.painter()
+            .rect_filled(rect, 4.0, ui.visuals().extreme_bg_color);
         ui.painter().text(
             rect.center(),
             egui::Align2::CENTER_CENTER,

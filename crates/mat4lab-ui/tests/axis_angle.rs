@@ -14,12 +14,19 @@ const SHOWN_TOL: f64 = 5e-4;
 fn typed_angle_updates_every_entry_of_m() {
     let mut h = harness(still([0.0, 0.0, 1.0], "30deg"), [1100.0, 720.0]);
     h.run();
-    assert_approx_eq!(shown_entry(&h, "M", 0, 0), (30f64).to_radians().cos(), SHOWN_TOL);
+    assert_approx_eq!(
+        shown_entry(&h, "M", 0, 0),
+        (30f64).to_radians().cos(),
+        SHOWN_TOL
+    );
 
     h.get_by_label("Angle").set_text_value_accesskit("45deg");
     h.run();
 
-    let expected = h.state().matrix_rows().expect("axis-angle has a matrix");
+    let expected = h
+        .state()
+        .matrix_rows()
+        .unwrap_or_else(|| panic!("axis-angle has a matrix"));
     assert_approx_eq!(h.state().options().angle_rad, std::f64::consts::FRAC_PI_4);
     for (i, row) in expected.iter().enumerate() {
         for (j, v) in row.iter().enumerate() {
@@ -30,18 +37,27 @@ fn typed_angle_updates_every_entry_of_m() {
     assert_approx_eq!(shown_entry(&h, "M", 0, 1), -s, SHOWN_TOL);
     assert_approx_eq!(shown_entry(&h, "M", 1, 0), s, SHOWN_TOL);
     assert_approx_eq!(shown_entry(&h, "sin α U", 1, 0), s, SHOWN_TOL);
-    assert_approx_eq!(shown_entry(&h, "(1 − cos α) U²", 0, 0), -(1.0 - s), SHOWN_TOL);
+    assert_approx_eq!(
+        shown_entry(&h, "(1 − cos α) U²", 0, 0),
+        -(1.0 - s),
+        SHOWN_TOL
+    );
 }
 
 #[test]
 fn bad_angle_is_marked_and_the_last_good_value_stays() {
     let mut h = harness(still([0.0, 0.0, 1.0], "30deg"), [1100.0, 720.0]);
     h.run();
-    h.get_by_label("Angle").set_text_value_accesskit("30 furlongs");
+    h.get_by_label("Angle")
+        .set_text_value_accesskit("30 furlongs");
     h.run();
     assert_approx_eq!(h.state().options().angle_rad, std::f64::consts::FRAC_PI_6);
     h.get_by_label_contains("Angle: unknown name 'furlongs'");
-    assert_approx_eq!(shown_entry(&h, "M", 0, 0), (30f64).to_radians().cos(), SHOWN_TOL);
+    assert_approx_eq!(
+        shown_entry(&h, "M", 0, 0),
+        (30f64).to_radians().cos(),
+        SHOWN_TOL
+    );
 }
 
 #[test]
@@ -51,7 +67,11 @@ fn zero_axis_is_rejected_and_non_unit_axis_is_normalized_with_a_note() {
     h.get_by_label("Axis z").set_text_value_accesskit("0");
     h.run();
     assert_eq!(h.state().options().axis, glam::DVec3::Z);
-    assert!(!h.get_all_by_label_contains("needs a non-zero direction").collect::<Vec<_>>().is_empty());
+    assert!(
+        !h.get_all_by_label_contains("needs a non-zero direction")
+            .collect::<Vec<_>>()
+            .is_empty()
+    );
 
     h.get_by_label("Axis z").set_text_value_accesskit("2");
     h.run();
@@ -70,10 +90,16 @@ fn play_and_pause_follow_the_animated_angle() {
     }
     assert!(h.state().is_animating());
     let shown = h.state().shown_angle_rad();
-    assert!(shown > 0.0 && shown < std::f64::consts::FRAC_PI_2, "animated angle {shown}");
+    assert!(
+        shown > 0.0 && shown < std::f64::consts::FRAC_PI_2,
+        "animated angle {shown}"
+    );
     assert_approx_eq!(shown_entry(&h, "M", 0, 0), shown.cos(), SHOWN_TOL);
     // matrix() reports the set angle, not the animated one.
-    assert_approx_eq!(h.state().matrix_rows().expect("matrix")[1][0], 1.0);
+    assert_approx_eq!(
+        h.state().matrix_rows().unwrap_or_else(|| panic!("matrix"))[1][0],
+        1.0
+    );
 
     h.get_by_label("❚❚ Pause").click();
     h.run();
@@ -82,6 +108,7 @@ fn play_and_pause_follow_the_animated_angle() {
 }
 
 #[test]
+#[allow(clippy::approx_constant)] // 0.5236 is what a student types for π/6, on purpose.
 fn typed_radians_are_kept_exactly() {
     let mut h = harness(still([0.0, 0.0, 1.0], "30deg"), [1100.0, 720.0]);
     h.run();

@@ -48,19 +48,43 @@ pub fn still(axis: [f64; 3], angle: &str) -> Options {
         ("angle", &serde_json::json!(angle)),
         ("animate", &serde_json::json!(false)),
     ])
-    .expect("valid options");
+    .unwrap_or_else(|e| panic!("bad test options: {e}"));
     o
 }
 
 /// Reads the displayed entry `(i, j)` of the matrix called `name`.
+///
+/// Only labels that start with `"<name> row i column j: "` count, so `M` does
+/// not pick up the entries of `TM` or `NM`.
 pub fn shown_entry(h: &Harness<'_, Mat4LabApp>, name: &str, i: usize, j: usize) -> f64 {
     let prefix = format!("{name} row {i} column {j}: ");
-    let node = h.get_by_label_contains(&prefix);
     // AccessKit keeps a Label's text in its value.
-    let label = node.accesskit_node().value().unwrap_or_default();
-    let text = label
-        .strip_prefix(&prefix)
-        .unwrap_or_else(|| panic!("label {label:?} does not start with {prefix:?}"));
+    let values: Vec<String> = h
+        .get_all_by_label_contains(&prefix)
+        .filter_map(|node| node.accesskit_node().value())
+        .filter(|v| v.starts_with(&prefix))
+        .collect();
+    assert_eq!(
+        values.len(),
+        1,
+        "expected one entry {prefix:?}, found {values:?}"
+    );
+    let text = values[0].strip_prefix(&prefix).unwrap_or_default();
     text.parse()
         .unwrap_or_else(|e| panic!("entry {name}_{i}{j} shows {text:?}: {e}"))
+}
+
+/// Options for `lesson` with the given extra options, not animating.
+pub fn lesson(id: &str, extra: serde_json::Value) -> Options {
+    let mut o = Options::default();
+    o.set_all([
+        ("lesson", &serde_json::json!(id)),
+        ("animate", &serde_json::json!(false)),
+    ])
+    .unwrap_or_else(|e| panic!("bad lesson: {e}"));
+    if let serde_json::Value::Object(map) = extra {
+        o.set_all(map.iter().map(|(k, v)| (k.as_str(), v)))
+            .unwrap_or_else(|e| panic!("bad test options: {e}"));
+    }
+    o
 }

@@ -1,0 +1,241 @@
+//! Lesson `axis-angle` (tutorial section 5): Rodrigues' formula, and the axis,
+//! angle and translation fields the homogeneous and inverse lessons share.
+
+use egui::{RichText, Ui};
+use mat4lab_core::options::{Options, Panel};
+use mat4lab_core::parse;
+use mat4lab_core::rodrigues::{RodriguesParts, UnitAxis};
+use mat4lab_render::SceneParams;
+use serde_json::json;
+
+use super::{CHECK_TOL, LessonCtx, W3, check_row, format_angle_deg, format_number};
+use crate::fields::{ParsedField, note};
+use crate::matrix_ui::matrix_grid;
+
+/// The fields of the options `axis`, `angle` and `translation`, shared by the
+/// axis-angle, homogeneous and inverse lessons (the same keys).
+#[derive(Default)]
+pub(crate) struct RigidFields {
+    axis: [ParsedField; 3],
+    angle: ParsedField,
+    translation: [ParsedField; 3],
+}
+
+impl RigidFields {
+    /// Rewrites every field from the options (after a `set` or a reset).
+    pub fn refresh(&mut self, options: &Options) {
+        let a = options.axis.to_array();
+        self.axis = std::array::from_fn(|k| ParsedField::new(format_number(a[k])));
+        self.angle = ParsedField::new(format_angle_deg(options.angle_rad));
+        let t = options.translation.to_array();
+        self.translation = std::array::from_fn(|k| ParsedField::new(format_number(t[k])));
+    }
+
+    /// The axis u (three fields) and the angle α (a field and a slider).
+    /// Returns true when the options changed.
+    pub fn axis_angle_ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+        let editable = cx.editable();
+        let mut changed = false;
+        ui.label(RichText::new("Axis u").strong());
+        let mut new_axis = cx.options.axis;
+        let mut axis_edited = false;
+        ui.horizontal_wrapped(|ui| {
+            for (k, name) in ["x", "y", "z"].iter().enumerate() {
+                let label = format!("Axis {name}");
+                if let Some(v) = self.axis[k].ui(ui, &label, 56.0, editable, |t| {
+                    parse::parse_number(t).map_err(|e| e.to_string())
+                }) {
+                    new_axis[k] = v;
+                    axis_edited = true;
+                }
+            }
+        });
+        if axis_edited {
+            match cx.set("axis", json!(new_axis.to_array())) {
+                Ok(()) => changed = true,
+                Err(e) => {
+                    // The whole vector is wrong, not one component: mark every field.
+                    for f in &mut self.axis {
+                        f.error = Some(e.clone());
+                    }
+                }
+            }
+        }
+        if let Ok(unit) = UnitAxis::new(cx.options.axis)
+            && unit.was_normalized()
+        {
+            let u = unit.get();
+            note(
+                ui,
+                &format!(
+                    "The axis has length {:.4}, so it is normalized to u = ({:.3}, {:.3}, {:.3}).",
+                    unit.given_length(),
+                    u.x,
+                    u.y,
+                    u.z
+                ),
+            );
+        }
+        ui.add_space(4.0);
+        ui.label(RichText::new("Angle α").strong());
+        if let Some(rad) = self.angle.ui(ui, "Angle", 120.0, editable, |t| {
+            parse::parse_angle(t).map_err(|e| e.to_string())
+        }) {
+            match cx.set("angle", json!(rad)) {
+                Ok(()) => changed = true,
+                Err(e) => self.angle.error = Some(e),
+            }
+        }
+        let mut deg = cx.options.angle_rad.to_degrees();
+        let slider = egui::Slider::new(&mut deg, -360.0..=360.0)
+            .suffix("°")
+            // Neither snap nor clamp: the slider must never rewrite an angle the
+            // student typed (0.5236 rad, or 720°); it only reports real drags.
+            .clamping(egui::SliderClamping::Never)
+            .text("Angle slider");
+        if ui.add_enabled(editable, slider).changed()
+            && cx.set("angle", json!(deg.to_radians())).is_ok()
+        {
+            self.angle = ParsedField::new(format_angle_deg(cx.options.angle_rad));
+            changed = true;
+        }
+        note(ui, "Type 30deg, 30°, pi/6 or 0.5236 (radians).");
+        changed
+    }
+
+    /// The translation t (three fields). Returns true when the options changed.
+    pub fn translation_ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+        let editable = cx.editable();
+        ui.label(RichText::new("Translation t").strong());
+        let mut t = cx.options.translation.to_array();
+        let mut edited = None;
+        ui.horizontal_wrapped(|ui| {
+            for (k, name) in ["x", "y", "z"].iter().enumerate() {
+                let label = format!("Translation {name}");
+                if let Some(v) = self.translation[k].ui(ui, &label, 56.0, editable, |t| {
+                    parse::parse_number(t).map_err(|e| e.to_string())
+                }) {
+                    t[k] = v;
+                    edited = Some(k);
+                }
+            }
+        });
+        let Some(k) = edited else {
+            return false;
+        };
+        match cx.set("translation", json!(t)) {
+            Ok(()) => true,
+            Err(e) => {
+                if let Some(f) = self.translation.get_mut(k) {
+                    f.error = Some(e);
+                }
+                false
+            }
+        }
+    }
+}
+
+/// The lesson text.
+pub(crate) fn text_ui(ui: &mut Ui) {
+    super::lesson_text(
+        ui,
+        "Pick an axis u and an angle α. The matrix U turns a vector x into the cross product \
+         u × x; U² is that twice. Rodrigues' formula adds three matrices entry by entry: the \
+         identity, U scaled by sin α, and U² scaled by 1 − cos α. Press Play and watch every \
+         entry of M follow the turning model. Try α = 0 (M becomes I) and u = 0 0 1 (the \
+         familiar rotation about z). Point your right thumb along the axis: for α > 0 the \
+         model turns the way your fingers curl.",
+        "M = I + (sin α) U + (1 − cos α) U²",
+    );
+}
+
+/// The lesson: fields, the four parts, their sum M, and the checks.
+pub(crate) fn ui(fields: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+    let mut changed = false;
+    if cx.editable() || cx.shows(Panel::Matrix) {
+        changed |= fields.axis_angle_ui(ui, cx);
+        ui.separator();
+    }
+    let parts = UnitAxis::new(cx.options.axis)
+        .ok()
+        .and_then(|u| RodriguesParts::new(u, cx.shown_angle_rad).ok());
+    let Some(parts) = parts else {
+        super::error_text(ui, "The axis or angle is invalid.");
+        return changed;
+    };
+    if cx.shows(Panel::Matrix) {
+        matrices_ui(ui, cx, &parts);
+        let hl = cx
+            .hovered_column
+            .map(|_| ui.visuals().selection.stroke.color);
+        ui.add_space(4.0);
+        ui.label("Their sum, with I, homogenized to 4 × 4:");
+        matrix_grid(
+            ui,
+            "M",
+            "M = I + (sin α) U + (1 − cos α) U²",
+            &mat4lab_core::rows(&parts.m4()),
+            hl,
+        );
+    }
+    if cx.shows(Panel::Checks) {
+        ui.separator();
+        checks_ui(ui, &parts);
+    }
+    changed
+}
+
+fn matrices_ui(ui: &mut Ui, cx: &LessonCtx<'_>, parts: &RodriguesParts) {
+    let alpha = parts.angle_rad;
+    ui.label(format!(
+        "α = {:.1}° ({:.4} rad){}:   sin α = {:.4},   1 − cos α = {:.4}",
+        alpha.to_degrees(),
+        alpha,
+        if cx.animating { " (animated)" } else { "" },
+        alpha.sin(),
+        1.0 - alpha.cos()
+    ));
+    super::flow(ui, 2.0 * W3, |ui| {
+        matrix_grid(ui, "U", "U", &mat4lab_core::rows3(&parts.u), None);
+        matrix_grid(ui, "U²", "U²", &mat4lab_core::rows3(&parts.u2), None);
+    });
+    super::flow(ui, 2.0 * W3, |ui| {
+        matrix_grid(
+            ui,
+            "sin α U",
+            "(sin α) U",
+            &mat4lab_core::rows3(&parts.sin_u),
+            None,
+        );
+        matrix_grid(
+            ui,
+            "(1 − cos α) U²",
+            "(1 − cos α) U²",
+            &mat4lab_core::rows3(&parts.one_minus_cos_u2),
+            None,
+        );
+    });
+}
+
+fn checks_ui(ui: &mut Ui, parts: &RodriguesParts) {
+    let m = parts.m;
+    let u = parts.axis;
+    let r_mu = (m * u - u).length();
+    let r_orth = mat4lab_core::approx::max_abs_diff3(&(m.transpose() * m), &glam::DMat3::IDENTITY);
+    let r_det = (m.determinant() - 1.0).abs();
+    ui.label(RichText::new("Checks").strong());
+    check_row(ui, "M u = u (the axis does not move)", r_mu, CHECK_TOL);
+    check_row(ui, "Mᵀ M = I (M is orthogonal)", r_orth, CHECK_TOL);
+    check_row(ui, "det M = 1 (no mirror)", r_det, CHECK_TOL);
+}
+
+/// The scene: the model under Rodrigues' M at the shown angle, the axis and the arc.
+pub(crate) fn scene(options: &Options, shown_angle_rad: f64, params: &mut SceneParams) {
+    if let Ok(unit) = UnitAxis::new(options.axis) {
+        if let Ok(parts) = RodriguesParts::new(unit, shown_angle_rad) {
+            params.world_from_model = parts.m4();
+        }
+        params.rotation_axis = Some(unit.get());
+        params.arc_angle_rad = Some(shown_angle_rad);
+    }
+}

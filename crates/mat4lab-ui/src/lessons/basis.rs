@@ -1,0 +1,224 @@
+//! Lesson `basis` (tutorial section 4): the rotation taking `u, v` to `a, b`,
+//! built as `M = S Rᵀ` from `R = [u v u×v]` and `S = [a b a×b]`.
+
+use egui::{RichText, Ui};
+use glam::{DMat3, DVec3};
+use mat4lab_core::basis::{BasisRotation, gram_schmidt};
+use mat4lab_core::options::{Options, Panel};
+use mat4lab_core::{parse, rows, rows3};
+use mat4lab_render::SceneParams;
+use serde_json::json;
+
+use super::{CHECK_TOL, LessonCtx, W1, W3, check_row, column, format_vector};
+use crate::fields::{ParsedField, note};
+use crate::matrix_ui::{Marks, matrix_grid, matrix_grid_marked};
+
+const NAMES: [&str; 4] = ["u", "v", "a", "b"];
+
+/// The basis lesson's four vector fields.
+#[derive(Default)]
+pub(crate) struct BasisLesson {
+    fields: [ParsedField; 4],
+}
+
+fn values(options: &Options) -> [DVec3; 4] {
+    [options.u, options.v, options.a, options.b]
+}
+
+/// Examples to start from: (button, u, v, a, b).
+fn examples() -> [(&'static str, [DVec3; 4]); 3] {
+    let h = 0.5f64.sqrt();
+    [
+        ("x, y → y, z", [DVec3::X, DVec3::Y, DVec3::Y, DVec3::Z]),
+        (
+            "x, y → a 45° turn about z",
+            [
+                DVec3::X,
+                DVec3::Y,
+                DVec3::new(h, h, 0.0),
+                DVec3::new(-h, h, 0.0),
+            ],
+        ),
+        ("x, y → z, x", [DVec3::X, DVec3::Y, DVec3::Z, DVec3::X]),
+    ]
+}
+
+impl BasisLesson {
+    /// Rewrites every field from the options.
+    pub fn refresh(&mut self, options: &Options) {
+        let v = values(options);
+        self.fields = std::array::from_fn(|k| ParsedField::new(format_vector(v[k].to_array())));
+    }
+
+    fn parsed(&self, k: usize) -> Option<DVec3> {
+        let f = self.fields.get(k)?;
+        parse::parse_vector::<3>(&f.text)
+            .ok()
+            .map(DVec3::from_array)
+    }
+
+    /// Sets one pair (0: u, v; 1: a, b) from the typed texts, as a whole so
+    /// that both vectors may change; marks the fields the core blames.
+    fn set_pair(&mut self, cx: &mut LessonCtx<'_>, pair: usize, given: Option<[DVec3; 2]>) -> bool {
+        let (k0, k1) = (2 * pair, 2 * pair + 1);
+        let Some([x, y]) = given.or_else(|| Some([self.parsed(k0)?, self.parsed(k1)?])) else {
+            return false;
+        };
+        let (n0, n1) = (NAMES[k0], NAMES[k1]);
+        match cx
+            .options
+            .set_all([(n0, &json!(x.to_array())), (n1, &json!(y.to_array()))])
+        {
+            Ok(()) => {
+                self.fields[k0].error = None;
+                self.fields[k1].error = None;
+                true
+            }
+            Err(e) => {
+                for (k, name) in [(k0, n0), (k1, n1)] {
+                    if e.key.split(", ").any(|part| part == name) {
+                        self.fields[k].error = Some(e.message.clone());
+                    }
+                }
+                false
+            }
+        }
+    }
+
+    /// The lesson. Returns true when the options changed.
+    pub fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+        let mut changed = false;
+        if cx.editable() {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("Start from:");
+                for (name, [u, v, a, b]) in examples() {
+                    if ui.button(name).clicked()
+                        && cx
+                            .options
+                            .set_all([
+                                ("u", &json!(u.to_array())),
+                                ("v", &json!(v.to_array())),
+                                ("a", &json!(a.to_array())),
+                                ("b", &json!(b.to_array())),
+                            ])
+                            .is_ok()
+                    {
+                        self.refresh(cx.options);
+                        changed = true;
+                    }
+                }
+            });
+            for pair in 0..2 {
+                let mut edited = false;
+                ui.horizontal_wrapped(|ui| {
+                    for k in [2 * pair, 2 * pair + 1] {
+                        let label = format!("Vector {}", NAMES[k]);
+                        if self.fields[k]
+                            .ui(ui, &label, 110.0, true, |t| {
+                                parse::parse_vector::<3>(t).map_err(|e| e.to_string())
+                            })
+                            .is_some()
+                        {
+                            edited = true;
+                        }
+                    }
+                });
+                if edited {
+                    changed |= self.set_pair(cx, pair, None);
+                }
+                let (n0, n1) = (NAMES[2 * pair], NAMES[2 * pair + 1]);
+                if ui
+                    .small_button(format!("Make {n0}, {n1} orthonormal (Gram–Schmidt)"))
+                    .on_hover_text(format!("Keeps the direction of {n0}, makes {n1} perpendicular to it, and scales both to length 1"))
+                    .clicked()
+                    && let (Some(x), Some(y)) = (self.parsed(2 * pair), self.parsed(2 * pair + 1))
+                {
+                    match gram_schmidt((n0, x), (n1, y)) {
+                        Ok((x, y)) => {
+                            if self.set_pair(cx, pair, Some([x, y])) {
+                                self.refresh(cx.options);
+                                changed = true;
+                            }
+                        }
+                        Err(e) => self.fields[2 * pair].error = Some(e.to_string()),
+                    }
+                }
+            }
+            note(
+                ui,
+                "Each pair must be unit vectors at right angles; type both, then the pair is used.",
+            );
+            ui.separator();
+        }
+        let Some(br) = cx.options.basis() else {
+            super::error_text(ui, "The vectors are not two orthonormal pairs.");
+            return changed;
+        };
+        if cx.shows(Panel::Matrix) {
+            super::flow(ui, W1 + 2.0 * W3, |ui| {
+                matrix_grid(ui, "w", "w = u × v", &column(br.w.to_array()), None);
+                matrix_grid(ui, "R", "R = [u v w]", &rows3(&br.r), None);
+                matrix_grid(ui, "Rᵀ", "Rᵀ", &rows3(&br.r.transpose()), None);
+            });
+            super::flow(ui, W1 + W3, |ui| {
+                matrix_grid(ui, "a × b", "a × b", &column(br.a_cross_b.to_array()), None);
+                matrix_grid(ui, "S", "S = [a b a×b]", &rows3(&br.s), None);
+            });
+            ui.add_space(4.0);
+            let marks = cx.hovered_column.map(Marks::col).unwrap_or_default();
+            matrix_grid_marked(
+                ui,
+                "M",
+                "M = S Rᵀ, homogenized",
+                &rows(&br.m4()),
+                None,
+                marks,
+            );
+            note(
+                ui,
+                "Column j of M is where the model's axis j lands: hover an arrow tip in the view to find its column.",
+            );
+        }
+        if cx.shows(Panel::Checks) {
+            ui.separator();
+            checks_ui(ui, &br);
+        }
+        changed
+    }
+}
+
+fn checks_ui(ui: &mut Ui, br: &BasisRotation) {
+    ui.label(RichText::new("Checks").strong());
+    check_row(ui, "M u = a", br.mu_error(), CHECK_TOL);
+    check_row(ui, "M v = b", br.mv_error(), CHECK_TOL);
+    let w_image = (br.m * br.w - br.a_cross_b).length();
+    check_row(ui, "M (u × v) = a × b", w_image, CHECK_TOL);
+    let orth = mat4lab_core::approx::max_abs_diff3(&(br.m.transpose() * br.m), &DMat3::IDENTITY);
+    check_row(ui, "Mᵀ M = I (M is a rotation)", orth, CHECK_TOL);
+    check_row(
+        ui,
+        "det M = 1 (no mirror)",
+        (br.m.determinant() - 1.0).abs(),
+        CHECK_TOL,
+    );
+}
+
+/// The scene: the model under M; its arrows are the columns of M.
+pub(crate) fn scene(options: &Options, params: &mut SceneParams) {
+    if let Some(br) = options.basis() {
+        params.world_from_model = br.m4();
+    }
+}
+
+/// The lesson text.
+pub(crate) fn text_ui(ui: &mut Ui) {
+    super::lesson_text(
+        ui,
+        "Two unit vectors u and v at right angles, together with w = u × v, make a frame; so \
+         do a and b with a × b. R holds the first frame as columns and S the second. Rᵀ \
+         takes u, v, w back to the x, y, z axes, and S carries the axes onto a, b, a × b, \
+         so S Rᵀ takes u to a and v to b. Pick a start, then type your own pairs: the \
+         checks confirm M u = a and M v = b, and the model's arrows show the columns of M.",
+        "w = u × v,   R = [u v w],   S = [a b a×b],   M = S Rᵀ",
+    );
+}
