@@ -287,7 +287,7 @@ impl Mat4LabApp {
             Lesson::Multiply => self.multiply.scene(o, &mut params),
             Lesson::Homogeneous => lessons::homogeneous::scene(o, &mut params),
             Lesson::Inverse => self.inverse.scene(o, &mut params),
-            Lesson::Basis => lessons::basis::scene(o, &mut params),
+            Lesson::Basis => self.basis.scene(o, &mut params),
             Lesson::Explore => self.explore.scene(o, &mut params),
         }
         params

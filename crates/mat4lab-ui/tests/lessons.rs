@@ -441,3 +441,30 @@ fn snapshot_explore() {
 fn snapshot_explore_small() {
     snapshot("explore", explore_steps(), SMALL, "lesson_explore_600x400");
 }
+
+/// Hovering a column of M in the basis lesson marks it (and its arrow in the view).
+#[test]
+fn basis_hovered_column_is_marked() {
+    let mut h = harness(lesson("basis", basis_example()), BIG);
+    h.run();
+    h.get_by_label_contains("M row 0 column 1: ").hover();
+    h.run();
+    h.snapshot("lesson_basis_hover_column");
+}
+
+/// The small embed: every lesson still shows its view and its numbers, no errors.
+#[test]
+fn every_lesson_works_at_600x400() {
+    for l in Lesson::ALL {
+        let mut h = harness(lesson(l.id(), json!({})), SMALL);
+        h.run();
+        h.get_by_label_contains("3D view");
+        h.get_by_label("Lesson");
+        assert!(h.query_by_label_contains("⚠").is_none(), "{}", l.id());
+        assert!(
+            h.query_by_label_contains(": failed)").is_none(),
+            "{}",
+            l.id()
+        );
+    }
+}

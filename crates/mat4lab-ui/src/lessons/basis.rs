@@ -19,6 +19,8 @@ const NAMES: [&str; 4] = ["u", "v", "a", "b"];
 #[derive(Default)]
 pub(crate) struct BasisLesson {
     fields: [ParsedField; 4],
+    /// The column of M the pointer is over (its axis is emphasized in the view).
+    hovered_col: Option<usize>,
 }
 
 fn values(options: &Options) -> [DVec3; 4] {
@@ -165,18 +167,28 @@ impl BasisLesson {
                 matrix_grid(ui, "S", "S = [a b a×b]", &rows3(&br.s), None);
             });
             ui.add_space(4.0);
-            let marks = cx.hovered_column.map(Marks::col).unwrap_or_default();
-            matrix_grid_marked(
+            let marks = cx
+                .hovered_column
+                .or(self.hovered_col)
+                .map(Marks::col)
+                .unwrap_or_default();
+            let hovered = matrix_grid_marked(
                 ui,
                 "M",
                 "M = S Rᵀ, homogenized",
                 &rows(&br.m4()),
                 None,
                 marks,
-            );
+            )
+            .map(|(_, j)| j)
+            .filter(|j| *j < 3);
+            if hovered != self.hovered_col {
+                self.hovered_col = hovered;
+                ui.ctx().request_repaint();
+            }
             note(
                 ui,
-                "Column j of M is where the model's axis j lands: hover an arrow tip in the view to find its column.",
+                "Column j of M is where the model's axis j lands: hover a column to light up its arrow, or an arrow tip to find its column.",
             );
         }
         if cx.shows(Panel::Checks) {
@@ -203,10 +215,14 @@ fn checks_ui(ui: &mut Ui, br: &BasisRotation) {
     );
 }
 
-/// The scene: the model under M; its arrows are the columns of M.
-pub(crate) fn scene(options: &Options, params: &mut SceneParams) {
-    if let Some(br) = options.basis() {
-        params.world_from_model = br.m4();
+impl BasisLesson {
+    /// The scene: the model under M; its arrows are the columns of M, and the
+    /// one whose column the pointer is over is emphasized.
+    pub fn scene(&self, options: &Options, params: &mut SceneParams) {
+        if let Some(br) = options.basis() {
+            params.world_from_model = br.m4();
+        }
+        params.highlight_column = params.highlight_column.or(self.hovered_col);
     }
 }
 
