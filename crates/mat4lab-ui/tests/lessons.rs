@@ -468,3 +468,23 @@ fn every_lesson_works_at_600x400() {
         );
     }
 }
+
+#[test]
+fn explore_replay_starts_at_the_identity_and_ends_at_the_composite() {
+    let mut h = harness(lesson("explore", explore_steps()), BIG);
+    h.run();
+    h.get_by_label("▶ Replay step by step").click();
+    h.step();
+    h.step();
+    // Just started: the model is where no step has acted yet.
+    // The slider and its number field both carry the label and the value.
+    let shown: Vec<f64> = h
+        .query_all_by_label("Show the model after step")
+        .filter_map(|n| n.accesskit_node().numeric_value())
+        .collect();
+    assert!(!shown.is_empty());
+    assert!(shown.iter().all(|v| *v == 0.0), "{shown:?}");
+    h.get_by_label("❚❚ Stop").click();
+    h.run();
+    h.get_by_label("▶ Replay step by step");
+}

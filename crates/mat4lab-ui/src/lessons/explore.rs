@@ -63,13 +63,19 @@ pub(crate) struct ExploreLesson {
     steps: Vec<StepFields>,
     /// Show the model after this many steps (`None`: all of them).
     shown_steps: Option<usize>,
+    /// Seconds into a step-by-step replay, while one runs.
+    replay_s: Option<f64>,
 }
+
+/// Seconds each stage of a replay is shown.
+const REPLAY_STEP_S: f64 = 1.0;
 
 impl ExploreLesson {
     /// Rewrites every field from the options.
     pub fn refresh(&mut self, options: &Options) {
         self.steps = options.steps.iter().map(StepFields::of).collect();
         self.shown_steps = None;
+        self.replay_s = None;
     }
 
     /// The lesson. Returns true when the options changed.
@@ -198,6 +204,7 @@ impl ExploreLesson {
             );
         }
         if cx.shows(Panel::View) && n > 0 {
+            self.replay_ui(ui, n);
             let mut shown = self.shown_steps.unwrap_or(n).min(n);
             if ui
                 .add(egui::Slider::new(&mut shown, 0..=n).text("Show the model after step"))
@@ -254,6 +261,42 @@ impl ExploreLesson {
                     target.error = Some(e);
                 }
                 false
+            }
+        }
+    }
+
+    /// The replay button, and the replay's clock: the model starts at the
+    /// identity and takes one step per [`REPLAY_STEP_S`].
+    fn replay_ui(&mut self, ui: &mut Ui, n: usize) {
+        if let Some(t) = self.replay_s {
+            let dt = f64::from(ui.input(|i| i.stable_dt).min(0.1));
+            let t = t + dt;
+            let stage = (t / REPLAY_STEP_S).floor();
+            if stage > n as f64 {
+                self.replay_s = None;
+                self.shown_steps = None;
+            } else {
+                self.replay_s = Some(t);
+                // `stage` is in 0..=n here, so the cast neither wraps nor truncates.
+                self.shown_steps = Some(stage as usize);
+                ui.ctx().request_repaint();
+            }
+        }
+        let label = if self.replay_s.is_some() {
+            "❚❚ Stop"
+        } else {
+            "▶ Replay step by step"
+        };
+        if ui
+            .button(label)
+            .on_hover_text("Start from the identity and apply one step per second")
+            .clicked()
+        {
+            if self.replay_s.is_some() {
+                self.replay_s = None;
+            } else {
+                self.replay_s = Some(0.0);
+                self.shown_steps = Some(0);
             }
         }
     }
@@ -375,7 +418,7 @@ pub(crate) fn text_ui(ui: &mut Ui) {
          and so on. Each new step multiplies on the left, so the composite reads right to \
          left. Next to every step you see where the model is after it. Swap two steps with \
          the arrows and see whether the composite changes; add \"Undo the last step\" and \
-         watch the two cancel. Move the slider to replay the model step by step.",
+         watch the two cancel. Press Replay, or drag the slider, to see the model take one step at a time.",
         "composite = Sₙ ⋯ S₂ S₁",
     );
 }
