@@ -39,7 +39,8 @@ impl RigidFields {
         ui.label(RichText::new("Axis u").strong());
         let mut new_axis = cx.options.axis;
         let mut axis_edited = false;
-        ui.horizontal_wrapped(|ui| {
+        // Three labelled fields side by side when they fit, else one per line.
+        super::flow(ui, 3.0 * 115.0, |ui| {
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
                 let label = format!("Axis {name}");
                 if let Some(v) = self.axis[k].ui(ui, &label, 56.0, editable, |t| {
@@ -109,7 +110,7 @@ impl RigidFields {
         ui.label(RichText::new("Translation t").strong());
         let mut t = cx.options.translation.to_array();
         let mut edited = None;
-        ui.horizontal_wrapped(|ui| {
+        super::flow(ui, 3.0 * 160.0, |ui| {
             for (k, name) in ["x", "y", "z"].iter().enumerate() {
                 let label = format!("Translation {name}");
                 if let Some(v) = self.translation[k].ui(ui, &label, 56.0, editable, |t| {
