@@ -207,28 +207,43 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   });
 
   it("on('change') fires for the student's edits (not for set()), and its unsubscribe works", TIMEOUT, async () => {
-    const { page, log } = await openPage("index.html");
-    await mountFresh(page, "t-change", { lesson: "axis-angle", animate: false });
-    await page.evaluate(() => {
-      const w = document.getElementById("t-change").mat4lab;
-      window.__changes = [];
-      window.__off = w.on("change", (s) => window.__changes.push(s));
-      w.set({ angle: "10deg" });
-    });
-    await page.waitForTimeout(300);
-    assert.equal(await page.evaluate(() => window.__changes.length), 0, "set() does not fire change");
-    // A student's edit: Tab to the first control (Play) and press Enter.
-    await page.evaluate(() => document.querySelector("#t-change canvas").focus());
-    await page.keyboard.press("Tab");
-    await page.waitForTimeout(200);
-    await page.keyboard.press("Enter");
-    await page.waitForFunction(() => window.__changes.length > 0, null, { timeout: 10_000 });
-    const first = await page.evaluate(() => window.__changes[0]);
-    assert.equal(first.animate, true, "the change carries the new state (Play pressed)");
-    assert.ok(Math.abs(first.angle - (10 * Math.PI) / 180) < 1e-15, "and the rest of the state");
+    // One still widget on its own page: frames come quickly even on a software rasterizer.
+    const { page, log } = await openPage("embed.html?lesson=axis-angle&animate=false");
+    const prepare = async () => {
+      await waitForWidget(page, "#mat4lab");
+      await page.evaluate(() => {
+        const w = document.getElementById("mat4lab").mat4lab;
+        window.__changes = [];
+        window.__off = w.on("change", (s) => window.__changes.push(s));
+        w.set({ angle: "10deg" });
+      });
+      await page.waitForTimeout(300);
+      assert.equal(await page.evaluate(() => window.__changes.length), 0, "set() does not fire change");
+      await page.evaluate(() => document.querySelector("#mat4lab canvas").focus());
+    };
+    // A student's edit, by keyboard as a student without a mouse would: the k-th
+    // control after k Tabs, then Enter, until one changes an option (Play/Pause
+    // is second today, after the lesson picker). Each try starts on a fresh page.
+    await prepare();
+    for (const k of [2, 1, 3, 4, 5, 6]) {
+      // egui handles one key per frame at worst; the waits cover slow software frames.
+      for (let t = 0; t < k; t++) {
+        await page.keyboard.press("Tab");
+        await page.waitForTimeout(250);
+      }
+      await page.keyboard.press("Enter");
+      await page.waitForTimeout(1500);
+      if ((await page.evaluate(() => window.__changes.length)) > 0) break;
+      await page.reload();
+      await prepare();
+    }
+    const [first, now] = await page.evaluate(() => [window.__changes[0], document.getElementById("mat4lab").mat4lab.state()]);
+    assert.ok(first, "a keyboard edit in the widget fired change");
+    assert.deepEqual(first, now, "the change carries the new state");
+    assert.ok(Math.abs(first.angle - (10 * Math.PI) / 180) < 1e-15, "including what set() had set");
     await page.evaluate(() => window.__off());
     await page.keyboard.press("Enter");
-    await page.waitForTimeout(400);
+    await page.waitForTimeout(500);
     assert.equal(await page.evaluate(() => window.__changes.length), 1, "no calls after unsubscribing");
     assert.deepEqual(log.errors, []);
     await page.close();
@@ -239,11 +254,18 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
     const messages = await mountFresh(page, "t-bad", { lesson: "axis-angle", angle: "45 furlongs", axis: "0 0 1" });
     assert.equal(messages.length, 1, `one message: ${messages}`);
     assert.match(messages[0], /'angle'/);
+    await mountFresh(page, "t-good", { lesson: "axis-angle", axis: "0 0 1" });
     const r = await page.evaluate(() => {
       const el = document.getElementById("t-bad");
-      return { state: el.mat4lab.state(), status: el.querySelector(".mat4lab-messages")?.textContent ?? "" };
+      return {
+        state: el.mat4lab.state(),
+        clean: document.getElementById("t-good").mat4lab.state(),
+        status: el.querySelector(".mat4lab-messages")?.textContent ?? "",
+      };
     });
-    assert.equal(r.state.angle, Math.PI / 6, "the default angle (π/6) is used");
+    // The default as the widget holds it (30°; the UI stores 30·π/180, one ulp from π/6).
+    assert.deepEqual(r.state, r.clean, "the bad angle is replaced by the default, the rest applies");
+    assert.ok(Math.abs(r.state.angle - Math.PI / 6) < 1e-15, "the default angle is 30°");
     assert.match(r.status, /'angle'/, "the element carries the message");
     assert.ok(log.warnings.some((w) => /'angle'/.test(w)), `a console warning names 'angle': ${log.warnings}`);
     assert.deepEqual(log.errors, [], "a bad option is not a console error");

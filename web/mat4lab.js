@@ -165,8 +165,14 @@ class Mat4LabWidget {
     this.#listeners.clear();
     const w = this.#w;
     this.#w = null;
+    const canvas = this.element.querySelector(":scope > canvas.mat4lab-canvas");
+    const backend = w.backend();
     w.destroy();
     w.free();
+    // Give the WebGL context back now rather than at garbage collection: a page
+    // gets only about 16 live WebGL contexts. (The WebGPU device is destroyed
+    // when wgpu drops it.)
+    if (backend === "webgl2") canvas?.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
     if (this.element.mat4lab === this) delete this.element.mat4lab;
     this.element.querySelector(":scope > .mat4lab-messages")?.remove();
   }

@@ -70,6 +70,10 @@ pub fn build() -> anyhow::Result<Vec<FileSize>> {
         .out_name(OUT_NAME)
         .web(true)?
         .typescript(true)
+        // Function names (~1.9 MB) only serve stack traces; the panic message
+        // names the problem, and they would be a fifth of the download.
+        .remove_name_section(true)
+        .remove_producers_section(true)
         .generate(&dist)
         .with_context(|| format!("running wasm-bindgen on {}", wasm.display()))?;
     println!(

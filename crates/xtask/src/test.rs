@@ -152,11 +152,19 @@ pub fn test() -> anyhow::Result<ExitCode> {
 
 /// Runs a command with inherited output; an error if it fails.
 fn cmd(command: &mut Command) -> anyhow::Result<String> {
+    let program = command.get_program().to_string_lossy().into_owned();
     let status = command
         .status()
         .with_context(|| format!("starting {command:?}"))?;
     if !status.success() {
-        bail!("{command:?} exited with {status}");
+        let name = Path::new(&program)
+            .file_name()
+            .map_or(program.clone(), |n| n.to_string_lossy().into_owned());
+        let args: Vec<String> = command
+            .get_args()
+            .map(|a| a.to_string_lossy().into_owned())
+            .collect();
+        bail!("`{name} {}` {status} (output above)", args.join(" "));
     }
     Ok(String::new())
 }
