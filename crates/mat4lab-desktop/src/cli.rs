@@ -103,10 +103,10 @@ const VALUE_FLAGS: [&str; 5] = [
     "quit-after-frames",
 ];
 
-/// Makes user text safe to print on a terminal: control characters (escape
-/// sequences) are written as `\u{1b}`, and long text is cut.
+/// Makes text safe to print on a terminal: control characters (escape
+/// sequences) are written as `\u{1b}`, and very long text is cut.
 pub fn printable(text: &str) -> String {
-    short(text, 80)
+    short(text, 400)
         .chars()
         .map(|c| {
             if c.is_control() && c != '\n' {
@@ -123,7 +123,7 @@ pub fn parse_size(text: &str) -> Result<[u32; 2], String> {
     let bad = || {
         format!(
             "--size expects WIDTHxHEIGHT in pixels, such as 1280x720, got \"{}\"",
-            printable(text)
+            printable(&short(text, 40))
         )
     };
     let (w, h) = text.trim().split_once(['x', 'X']).ok_or_else(bad)?;
@@ -137,7 +137,7 @@ pub fn parse_size(text: &str) -> Result<[u32; 2], String> {
         if n == 0 || n > MAX_SIDE_PX {
             return Err(format!(
                 "--size {}: each side must be between 1 and {MAX_SIDE_PX} pixels",
-                printable(text)
+                printable(&short(text, 40))
             ));
         }
         Ok(n)
@@ -201,6 +201,14 @@ pub fn parse_args(args: &[String]) -> Result<Command, String> {
         let value = match inline_value {
             Some(v) => v.to_owned(),
             None => match it.next() {
+                // No value starts with "--" (use --key=--value for that); more
+                // likely the value was forgotten before the next flag.
+                Some(v) if v.starts_with("--") => {
+                    return Err(format!(
+                        "--{key} needs a value, but {} follows it (see --help)",
+                        printable(&short(v, 40))
+                    ));
+                }
                 Some(v) => v.clone(),
                 None => return Err(format!("--{key} needs a value (see --help)")),
             },
@@ -243,7 +251,7 @@ pub fn parse_args(args: &[String]) -> Result<Command, String> {
             Ok(n) if n > 0 => Ok(n),
             _ => Err(format!(
                 "--quit-after-frames expects a whole number of frames of at least 1, got \"{}\"",
-                printable(s)
+                printable(&short(s, 40))
             )),
         })
         .transpose()?;
@@ -302,6 +310,10 @@ mod tests {
             (&["--angle", "thirty"][..], "'angle'"),
             (&["--colour", "red"], "unknown option --colour"),
             (&["--axis"], "needs a value"),
+            (
+                &["--axis", "--angle", "1"],
+                "needs a value, but --angle follows",
+            ),
             (&["axis"], "unexpected argument"),
             (&["--axis", "0 0 0"], "length"),
             (&["--angle", "1", "--angle", "2"], "given twice"),

@@ -1,0 +1,213 @@
+//! The window under Xvfb on lavapipe: it starts, renders frames, quits cleanly
+//! from a scripted quit, and keeps its settings and last state between runs.
+//!
+//! Each test starts its own Xvfb on a free display (Xvfb picks it and reports it
+//! through `-displayfd`), and stops it when done. A test that cannot start Xvfb
+//! fails with the command that installs it; it never skips.
+
+#![allow(
+    clippy::expect_used,
+    clippy::unwrap_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
+mod common;
+
+use std::io::{BufRead as _, BufReader};
+use std::path::Path;
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+use common::{scratch_dir, text};
+use mat4lab_core::options::Lesson;
+
+/// A running Xvfb, stopped (by its own process id) when dropped.
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    fn start() -> Self {
+        const INSTALL: &str = "install it with `apt-get install xvfb`";
+        let mut child = Command::new("Xvfb")
+            // Xvfb picks a free display number itself and writes it to fd 1.
+            .args([
+                "-displayfd",
+                "1",
+                "-screen",
+                "0",
+                "1280x1024x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap_or_else(|e| panic!("cannot start Xvfb ({e}); {INSTALL}"));
+        let stdout = child.stdout.take().expect("Xvfb's stdout");
+        let (sender, receiver) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut line = String::new();
+            let read = BufReader::new(stdout).read_line(&mut line);
+            sender.send(read.map(|_| line)).ok();
+        });
+        let line = match receiver.recv_timeout(Duration::from_secs(20)) {
+            Ok(Ok(line)) if !line.trim().is_empty() => line,
+            other => {
+                child.kill().ok();
+                child.wait().ok();
+                panic!("Xvfb did not report a display ({other:?}); {INSTALL}");
+            }
+        };
+        let number: u32 = line
+            .trim()
+            .parse()
+            .unwrap_or_else(|_| panic!("Xvfb reported {line:?} as its display"));
+        Self {
+            child,
+            display: format!(":{number}"),
+        }
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        self.child.kill().ok();
+        self.child.wait().ok();
+    }
+}
+
+/// The longest a window run may take before the test kills it and fails.
+const TIMEOUT: Duration = Duration::from_secs(60);
+
+/// Runs the windowed app on `xvfb` with settings in `config` and waits for it.
+fn run_window(xvfb: &Xvfb, config: &Path, args: &[&str]) -> Output {
+    let mut child = common::command(config)
+        .env("DISPLAY", &xvfb.display)
+        .env("WGPU_BACKEND", "vulkan")
+        .env_remove("WAYLAND_DISPLAY")
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start mat4lab-desktop");
+    let start = Instant::now();
+    loop {
+        if child
+            .try_wait()
+            .expect("wait for mat4lab-desktop")
+            .is_some()
+        {
+            return child.wait_with_output().expect("collect the output");
+        }
+        if start.elapsed() > TIMEOUT {
+            child.kill().ok();
+            let output = child.wait_with_output().expect("collect the output");
+            panic!(
+                "mat4lab-desktop {args:?} did not quit within {TIMEOUT:?}\nstdout: {}\nstderr: {}",
+                text(&output.stdout),
+                text(&output.stderr)
+            );
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn assert_quit_cleanly(output: &Output, frames: u64) {
+    assert_eq!(
+        output.status.code(),
+        Some(0),
+        "stdout: {}\nstderr: {}",
+        text(&output.stdout),
+        text(&output.stderr)
+    );
+    let stdout = text(&output.stdout);
+    assert!(
+        stdout.contains(&format!("rendered {frames} frames")),
+        "{stdout}"
+    );
+}
+
+/// The lesson of the last state in the settings file.
+fn saved_lesson(config: &Path) -> Lesson {
+    let path = config.join("mat4lab").join("desktop.json");
+    let settings: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("the settings file"))
+            .expect("valid JSON");
+    let id = settings["last_state"]["lesson"]
+        .as_str()
+        .expect("a last state with a lesson");
+    Lesson::from_id(id).expect("a known lesson")
+}
+
+#[test]
+fn window_renders_frames_and_quits_cleanly() {
+    let xvfb = Xvfb::start();
+    let config = scratch_dir("window");
+    let output = run_window(
+        &xvfb,
+        &config,
+        &[
+            "--lesson",
+            "axis-angle",
+            "--axis",
+            "0,0,1",
+            "--angle",
+            "30deg",
+            "--quit-after-frames",
+            "5",
+        ],
+    );
+    assert_quit_cleanly(&output, 5);
+}
+
+#[test]
+fn settings_and_the_last_state_persist_and_a_corrupt_file_is_ignored() {
+    let xvfb = Xvfb::start();
+    let config = scratch_dir("persist");
+    let settings = config.join("mat4lab").join("desktop.json");
+
+    // 1. The state on exit is written.
+    let output = run_window(
+        &xvfb,
+        &config,
+        &["--lesson", "basis", "--quit-after-frames", "2"],
+    );
+    assert_quit_cleanly(&output, 2);
+    assert_eq!(saved_lesson(&config), Lesson::Basis);
+
+    // 2. With no options, the last state comes back.
+    let output = run_window(&xvfb, &config, &["--quit-after-frames", "2"]);
+    assert_quit_cleanly(&output, 2);
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("restored the last state (lesson basis)"),
+        "{stderr}"
+    );
+
+    // 3. --no-restore starts fresh (the default lesson), and that is saved on exit.
+    let output = run_window(
+        &xvfb,
+        &config,
+        &["--no-restore", "--quit-after-frames", "2"],
+    );
+    assert_quit_cleanly(&output, 2);
+    assert!(!text(&output.stderr).contains("restored"));
+    assert_eq!(saved_lesson(&config), Lesson::AxisAngle);
+
+    // 4. A corrupt file is reported, ignored, and rewritten whole.
+    std::fs::write(&settings, "{\"version\": 1, \"last_state\": {\"lesson\": ").expect("write");
+    let output = run_window(
+        &xvfb,
+        &config,
+        &["--lesson", "inverse", "--quit-after-frames", "2"],
+    );
+    assert_quit_cleanly(&output, 2);
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("ignoring the settings file") && stderr.contains("not valid JSON"),
+        "{stderr}"
+    );
+    assert_eq!(saved_lesson(&config), Lesson::Inverse);
+}
