@@ -407,7 +407,10 @@ impl DesktopApp {
                     text.weak()
                 };
                 ui.label(text);
-                if ui.small_button("✕").on_hover_text("Dismiss").clicked() {
+                let dismiss = ui.small_button("✕").on_hover_text("Dismiss");
+                ui.ctx()
+                    .accesskit_node_builder(dismiss.id, |node| node.set_label("Dismiss"));
+                if dismiss.clicked() {
                     self.status = None;
                 }
             }
@@ -427,7 +430,7 @@ impl DesktopApp {
             .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
             .show(ctx, |ui| {
                 ui.horizontal(|ui| {
-                    let label = ui.label("File");
+                    let label = ui.label("File name");
                     let edit = ui
                         .add(egui::TextEdit::singleline(&mut dialog.path).desired_width(420.0))
                         .labelled_by(label.id);
@@ -557,3 +560,6 @@ impl eframe::App for DesktopApp {
         self.save_settings();
     }
 }
+
+#[cfg(test)]
+mod tests;
