@@ -43,6 +43,9 @@ FLAGS:
     --size WxH         size of the --screenshot image, and of the window
                        (default 1280x720; each side 1 to 8192 pixels)
     --no-restore       start fresh: ignore the saved settings and last state
+    --window-screenshot FILE
+                       open the window, save a PNG of all of it (menu, lesson,
+                       view) once it has settled, and exit (needs a display)
     --quit-after-frames N
                        close the window after N frames and print
                        \"rendered N frames\" (for scripts and tests)
@@ -92,13 +95,16 @@ pub struct RunArgs {
     pub no_restore: bool,
     /// `--quit-after-frames N`.
     pub quit_after_frames: Option<u64>,
+    /// `--window-screenshot FILE`.
+    pub window_screenshot: Option<PathBuf>,
 }
 
 /// The desktop's own flags that take a value.
-const VALUE_FLAGS: [&str; 5] = [
+const VALUE_FLAGS: [&str; 6] = [
     "state",
     "save-state",
     "screenshot",
+    "window-screenshot",
     "size",
     "quit-after-frames",
 ];
@@ -256,8 +262,12 @@ pub fn parse_args(args: &[String]) -> Result<Command, String> {
         })
         .transpose()?;
     let screenshot = path_flag("screenshot")?;
-    if screenshot.is_some() && quit_after_frames.is_some() {
-        return Err("--quit-after-frames is for the window; --screenshot opens none".to_owned());
+    let window_screenshot = path_flag("window-screenshot")?;
+    if screenshot.is_some() && (quit_after_frames.is_some() || window_screenshot.is_some()) {
+        return Err(
+            "--quit-after-frames and --window-screenshot are for the window; --screenshot opens none"
+                .to_owned(),
+        );
     }
     Ok(Command::Run(Box::new(RunArgs {
         options,
@@ -267,6 +277,7 @@ pub fn parse_args(args: &[String]) -> Result<Command, String> {
         size_px,
         no_restore,
         quit_after_frames,
+        window_screenshot,
     })))
 }
 

@@ -18,6 +18,7 @@ mod shell;
 
 use std::path::Path;
 use std::process::ExitCode;
+use std::sync::{Arc, Mutex};
 
 use anyhow::Context as _;
 use mat4lab_core::options::Options;
@@ -72,7 +73,7 @@ fn run(args: RunArgs) -> anyhow::Result<()> {
         );
         return Ok(());
     }
-    if args.save_state.is_some() {
+    if args.save_state.is_some() && args.window_screenshot.is_none() {
         return Ok(());
     }
     run_window(args)
@@ -124,12 +125,15 @@ fn run_window(args: RunArgs) -> anyhow::Result<()> {
             .with_min_inner_size([600.0_f32.min(width), 400.0_f32.min(height)]),
         ..Default::default()
     };
+    let failure = Arc::new(Mutex::new(None));
     let config = ShellConfig {
         settings_path,
         settings,
         notes,
         view_size_px: args.size_px.unwrap_or(DEFAULT_SIZE_PX),
         quit_after_frames: args.quit_after_frames,
+        window_screenshot: args.window_screenshot,
+        failure: failure.clone(),
     };
     eframe::run_native(
         "Mat4 Lab",
@@ -139,5 +143,13 @@ fn run_window(args: RunArgs) -> anyhow::Result<()> {
             Ok(Box::new(DesktopApp::new(inner, config)))
         }),
     )
-    .map_err(|e| anyhow::anyhow!("could not open the window: {e}"))
+    .map_err(|e| anyhow::anyhow!("could not open the window: {e}"))?;
+    let failed = failure
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .take();
+    match failed {
+        Some(why) => Err(anyhow::anyhow!(why)),
+        None => Ok(()),
+    }
 }

@@ -2,7 +2,7 @@
 //! delegates everything else to the shared [`Mat4LabApp`].
 
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, mpsc};
+use std::sync::{Arc, Mutex, mpsc};
 
 use egui::{Key, KeyboardShortcut, Modifiers, RichText, Ui, ViewportCommand};
 use mat4lab_core::export::{ExportFormat, export};
@@ -13,6 +13,12 @@ use mat4lab_ui::Mat4LabApp;
 use crate::cli::{parse_size, printable, read_state};
 use crate::offscreen;
 use crate::settings::Settings;
+
+/// Frames a scripted window screenshot waits for the layout (panel sizes,
+/// fonts, the first 3D render) to settle.
+const SETTLE_FRAMES: u64 = 5;
+/// Frames a scripted window screenshot waits for the image before failing.
+const SCREENSHOT_PATIENCE_FRAMES: u64 = 600;
 
 /// Zoom factor of presentation mode: everything 1.6× larger, for a projector.
 const PRESENTATION_ZOOM: f32 = 1.6;
@@ -36,6 +42,10 @@ pub struct ShellConfig {
     pub view_size_px: [u32; 2],
     /// Close after this many frames and print "rendered N frames".
     pub quit_after_frames: Option<u64>,
+    /// Save a PNG of the whole window once it has settled, then close.
+    pub window_screenshot: Option<PathBuf>,
+    /// Set when a scripted run fails (the exit status is then non-zero).
+    pub failure: Arc<Mutex<Option<String>>>,
 }
 
 /// What a file dialog is for.
@@ -103,13 +113,24 @@ pub struct DesktopApp {
     pending_window_png: Option<PathBuf>,
     frames: u64,
     quit_after_frames: Option<u64>,
+    /// `--window-screenshot`: the file, while it is still to be taken.
+    scripted_screenshot: Option<PathBuf>,
+    /// A scripted window screenshot was asked for and has not arrived yet.
+    scripted_waiting: bool,
+    /// Whether the settings are written on exit (not for scripted screenshots).
+    persist: bool,
+    failure: Arc<Mutex<Option<String>>>,
     quit_sent: bool,
     started: bool,
 }
 
 impl DesktopApp {
     /// Wraps the shared app.
-    pub fn new(inner: Mat4LabApp, config: ShellConfig) -> Self {
+    pub fn new(mut inner: Mat4LabApp, config: ShellConfig) -> Self {
+        if config.window_screenshot.is_some() {
+            // A figure shows the angle as set, not a moment of the animation.
+            inner.set_playing(false);
+        }
         let status = (!config.notes.is_empty()).then(|| Status {
             text: config.notes.join("; "),
             is_error: false,
@@ -127,6 +148,10 @@ impl DesktopApp {
             pending_window_png: None,
             frames: 0,
             quit_after_frames: config.quit_after_frames,
+            persist: config.window_screenshot.is_none(),
+            scripted_screenshot: config.window_screenshot,
+            scripted_waiting: false,
+            failure: config.failure,
             quit_sent: false,
             started: false,
         }
@@ -258,7 +283,7 @@ impl DesktopApp {
         });
     }
 
-    fn receive_screenshots(&mut self) {
+    fn receive_screenshots(&mut self, ctx: &egui::Context) {
         while let Ok(image) = self.screenshots.1.try_recv() {
             let Some(path) = self.pending_window_png.take() else {
                 continue;
@@ -275,13 +300,51 @@ impl DesktopApp {
                 .and_then(|(w, h)| image::RgbaImage::from_raw(w, h, bytes))
                 .ok_or_else(|| "the screenshot has an impossible size".to_owned())
                 .and_then(|png| offscreen::save_png(&png, &path).map_err(|e| format!("{e:#}")));
+            let scripted = std::mem::take(&mut self.scripted_waiting);
             match saved {
+                Ok(()) if scripted => {
+                    println!("wrote {} ({width}x{height})", path.display());
+                    self.quit(ctx);
+                }
                 Ok(()) => self.say(format!(
                     "Exported the window ({width}x{height}) to {}",
                     path.display()
                 )),
+                Err(e) if scripted => self.fail(ctx, e),
                 Err(e) => self.complain(e),
             }
+        }
+    }
+
+    /// Ends a scripted run with an error (the exit status becomes non-zero).
+    fn fail(&mut self, ctx: &egui::Context, why: String) {
+        *self
+            .failure
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = Some(why);
+        self.quit(ctx);
+    }
+
+    /// `--window-screenshot`: once the layout has settled, asks for the
+    /// screenshot; gives up if it never arrives.
+    fn script_ui(&mut self, ctx: &egui::Context) {
+        if self.frames == SETTLE_FRAMES
+            && let Some(path) = self.scripted_screenshot.take()
+        {
+            self.export_window(ctx, &path);
+            self.scripted_waiting = true;
+        }
+        if self.scripted_waiting && self.frames > SETTLE_FRAMES + SCREENSHOT_PATIENCE_FRAMES {
+            self.scripted_waiting = false;
+            self.fail(
+                ctx,
+                format!(
+                    "the window screenshot did not arrive within {SCREENSHOT_PATIENCE_FRAMES} frames"
+                ),
+            );
+        }
+        if self.scripted_screenshot.is_some() || self.scripted_waiting {
+            ctx.request_repaint();
         }
     }
 
@@ -536,13 +599,14 @@ impl eframe::App for DesktopApp {
                 self.set_presentation(&ctx, true);
             }
         }
-        self.receive_screenshots();
+        self.receive_screenshots(&ctx);
         self.shortcuts(&ctx);
         egui::Panel::top("mat4lab_desktop_menu").show(ui, |ui| self.menu_ui(ui));
         self.dialog_ui(&ctx);
         eframe::App::ui(&mut self.inner, ui, frame);
 
         self.frames += 1;
+        self.script_ui(&ctx);
         if let Some(n) = self.quit_after_frames
             && !self.quit_sent
         {
@@ -557,7 +621,9 @@ impl eframe::App for DesktopApp {
     }
 
     fn on_exit(&mut self) {
-        self.save_settings();
+        if self.persist {
+            self.save_settings();
+        }
     }
 }
 

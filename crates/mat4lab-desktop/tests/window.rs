@@ -211,3 +211,55 @@ fn settings_and_the_last_state_persist_and_a_corrupt_file_is_ignored() {
     );
     assert_eq!(saved_lesson(&config), Lesson::Inverse);
 }
+
+#[test]
+fn window_screenshot_saves_the_whole_window_and_exits() {
+    let xvfb = Xvfb::start();
+    let config = scratch_dir("window-shot");
+    let out = config.join("window.png");
+    let output = run_window(
+        &xvfb,
+        &config,
+        &[
+            "--lesson",
+            "axis-angle",
+            "--angle",
+            "60deg",
+            "--size",
+            "900x600",
+            "--window-screenshot",
+            out.to_str().expect("UTF-8"),
+        ],
+    );
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert!(
+        text(&output.stdout).contains("(900x600)"),
+        "{}",
+        text(&output.stdout)
+    );
+    // Xvfb has 1 pixel per point, so the PNG is the window's size.
+    let image = image::open(&out).expect("the PNG").to_rgba8();
+    assert_eq!(image.dimensions(), (900, 600));
+    // Both the panels (gray text on dark) and the 3D view (a red marker) show.
+    let reds = image
+        .pixels()
+        .filter(|p| common::hue(p) == common::Hue::Red)
+        .count();
+    assert!(reds > 100, "{reds} red pixels");
+    // A scripted figure does not touch the user's settings.
+    assert!(!config.join("mat4lab").exists());
+
+    // An unwritable file fails the run.
+    let bad = config.join("no-such-dir").join("x.png");
+    let output = run_window(
+        &xvfb,
+        &config,
+        &["--window-screenshot", bad.to_str().expect("UTF-8")],
+    );
+    assert_eq!(output.status.code(), Some(1));
+    assert!(
+        text(&output.stderr).contains("writing the PNG"),
+        "{}",
+        text(&output.stderr)
+    );
+}

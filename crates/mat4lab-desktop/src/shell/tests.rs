@@ -62,6 +62,8 @@ fn harness(options: Options, dir: &std::path::Path) -> Harness<'static, DesktopA
         notes: Vec::new(),
         view_size_px: [64, 48],
         quit_after_frames: None,
+        window_screenshot: None,
+        failure: Arc::default(),
     };
     let mut h = Harness::builder()
         .with_size(egui::vec2(1100.0, 700.0))
