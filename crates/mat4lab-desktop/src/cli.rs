@@ -36,12 +36,12 @@ FLAGS:
                        of the web widget's state()); options given after it apply
                        on top
     --save-state FILE  write the state of the given options to FILE; without
-                       --screenshot, exit without opening a window
+                       --screenshot or --window-screenshot, exit there
     --screenshot FILE  render the 3D view offscreen to a PNG and exit without
                        opening a window (works headless; set
                        WGPU_ADAPTER_NAME=llvmpipe to use Mesa's lavapipe)
-    --size WxH         size of the --screenshot image, and of the window
-                       (default 1280x720; each side 1 to 8192 pixels)
+    --size WxH         size of the --screenshot image (default 1280x720) and of
+                       the window (default 1100x700); each side 1 to 8192 pixels
     --no-restore       start fresh: ignore the saved settings and last state
     --window-screenshot FILE
                        open the window, save a PNG of all of it (menu, lesson,

@@ -314,6 +314,7 @@ fn help_lists_every_option_and_flag() {
         "--state FILE",
         "--save-state FILE",
         "--screenshot FILE",
+        "--window-screenshot FILE",
         "--size WxH",
         "--no-restore",
         "--quit-after-frames N",

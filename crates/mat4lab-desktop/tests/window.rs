@@ -210,6 +210,27 @@ fn settings_and_the_last_state_persist_and_a_corrupt_file_is_ignored() {
         "{stderr}"
     );
     assert_eq!(saved_lesson(&config), Lesson::Inverse);
+
+    // 5. --state opens a saved state (and that is what is saved on exit).
+    let state = config.join("multiply.json");
+    std::fs::write(
+        &state,
+        r#"{"lesson": "multiply", "m": "2 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1"}"#,
+    )
+    .expect("write");
+    let output = run_window(
+        &xvfb,
+        &config,
+        &[
+            "--state",
+            state.to_str().expect("UTF-8"),
+            "--quit-after-frames",
+            "2",
+        ],
+    );
+    assert_quit_cleanly(&output, 2);
+    assert!(!text(&output.stderr).contains("restored"));
+    assert_eq!(saved_lesson(&config), Lesson::Multiply);
 }
 
 #[test]
