@@ -74,6 +74,8 @@ export function watch(page) {
 
 /** Waits until `element.mat4lab` has drawn its first frame (or the element shows an error). */
 export async function waitForWidget(page, selector, timeout = 60_000) {
+  // Auto-mounted widgets start when they scroll into view.
+  await page.evaluate((sel) => document.querySelector(sel)?.scrollIntoView({ block: "center" }), selector);
   await page.waitForFunction(
     (sel) => {
       const el = document.querySelector(sel);

@@ -6,6 +6,12 @@
 // shared by every widget. Matrices are returned by rows: `matrix()[i][j]` is
 // M_ij (the Rust side stores column-major; the conversion happens there).
 //
+// Frames: a widget starts when it scrolls near the viewport (auto-mount; or
+// mount(el, { lazy: true })) and requests no animation frames while off screen,
+// hidden, or idle (see the frame gate below). Each widget keeps its state in
+// localStorage (unless `persist: false`); each has a hidden HTML mirror of its
+// matrix and checks for screen readers.
+//
 // Events: `on("change", cb)` fires after each change the student makes in the
 // widget (typing, the slider, Play/Pause), with the new state. It does NOT fire
 // for `set()`: the caller already knows, and two widgets kept in sync through
@@ -20,7 +26,7 @@ let wasmReady = null;
 const live = new Set();
 
 function loadWasm() {
-  wasmReady ??= init({ module_or_path: new URL("./mat4lab_web_bg.wasm", import.meta.url) }).then(() => {
+  wasmReady ??= init({ module_or_path: fetchWithProgress(new URL("./mat4lab_web_bg.wasm", import.meta.url)) }).then(() => {
     setPanicListener(onPanic);
   });
   return wasmReady;
@@ -39,8 +45,229 @@ function css(el, props) {
   for (const [k, v] of Object.entries(props)) el.style.setProperty(k, v);
 }
 
+/** Lesson titles, for the canvas's aria-label and the accessibility mirror. */
+const LESSON_TITLES = {
+  multiply: "Multiplication",
+  homogeneous: "Homogeneous coordinates",
+  inverse: "Inverses",
+  basis: "Orthonormal basis",
+  "axis-angle": "Angle and axis",
+  explore: "Explore",
+};
+
+/** Styles of a visually hidden element that screen readers still read. */
+const VISUALLY_HIDDEN = {
+  position: "absolute",
+  width: "1px",
+  height: "1px",
+  overflow: "hidden",
+  clip: "rect(0 0 0 0)",
+  "white-space": "nowrap",
+};
+
+// ---------------------------------------------------------------------------
+// The download: progress in bytes for the placeholders.
+
+/** Bytes of the wasm downloaded so far, and its Content-Length (0 when unknown). */
+const download = { loaded: 0, total: 0, done: false, listeners: new Set() };
+
+function downloadChanged() {
+  for (const cb of download.listeners) cb();
+}
+
+/**
+ * Fetches `url` as a Response whose body counts its bytes into `download` as
+ * it streams (wasm-bindgen's init still compiles it while it downloads).
+ */
+async function fetchWithProgress(url) {
+  const response = await fetch(url);
+  if (!response.ok || !response.body) return response;
+  download.total = Number(response.headers.get("Content-Length")) || 0;
+  const reader = response.body.getReader();
+  const stream = new ReadableStream({
+    async pull(controller) {
+      const { done, value } = await reader.read();
+      if (done) {
+        download.done = true;
+        downloadChanged();
+        controller.close();
+        return;
+      }
+      download.loaded += value.byteLength;
+      downloadChanged();
+      controller.enqueue(value);
+    },
+    cancel(reason) {
+      return reader.cancel(reason);
+    },
+  });
+  return new Response(stream, { status: response.status, statusText: response.statusText, headers: response.headers });
+}
+
+function megabytes(bytes) {
+  return `${(bytes / 1e6).toFixed(1)} MB`;
+}
+
+// ---------------------------------------------------------------------------
+// The frame gate. eframe's web runner asks for an animation frame on every
+// frame, painting or not, so an idle widget would still cost 60 callbacks a
+// second. The loader routes window.requestAnimationFrame through this gate,
+// which knows each widget's frames (a request made inside a widget's frame is
+// that widget's; the frame hook from Rust claims a frame) and holds the request
+// of a widget that is off screen, or idle: no paint in its last IDLE_FRAMES
+// frames and no repaint wanted by egui. Input on the widget, set(), resizes and
+// theme changes let the held request go. Requests of other code pass through.
+
+const IDLE_FRAMES = 2;
+const nativeRaf = window.requestAnimationFrame.bind(window);
+const nativeCancel = window.cancelAnimationFrame.bind(window);
+/** The gate's record of the frame callback running now. */
+let running = null;
+/** Held (or released but not yet run) requests by the id handed out. */
+const gated = new Map();
+let nextGatedId = 0x40000000;
+let gateInstalled = false;
+
+/** One widget's frame bookkeeping. */
+class FrameOwner {
+  onScreen = true;
+  wantsMore = true;
+  emptyRun = 0;
+  painted = false;
+  /** Native requestAnimationFrame calls made for this widget. */
+  requests = 0;
+  held = new Set();
+
+  get holding() {
+    return !this.onScreen || document.hidden || (!this.wantsMore && this.emptyRun >= IDLE_FRAMES);
+  }
+
+  /** Called from Rust after each UI pass. */
+  framePainted(wantsMore) {
+    this.painted = true;
+    this.wantsMore = wantsMore;
+    if (running && !running.owner) running.owner = this;
+    // A pass outside any frame (eframe runs one on a click) is activity too.
+    if (!running) this.release();
+  }
+
+  /** Lets the held frame request go (if the widget is on screen). */
+  release() {
+    this.emptyRun = 0;
+    if (this.holding) return;
+    for (const rec of this.held) schedule(rec);
+    this.held.clear();
+  }
+}
+
+function schedule(rec) {
+  if (rec.owner) rec.owner.requests++;
+  rec.nativeId = nativeRaf((t) => runFrame(rec, t));
+}
+
+function runFrame(rec, t) {
+  if (rec.gatedId) gated.delete(rec.gatedId);
+  const previous = running;
+  running = rec;
+  if (rec.owner) rec.owner.painted = false;
+  try {
+    rec.cb(t);
+  } finally {
+    running = previous;
+    const o = rec.owner;
+    if (o) o.emptyRun = o.painted ? 0 : o.emptyRun + 1;
+  }
+}
+
+function gatedRequestAnimationFrame(cb) {
+  const owner = running?.owner ?? null;
+  const rec = { cb, owner, nativeId: 0, gatedId: 0 };
+  if (!owner) {
+    schedule(rec);
+    return rec.nativeId;
+  }
+  rec.gatedId = nextGatedId++;
+  gated.set(rec.gatedId, rec);
+  if (owner.holding) owner.held.add(rec);
+  else schedule(rec);
+  return rec.gatedId;
+}
+
+function gatedCancelAnimationFrame(id) {
+  const rec = gated.get(id);
+  if (!rec) return nativeCancel(id);
+  gated.delete(id);
+  rec.owner?.held.delete(rec);
+  if (rec.nativeId) nativeCancel(rec.nativeId);
+}
+
+function installGate() {
+  if (gateInstalled) return;
+  gateInstalled = true;
+  window.requestAnimationFrame = gatedRequestAnimationFrame;
+  window.cancelAnimationFrame = gatedCancelAnimationFrame;
+  document.addEventListener("visibilitychange", () => {
+    for (const w of live) w._visibilityChanged();
+  });
+  // Runs before eframe's own listener picks the change up in its next frame.
+  window.matchMedia?.("(prefers-color-scheme: dark)").addEventListener?.("change", () => {
+    for (const w of live) w._wake();
+  });
+  // A drag that leaves the widget still belongs to it.
+  for (const type of ["pointerup", "pointermove", "touchmove", "touchend"]) {
+    document.addEventListener(
+      type,
+      (e) => {
+        if (type === "pointermove" && e.buttons === 0) return;
+        for (const w of live) w._wake();
+      },
+      { capture: true, passive: true },
+    );
+  }
+}
+
+/** Events on a widget's element after which eframe needs a frame. */
+const INPUT_EVENTS = [
+  "pointerdown", "pointermove", "pointerup", "pointerleave", "pointerout", "mousemove", "mouseleave",
+  "wheel", "touchstart", "keydown", "keyup", "input", "compositionend", "paste", "copy", "cut",
+  "focus", "blur", "focusin", "focusout", "dragover", "drop",
+];
+
+// ---------------------------------------------------------------------------
+// Starting on scroll, and knowing what is on screen.
+
+/** Started widgets: which are on screen (frames are held for the others). */
+const visibility =
+  typeof IntersectionObserver === "function"
+    ? new IntersectionObserver((entries) => {
+        for (const e of entries) e.target.mat4lab?._onScreen(e.isIntersecting);
+      })
+    : null;
+
+/** Elements waiting to start until they come near the viewport. */
+const lazyStarts = new WeakMap();
+const nearViewport =
+  typeof IntersectionObserver === "function"
+    ? new IntersectionObserver(
+        (entries) => {
+          for (const e of entries) {
+            if (!e.isIntersecting) continue;
+            nearViewport.unobserve(e.target);
+            const go = lazyStarts.get(e.target);
+            lazyStarts.delete(e.target);
+            go?.();
+          }
+        },
+        { rootMargin: "200px" },
+      )
+    : null;
+
+// ---------------------------------------------------------------------------
+// The element: its reserved size, placeholder, errors, messages, mirror.
+
 function showError(element, text) {
   element.querySelector(":scope > canvas.mat4lab-canvas")?.remove();
+  element.querySelector(":scope > .mat4lab-loading")?.remove();
   let box = element.querySelector(":scope > .mat4lab-error");
   if (!box) {
     box = document.createElement("div");
@@ -62,19 +289,69 @@ function showError(element, text) {
 
 /** A visually hidden live region with the startup messages (the canvas shows them too). */
 function showMessages(element, messages) {
+  element.querySelector(":scope > .mat4lab-messages")?.remove();
   if (messages.length === 0) return;
   const box = document.createElement("div");
   box.className = "mat4lab-messages";
   box.setAttribute("role", "status");
+  css(box, VISUALLY_HIDDEN);
+  box.textContent = messages.join("\n");
+  element.append(box);
+}
+
+/**
+ * Reserves the widget's size before it starts (no layout jump when it does)
+ * and shows a placeholder with the download's progress.
+ */
+function reserve(element) {
+  if (element.classList.contains("mat4lab-host")) return;
+  element.classList.add("mat4lab-host");
+  if (getComputedStyle(element).position === "static") css(element, { position: "relative" });
+  // An element without a height of its own gets a usable one.
+  if (element.clientHeight < 120) css(element, { height: "540px" });
+  if (element.querySelector(":scope > .mat4lab-loading")) return;
+  const box = document.createElement("div");
+  box.className = "mat4lab-loading";
   css(box, {
     position: "absolute",
-    width: "1px",
-    height: "1px",
-    overflow: "hidden",
-    clip: "rect(0 0 0 0)",
-    "white-space": "nowrap",
+    inset: "0",
+    display: "flex",
+    "flex-direction": "column",
+    "align-items": "center",
+    "justify-content": "center",
+    gap: "0.5em",
+    font: "14px/1.4 system-ui, sans-serif",
+    color: "#555",
+    background: "rgba(128, 128, 128, 0.08)",
   });
-  box.textContent = messages.join("\n");
+  const label = document.createElement("div");
+  const bar = document.createElement("progress");
+  bar.className = "mat4lab-progress";
+  bar.setAttribute("aria-label", "Mat4 Lab download");
+  css(bar, { width: "min(60%, 20em)" });
+  box.append(label, bar);
+  const update = () => {
+    if (!box.isConnected) {
+      download.listeners.delete(update);
+      return;
+    }
+    if (download.done) {
+      label.textContent = "Mat4 Lab: starting…";
+      bar.removeAttribute("value");
+    } else if (download.loaded > 0) {
+      label.textContent = download.total
+        ? `Loading Mat4 Lab… ${megabytes(download.loaded)} of ${megabytes(download.total)}`
+        : `Loading Mat4 Lab… ${megabytes(download.loaded)}`;
+      if (download.total) {
+        bar.max = download.total;
+        bar.value = Math.min(download.loaded, download.total);
+      }
+    } else {
+      label.textContent = "Mat4 Lab";
+    }
+  };
+  download.listeners.add(update);
+  update();
   element.append(box);
 }
 
@@ -83,13 +360,12 @@ function prepare(element) {
     throw new TypeError("Mat4 Lab mount(): the first argument must be an element or a CSS selector");
   }
   element.mat4lab?.destroy();
+  lazyStarts.delete(element);
+  nearViewport?.unobserve(element);
   element.querySelector(":scope > .mat4lab-error")?.remove();
   element.querySelector(":scope > .mat4lab-messages")?.remove();
   element.classList.remove("mat4lab-failed");
-  element.classList.add("mat4lab-host");
-  if (getComputedStyle(element).position === "static") css(element, { position: "relative" });
-  // An element without a height of its own gets a usable one.
-  if (element.clientHeight < 120) css(element, { height: "540px" });
+  reserve(element);
   const canvas = document.createElement("canvas");
   canvas.className = "mat4lab-canvas";
   canvas.setAttribute("aria-label", "Mat4 Lab: interactive 4×4 matrix widget");
@@ -98,16 +374,211 @@ function prepare(element) {
   return canvas;
 }
 
+/** Formats a matrix entry for the mirror: 6 significant digits, tiny values as 0. */
+function entryText(x) {
+  if (Math.abs(x) < 5e-13) return "0";
+  return String(Number(x.toPrecision(6)));
+}
+
+/**
+ * The accessibility mirror: a visually hidden region, first in the widget's
+ * Tab order, with the result matrix as a table (row and column headers, M_ij)
+ * and the checks; polite live region, shown while it has focus.
+ */
+function createMirror(element) {
+  const box = document.createElement("div");
+  box.className = "mat4lab-mirror";
+  box.tabIndex = 0;
+  box.setAttribute("role", "region");
+  box.setAttribute("aria-live", "polite");
+  const hidden = () => {
+    for (const k of ["inset", "padding", "background", "color", "z-index", "max-height", "overflow-y", "border"]) {
+      box.style.removeProperty(k);
+    }
+    css(box, VISUALLY_HIDDEN);
+  };
+  const shown = () => {
+    for (const k of Object.keys(VISUALLY_HIDDEN)) box.style.removeProperty(k);
+    css(box, {
+      position: "absolute",
+      inset: "0 auto auto 0",
+      padding: "0.75em",
+      background: "#fff",
+      color: "#111",
+      border: "2px solid #236",
+      "z-index": "10",
+      "max-height": "100%",
+      "overflow-y": "auto",
+      font: "14px/1.4 system-ui, sans-serif",
+    });
+  };
+  hidden();
+  box.addEventListener("focusin", shown);
+  box.addEventListener("focusout", hidden);
+  element.prepend(box);
+  return box;
+}
+
+function renderMirror(box, { lesson, rows, checks }) {
+  const title = LESSON_TITLES[lesson] ?? lesson;
+  box.setAttribute("aria-label", `Mat4 Lab, ${title}: the matrix and checks as text`);
+  const parts = [];
+  const heading = document.createElement("p");
+  heading.textContent = `Lesson: ${title}.`;
+  parts.push(heading);
+  if (rows) {
+    const table = document.createElement("table");
+    table.className = "mat4lab-mirror-matrix";
+    const caption = document.createElement("caption");
+    caption.textContent = "The result matrix M (M_ij: row i, column j)";
+    const head = document.createElement("tr");
+    head.append(document.createElement("td"));
+    for (let j = 0; j < 4; j++) {
+      const th = document.createElement("th");
+      th.scope = "col";
+      th.textContent = `column ${j}`;
+      head.append(th);
+    }
+    const thead = document.createElement("thead");
+    thead.append(head);
+    const tbody = document.createElement("tbody");
+    rows.forEach((row, i) => {
+      const tr = document.createElement("tr");
+      const th = document.createElement("th");
+      th.scope = "row";
+      th.textContent = `row ${i}`;
+      tr.append(th);
+      row.forEach((x, j) => {
+        const td = document.createElement("td");
+        td.dataset.value = String(x);
+        td.setAttribute("aria-label", `M_${i}${j} = ${entryText(x)}`);
+        td.textContent = entryText(x);
+        tr.append(td);
+      });
+      tbody.append(tr);
+    });
+    table.append(caption, thead, tbody);
+    parts.push(table);
+  }
+  if (checks.length > 0) {
+    const list = document.createElement("ul");
+    list.className = "mat4lab-mirror-checks";
+    for (const [name, value] of checks) {
+      const li = document.createElement("li");
+      li.textContent = name.startsWith("det") ? `${name} = ${value.toFixed(6)}` : `${name}: residual ${value.toExponential(1)}`;
+      list.append(li);
+    }
+    parts.push(list);
+  }
+  box.replaceChildren(...parts);
+}
+
+// ---------------------------------------------------------------------------
+// Options the loader handles itself, persistence.
+
+const STORAGE_PREFIX = "mat4lab:v1:";
+
+function flag(value, fallback) {
+  if (value === undefined) return fallback;
+  return !(value === false || String(value).trim() === "false");
+}
+
+function prefersReducedMotion() {
+  return window.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;
+}
+
+/** Splits mount() options into the core's options and the loader's (persist, lazy). */
+function splitOptions(options) {
+  const core = { ...(options ?? {}) };
+  const persist = flag(core.persist, true);
+  const lazy = flag(core.lazy, false);
+  delete core.persist;
+  delete core.lazy;
+  if (!("animate" in core) && prefersReducedMotion()) core.animate = false;
+  return { core, persist, lazy };
+}
+
+/** The same for a query string: the loader's keys are taken out of it. */
+function splitQuery(query) {
+  const kept = [];
+  let persist = true;
+  let animate = false;
+  let state = false;
+  for (const pair of String(query).replace(/^\?/, "").split("&")) {
+    if (pair === "") continue;
+    const [rawKey, ...rest] = pair.split("=");
+    let key = rawKey;
+    try {
+      key = decodeURIComponent(rawKey.replace(/\+/g, " "));
+    } catch {
+      // Kept as typed; the core names it.
+    }
+    if (key === "persist") {
+      persist = flag(decodeURIComponent(rest.join("=")), true);
+      continue;
+    }
+    if (key === "lazy") continue;
+    animate ||= key === "animate";
+    state ||= key === "state";
+    kept.push(pair);
+  }
+  if (!animate && !state && prefersReducedMotion()) kept.push("animate=false");
+  return { query: kept.length ? `?${kept.join("&")}` : "", persist };
+}
+
+function storageKey(element, extra = "") {
+  const id =
+    element.id ||
+    `#${[...document.querySelectorAll("[data-mat4lab], .mat4lab-host")].indexOf(element)}`;
+  return `${STORAGE_PREFIX}${location.pathname}${extra}#${id}`;
+}
+
+function storageGet(key) {
+  try {
+    return localStorage.getItem(key);
+  } catch {
+    return null;
+  }
+}
+
+function storageSet(key, value) {
+  try {
+    if (value === null) localStorage.removeItem(key);
+    else localStorage.setItem(key, value);
+  } catch {
+    // Storage full or forbidden (private mode, sandboxed iframe): keep going.
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The handle.
+
 /** The handle of one widget (see mat4lab.d.ts). */
 class Mat4LabWidget {
   #w;
   #listeners = new Set();
+  #frames = new FrameOwner();
+  #author;
+  #storageKey;
+  #messages;
+  #mirror;
+  #canvas;
+  #resize;
+  #onInput = () => this.#frames.release();
 
-  constructor(element, w) {
+  constructor(element, w, { author, storageKey, canvas }) {
     this.element = element;
     this.#w = w;
+    this.#author = author;
+    this.#storageKey = storageKey;
+    this.#canvas = canvas;
+    this.#messages = w.messages();
+    this.#mirror = createMirror(element);
     w.setChangeListener((stateJson) => {
+      this.#saved(stateJson);
       queueMicrotask(() => {
+        if (!this.#w) return;
+        this.#refresh();
         const state = JSON.parse(stateJson);
         for (const cb of [...this.#listeners]) {
           try {
@@ -118,6 +589,92 @@ class Mat4LabWidget {
         }
       });
     });
+    w.setFrameListener((wantsMore) => {
+      this.#frames.framePainted(wantsMore);
+      if (!this.#placeholderGone) this.#removePlaceholder();
+    });
+    for (const type of INPUT_EVENTS) element.addEventListener(type, this.#onInput, { capture: true, passive: true });
+    if (typeof ResizeObserver === "function") {
+      this.#resize = new ResizeObserver(this.#onInput);
+      this.#resize.observe(element);
+    }
+    visibility?.observe(element);
+    w.requestRepaint();
+  }
+
+  #placeholderGone = false;
+
+  #removePlaceholder() {
+    this.#placeholderGone = true;
+    this.element.querySelector(":scope > .mat4lab-loading")?.remove();
+  }
+
+  /** Restores the saved state, if any (a bad one is dropped). */
+  _restore() {
+    if (!this.#storageKey) return;
+    const saved = storageGet(this.#storageKey);
+    if (saved === null) return;
+    let state;
+    try {
+      state = JSON.parse(saved);
+    } catch {
+      state = null;
+    }
+    const messages = state ? this.#w.replace(state) : ["unreadable"];
+    if (messages.length > 0) {
+      console.warn(`Mat4 Lab: the saved state of this widget was dropped (${messages.join("; ")})`);
+      storageSet(this.#storageKey, null);
+      this.#replaceWithAuthor();
+    }
+  }
+
+  #replaceWithAuthor() {
+    const a = this.#author;
+    this.#messages = a.query !== undefined ? this.#w.replaceFromQuery(a.query) : this.#w.replace(a.options);
+    showMessages(this.element, this.#messages);
+  }
+
+  #saved(stateJson) {
+    if (this.#storageKey) storageSet(this.#storageKey, stateJson);
+  }
+
+  /** Updates the mirror and the canvas's label after any change. */
+  #refresh() {
+    const w = this.#w;
+    if (!w) return;
+    const state = JSON.parse(w.state());
+    const title = LESSON_TITLES[state.lesson] ?? state.lesson;
+    this.#canvas.setAttribute("aria-label", `Mat4 Lab, ${title} lesson: interactive 4×4 matrix widget`);
+    renderMirror(this.#mirror, { lesson: state.lesson, rows: w.matrix(), checks: JSON.parse(w.checks()) });
+  }
+
+  /** After set(), reset(): save, mirror, and a frame. */
+  #afterChange() {
+    this.#saved(this.#w.state());
+    this.#refresh();
+    this.#frames.release();
+  }
+
+  _onScreen(onScreen) {
+    this.#frames.onScreen = onScreen;
+    this._visibilityChanged();
+  }
+
+  _visibilityChanged() {
+    if (!this.#w) return;
+    const visible = this.#frames.onScreen && !document.hidden;
+    this.#w.setVisible(visible);
+    if (visible) this._wake();
+  }
+
+  _wake() {
+    if (!this.#w) return;
+    this.#w.requestRepaint();
+    this.#frames.release();
+  }
+
+  _started() {
+    this.#refresh();
   }
 
   /** The lesson's result as 4 rows: `matrix()[i][j]` is M_ij. */
@@ -128,11 +685,32 @@ class Mat4LabWidget {
   /** Sets options strictly; throws an Error naming the key, and changes nothing, on bad input. */
   set(options) {
     this.#w.set(options);
+    this.#afterChange();
   }
 
   /** The JSON options that reproduce this view exactly. */
   state() {
     return JSON.parse(this.#w.state());
+  }
+
+  /** Back to the author's options (forgetting the saved state). */
+  reset() {
+    this.#replaceWithAuthor();
+    if (this.#storageKey) storageSet(this.#storageKey, null);
+    this.#refresh();
+    this.#frames.release();
+  }
+
+  /** A link to embed.html that reproduces this view exactly (`?state=` base64url state JSON). */
+  shareLink() {
+    return new URL(`embed.html${this.#w.shareQuery()}`, import.meta.url).href;
+  }
+
+  /** Copies shareLink() to the clipboard; resolves with the link. */
+  async copyLink() {
+    const link = this.shareLink();
+    await navigator.clipboard.writeText(link);
+    return link;
   }
 
   /** Subscribes to "change"; returns the function that unsubscribes. */
@@ -150,12 +728,27 @@ class Mat4LabWidget {
 
   /** Messages about options rejected at start (the widget used the defaults). */
   get messages() {
-    return this.#w.messages();
+    return [...this.#messages];
   }
 
   /** performance.now() of the first rendered frame, or undefined before it. */
   get firstFrameMs() {
     return this.#w.firstFrameMs();
+  }
+
+  /** "dark" or "light": the colours the widget draws with now (theme "auto" follows the page). */
+  get colorScheme() {
+    return this.#w.darkMode() ? "dark" : "light";
+  }
+
+  /** Frame statistics: UI passes run, native animation frames requested, whether frames are held. */
+  get stats() {
+    return {
+      frames: this.#w.frames(),
+      frameRequests: this.#frames.requests,
+      onScreen: this.#frames.onScreen,
+      held: this.#frames.held.size > 0,
+    };
   }
 
   /** Stops the widget and frees its canvas and GPU resources. Idempotent. */
@@ -165,24 +758,32 @@ class Mat4LabWidget {
     this.#listeners.clear();
     const w = this.#w;
     this.#w = null;
-    const canvas = this.element.querySelector(":scope > canvas.mat4lab-canvas");
+    for (const type of INPUT_EVENTS) this.element.removeEventListener(type, this.#onInput, { capture: true });
+    this.#resize?.disconnect();
+    visibility?.unobserve(this.element);
+    const canvas = this.#canvas;
     const backend = w.backend();
     w.destroy();
     w.free();
+    for (const rec of this.#frames.held) gated.delete(rec.gatedId);
+    this.#frames.held.clear();
     // Give the WebGL context back now rather than at garbage collection: a page
     // gets only about 16 live WebGL contexts. (The WebGPU device is destroyed
     // when wgpu drops it.)
     if (backend === "webgl2") canvas?.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
     if (this.element.mat4lab === this) delete this.element.mat4lab;
-    this.element.querySelector(":scope > .mat4lab-messages")?.remove();
+    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-loading"]) {
+      this.element.querySelector(`:scope > ${sel}`)?.remove();
+    }
   }
 }
 
-async function mountWith(element, starter) {
+async function mountWith(element, author, persist, starter) {
   if (typeof element === "string") element = document.querySelector(element);
   const canvas = prepare(element);
   let w;
   try {
+    installGate();
     await loadWasm();
     w = await starter(canvas);
   } catch (e) {
@@ -192,12 +793,24 @@ async function mountWith(element, starter) {
     showError(element, text);
     throw new Error(text, { cause: e });
   }
-  const handle = new Mat4LabWidget(element, w);
+  const key = persist ? storageKey(element, author.query !== undefined ? author.query : "") : null;
+  const handle = new Mat4LabWidget(element, w, { author, storageKey: key, canvas });
   live.add(handle);
   element.mat4lab = handle;
+  handle._restore();
+  handle._started();
   showMessages(element, handle.messages);
   console.info(`Mat4 Lab: widget started with ${handle.backend}`);
   return handle;
+}
+
+/** Waits until `element` comes near the viewport (at once without IntersectionObserver). */
+function whenNearViewport(element) {
+  if (!nearViewport) return Promise.resolve();
+  return new Promise((resolve) => {
+    lazyStarts.set(element, resolve);
+    nearViewport.observe(element);
+  });
 }
 
 /**
@@ -206,8 +819,14 @@ async function mountWith(element, starter) {
  * rejects (after showing a message in the element) only when the widget cannot
  * run at all, e.g. without WebGPU and WebGL2.
  */
-export function mount(element, options = {}) {
-  return mountWith(element, (canvas) => start(canvas, options));
+export async function mount(element, options = {}) {
+  if (typeof element === "string") element = document.querySelector(element);
+  const { core, persist, lazy } = splitOptions(options);
+  if (lazy && element instanceof Element) {
+    reserve(element);
+    await whenNearViewport(element);
+  }
+  return mountWith(element, { options: core }, persist, (canvas) => start(canvas, core));
 }
 
 /**
@@ -215,7 +834,8 @@ export function mount(element, options = {}) {
  * parsed by the same rules as data-* attributes. Used by embed.html.
  */
 export function mountFromQuery(element, query = location.search) {
-  return mountWith(element, (canvas) => startFromQuery(canvas, String(query)));
+  const split = splitQuery(query);
+  return mountWith(element, { query: split.query }, split.persist, (canvas) => startFromQuery(canvas, split.query));
 }
 
 /** The options of an auto-mounted element: its data-* attributes, as text. */
@@ -227,14 +847,23 @@ function datasetOptions(element) {
   return options;
 }
 
-/** Mounts every `[data-mat4lab]` element under `root` that has no widget yet. */
+/**
+ * Mounts every `[data-mat4lab]` element under `root` that has no widget yet,
+ * each when it scrolls near the viewport (`data-lazy="false"`: at once). Every
+ * element's size is reserved right away.
+ */
 export async function autoMount(root = document) {
-  const elements = [...root.querySelectorAll("[data-mat4lab]")].filter((el) => !el.mat4lab);
-  const results = await Promise.allSettled(elements.map((el) => mount(el, datasetOptions(el))));
+  const elements = [...root.querySelectorAll("[data-mat4lab]")].filter((el) => !el.mat4lab && !lazyStarts.has(el));
+  const results = await Promise.allSettled(
+    elements.map((el) => mount(el, { lazy: true, ...datasetOptions(el) })),
+  );
   return results.filter((r) => r.status === "fulfilled").map((r) => r.value);
 }
 
-/** Resolves with the auto-mounted handles once every `[data-mat4lab]` element has started (or failed). */
+/**
+ * Resolves with the auto-mounted handles once every `[data-mat4lab]` element
+ * of the page has started (or failed); widgets start as they scroll into view.
+ */
 export const ready = new Promise((resolve) => {
   const go = () => autoMount().then(resolve);
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", go, { once: true });

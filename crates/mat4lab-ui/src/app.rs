@@ -38,6 +38,8 @@ pub struct Mat4LabApp {
     on_change: Option<ChangeListener>,
     hovered_column: Option<usize>,
     theme_applied: Option<Theme>,
+    /// False while the widget is off screen or its page hidden: no animation frames.
+    visible: bool,
 }
 
 impl Mat4LabApp {
@@ -72,6 +74,7 @@ impl Mat4LabApp {
             on_change: None,
             hovered_column: None,
             theme_applied: None,
+            visible: true,
             options,
         };
         app.refresh_fields();
@@ -122,6 +125,12 @@ impl Mat4LabApp {
     /// True while the animation runs (the app then requests frames continuously).
     pub fn is_animating(&self) -> bool {
         self.playing && animation_applies(&self.options)
+    }
+
+    /// Tells the app whether it can be seen; while not, the animation requests
+    /// no frames (it resumes where it was).
+    pub fn set_visible(&mut self, visible: bool) {
+        self.visible = visible;
     }
 
     /// Starts or stops the animation.
@@ -306,7 +315,9 @@ impl eframe::App for Mat4LabApp {
         if self.is_animating() {
             let dt = ctx.input(|i| i.stable_dt).min(0.1);
             self.anim_time_s = (self.anim_time_s + f64::from(dt)) % SWEEP_PERIOD_S;
-            ctx.request_repaint();
+            if self.visible {
+                ctx.request_repaint();
+            }
         }
 
         let panels = self.options.panels.clone();

@@ -70,9 +70,171 @@ pub fn options_from_value(value: &Value) -> (Options, Vec<OptionError>) {
 /// assert!(bad.is_empty());
 /// assert!((o.angle_rad - std::f64::consts::FRAC_PI_6).abs() < 1e-15);
 /// ```
+///
+/// A share link carries the whole state instead: `?state=<base64url of the
+/// state JSON>` (what [`share_query`] writes), read strictly with
+/// [`Options::from_json`] so every number comes back bit for bit. `state` cannot
+/// be combined with other keys (they would be ambiguous); a bad `state` is
+/// reported under the key `state` and the defaults are used.
+///
+/// ```
+/// use mat4lab_web::{options_from_query, share_query};
+/// let (o, _) = options_from_query("?lesson=axis-angle&angle=0.1");
+/// let (back, bad) = options_from_query(&share_query(&o));
+/// assert!(bad.is_empty());
+/// assert_eq!(back, o);
+/// ```
 pub fn options_from_query(query: &str) -> (Options, Vec<OptionError>) {
     let pairs = Options::pairs_from_query(query);
+    if let Some((_, state)) = pairs.iter().find(|(k, _)| k == "state") {
+        let mut errors = Vec::new();
+        let others: Vec<&str> = pairs
+            .iter()
+            .map(|(k, _)| k.as_str())
+            .filter(|k| *k != "state")
+            .collect();
+        if !others.is_empty() {
+            errors.push(OptionError {
+                key: others.join(", "),
+                message: "ignored: a share link's state= already holds every option".to_owned(),
+            });
+        }
+        let text = state.as_str().unwrap_or_default();
+        let decoded = base64url_decode(text)
+            .and_then(|bytes| String::from_utf8(bytes).map_err(|_| "not UTF-8 text".to_owned()));
+        let options = match decoded {
+            Ok(json) => Options::from_json(&json).map_err(|e| e.to_string()),
+            Err(e) => Err(format!("not base64url-encoded state JSON ({e})")),
+        };
+        return match options {
+            Ok(o) => (o, errors),
+            Err(message) => {
+                errors.push(OptionError {
+                    key: "state".to_owned(),
+                    message,
+                });
+                (Options::default(), errors)
+            }
+        };
+    }
     Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)))
+}
+
+/// The query string of a share link (`?state=…`): the state JSON of `options`,
+/// base64url-encoded without padding; [`options_from_query`] reads it back bit
+/// for bit.
+pub fn share_query(options: &Options) -> String {
+    format!(
+        "?state={}",
+        base64url_encode(state_json(options).as_bytes())
+    )
+}
+
+const BASE64URL: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
+
+/// base64url (RFC 4648 section 5) without padding.
+fn base64url_encode(bytes: &[u8]) -> String {
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk.first().copied().unwrap_or(0),
+            chunk.get(1).copied().unwrap_or(0),
+            chunk.get(2).copied().unwrap_or(0),
+        ];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for k in 0..=chunk.len() {
+            let index = ((n >> (18 - 6 * k)) & 63) as usize;
+            out.push(char::from(BASE64URL[index]));
+        }
+    }
+    out
+}
+
+/// Decodes base64url, with or without padding (`+` and `/` are accepted too).
+fn base64url_decode(text: &str) -> Result<Vec<u8>, String> {
+    let text = text.trim().trim_end_matches('=');
+    let mut out = Vec::with_capacity(text.len() * 3 / 4);
+    let mut acc: u32 = 0;
+    let mut bits = 0;
+    for c in text.chars() {
+        let value = match c {
+            'A'..='Z' => u32::from(c) - u32::from('A'),
+            'a'..='z' => u32::from(c) - u32::from('a') + 26,
+            '0'..='9' => u32::from(c) - u32::from('0') + 52,
+            '-' | '+' => 62,
+            '_' | '/' => 63,
+            other => return Err(format!("unexpected character {other:?}")),
+        };
+        acc = (acc << 6) | value;
+        bits += 6;
+        if bits >= 8 {
+            bits -= 8;
+            out.push(((acc >> bits) & 0xff) as u8);
+        }
+    }
+    if bits >= 6 {
+        return Err("truncated".to_owned());
+    }
+    Ok(out)
+}
+
+/// The checks the accessibility mirror lists for the current view: a name and
+/// its numerical residual (0 when the claim holds exactly), each computed by the
+/// core from the options, like the lesson's own checks.
+pub fn mirror_checks(options: &Options) -> Vec<(String, f64)> {
+    use mat4lab_core::options::Lesson;
+    use mat4lab_core::{DMat4, DVec4};
+    let Some(m) = options.result() else {
+        return Vec::new();
+    };
+    let off_identity = |x: &DMat4| {
+        let d = *x - DMat4::IDENTITY;
+        d.to_cols_array()
+            .iter()
+            .fold(0.0_f64, |a, e| a.max(e.abs()))
+    };
+    let mut out = Vec::new();
+    match options.lesson {
+        Lesson::AxisAngle => {
+            let u = options.axis.normalize_or_zero().extend(0.0);
+            out.push(("M u = u".to_owned(), (m * u - u).length()));
+            out.push(("Mᵀ M = I".to_owned(), off_identity(&(m.transpose() * m))));
+        }
+        Lesson::Homogeneous => {
+            let p = m * DVec4::W;
+            let t = options.translation.extend(1.0);
+            out.push(("T M maps the origin to t".to_owned(), (p - t).length()));
+        }
+        Lesson::Inverse => {
+            if let Some(tm) = options.world_from_model() {
+                out.push(("(TM)(TM)⁻¹ = I".to_owned(), off_identity(&(tm * m))));
+            }
+        }
+        Lesson::Basis => {
+            out.push((
+                "M u = a".to_owned(),
+                (m * options.u.extend(0.0) - options.a.extend(0.0)).length(),
+            ));
+            out.push((
+                "M v = b".to_owned(),
+                (m * options.v.extend(0.0) - options.b.extend(0.0)).length(),
+            ));
+        }
+        Lesson::Multiply => {
+            let (a, b) = (
+                mat4lab_core::from_rows(options.m),
+                mat4lab_core::from_rows(options.n),
+            );
+            let v = DVec4::from_array(options.vector);
+            out.push((
+                "(MN) v = M (N v)".to_owned(),
+                (m * v - a * (b * v)).length(),
+            ));
+        }
+        Lesson::Explore => {}
+    }
+    out.push(("det M".to_owned(), m.determinant()));
+    out
 }
 
 /// The message shown and logged for an option rejected at start.
@@ -125,6 +287,56 @@ mod tests {
         assert_eq!(bad.len(), 1);
         assert_eq!(bad[0].key, "angle");
         assert!(rejected_message(&bad[0]).contains("angle"));
+    }
+
+    #[test]
+    fn share_queries_round_trip_and_bad_ones_are_named() {
+        for bytes in [
+            &b""[..],
+            b"f",
+            b"fo",
+            b"foo",
+            b"foob",
+            b"fooba",
+            b"foobar\xff",
+        ] {
+            let text = base64url_encode(bytes);
+            assert!(!text.contains('='));
+            assert_eq!(base64url_decode(&text).as_deref(), Ok(bytes));
+        }
+        assert_eq!(base64url_encode(b"foobar"), "Zm9vYmFy");
+        let (o, bad) = options_from_value(&json!({
+            "lesson": "basis", "u": [0.6, 0.8, 0.0], "v": [-0.8, 0.6, 0.0], "panels": ["matrix"]
+        }));
+        assert!(bad.is_empty(), "{bad:?}");
+        let q = share_query(&o);
+        let (back, bad) = options_from_query(&q);
+        assert!(bad.is_empty(), "{bad:?}");
+        assert_eq!(back, o);
+        let (back, bad) = options_from_query(&format!("{q}&angle=1"));
+        assert_eq!(back, o);
+        assert_eq!(bad[0].key, "angle");
+        let (back, bad) = options_from_query("state=%%%");
+        assert_eq!(back, Options::default());
+        assert_eq!(bad[0].key, "state");
+    }
+
+    #[test]
+    fn mirror_checks_hold_for_every_lesson() {
+        use mat4lab_core::options::Lesson;
+        for lesson in Lesson::ALL {
+            let (o, bad) = options_from_value(&json!({ "lesson": lesson.id() }));
+            assert!(bad.is_empty());
+            let checks = mirror_checks(&o);
+            assert!(!checks.is_empty());
+            for (name, residual) in &checks {
+                let expected = if name == "det M" { 1.0 } else { 0.0 };
+                assert!(
+                    (residual - expected).abs() < 1e-12,
+                    "{lesson:?} {name}: {residual}"
+                );
+            }
+        }
     }
 
     #[test]

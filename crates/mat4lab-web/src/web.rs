@@ -65,6 +65,13 @@ struct Shared {
     ctx: RefCell<Option<egui::Context>>,
     /// `"webgpu"`, `"webgl2"`, or `"none"`: the wgpu backend in use.
     backend: RefCell<String>,
+    /// The loader's frame hook, called after each UI pass with whether egui
+    /// wants another frame (the loader holds an idle widget's frame requests).
+    on_frame: RefCell<Option<js_sys::Function>>,
+    /// UI passes run so far.
+    frames: Cell<u32>,
+    /// Whether the last pass used dark visuals.
+    dark: Cell<bool>,
 }
 
 impl Shared {
@@ -105,6 +112,16 @@ impl eframe::App for WebApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.app.ui(ui, frame);
+        let shared = &self.shared;
+        shared.frames.set(shared.frames.get().saturating_add(1));
+        shared.dark.set(ui.visuals().dark_mode);
+        let wants_more = ui.ctx().has_requested_repaint();
+        if let Ok(hook) = shared.on_frame.try_borrow()
+            && let Some(f) = hook.as_ref()
+            && let Err(e) = f.call1(&JsValue::NULL, &JsValue::from_bool(wants_more))
+        {
+            log::error!("Mat4 Lab: the frame hook threw: {e:?}");
+        }
         if self.shared.first_frame_ms.get().is_none() {
             let now = now_ms();
             self.shared.first_frame_ms.set(Some(now));
@@ -267,7 +284,36 @@ pub struct Widget {
     shared: Rc<Shared>,
 }
 
+/// Rows of a matrix as a JS array of arrays.
+fn rows_to_js(rows: [[f64; 4]; 4]) -> JsValue {
+    let out = js_sys::Array::new();
+    for row in rows {
+        let r = js_sys::Array::new();
+        for x in row {
+            r.push(&JsValue::from_f64(x));
+        }
+        out.push(&r);
+    }
+    out.into()
+}
+
 impl Widget {
+    fn replace_with(
+        &self,
+        options: Options,
+        rejected: &[OptionError],
+    ) -> Result<Vec<String>, JsError> {
+        {
+            let mut app = self
+                .runner
+                .app_mut::<WebApp>()
+                .ok_or_else(|| self.stopped())?;
+            app.app.replace_options(options);
+        }
+        self.shared.request_repaint();
+        Ok(rejected.iter().map(crate::rejected_message).collect())
+    }
+
     fn stopped(&self) -> JsError {
         match self.runner.panic_summary() {
             Some(p) => JsError::new(&format!("Mat4 Lab has crashed: {}", p.message())),
@@ -285,18 +331,88 @@ impl Widget {
             .runner
             .app_mut::<WebApp>()
             .ok_or_else(|| self.stopped())?;
-        let Some(rows) = app.app.matrix_rows() else {
-            return Ok(JsValue::NULL);
+        Ok(app.app.matrix_rows().map_or(JsValue::NULL, rows_to_js))
+    }
+
+    /// Replaces every option, leniently, as a new widget would start with
+    /// `options` (a bad one keeps its default); returns the messages about the
+    /// rejected ones. Used by `reset()` and to restore a saved state.
+    pub fn replace(&self, options: JsValue) -> Result<Vec<String>, JsError> {
+        let (options, rejected) = match js_to_json(&options) {
+            Ok(value) => crate::options_from_value(&value),
+            Err(e) => (Options::default(), vec![e]),
         };
-        let out = js_sys::Array::new();
-        for row in rows {
-            let r = js_sys::Array::new();
-            for x in row {
-                r.push(&JsValue::from_f64(x));
-            }
-            out.push(&r);
+        self.replace_with(options, &rejected)
+    }
+
+    /// Like [`Widget::replace`], from a query string (`embed.html`'s options).
+    #[wasm_bindgen(js_name = replaceFromQuery)]
+    pub fn replace_from_query(&self, query: String) -> Result<Vec<String>, JsError> {
+        let (options, rejected) = crate::options_from_query(&query);
+        self.replace_with(options, &rejected)
+    }
+
+    /// The query string of a share link (`?state=…`, the state JSON in base64url).
+    #[wasm_bindgen(js_name = shareQuery)]
+    pub fn share_query(&self) -> Result<String, JsError> {
+        let app = self
+            .runner
+            .app_mut::<WebApp>()
+            .ok_or_else(|| self.stopped())?;
+        Ok(crate::share_query(app.app.options()))
+    }
+
+    /// The checks of the accessibility mirror, as JSON text: `[[name, residual], …]`.
+    pub fn checks(&self) -> Result<String, JsError> {
+        let app = self
+            .runner
+            .app_mut::<WebApp>()
+            .ok_or_else(|| self.stopped())?;
+        let checks = crate::mirror_checks(app.app.options());
+        Ok(serde_json::json!(checks).to_string())
+    }
+
+    /// Pauses (`false`) or resumes (`true`) the widget's animation: while the
+    /// widget is off screen or the page hidden it requests no frames.
+    #[wasm_bindgen(js_name = setVisible)]
+    pub fn set_visible(&self, visible: bool) -> Result<(), JsError> {
+        {
+            let mut app = self
+                .runner
+                .app_mut::<WebApp>()
+                .ok_or_else(|| self.stopped())?;
+            app.app.set_visible(visible);
         }
-        Ok(out.into())
+        if visible {
+            self.shared.request_repaint();
+        }
+        Ok(())
+    }
+
+    /// Asks for one more frame (after the loader lets held frames go).
+    #[wasm_bindgen(js_name = requestRepaint)]
+    pub fn request_repaint(&self) {
+        self.shared.request_repaint();
+    }
+
+    /// Registers the frame hook, called after each UI pass with whether egui
+    /// wants another frame (`null` removes it).
+    #[wasm_bindgen(js_name = setFrameListener)]
+    pub fn set_frame_listener(&self, listener: Option<js_sys::Function>) {
+        if let Ok(mut slot) = self.shared.on_frame.try_borrow_mut() {
+            *slot = listener;
+        }
+    }
+
+    /// UI passes run so far.
+    pub fn frames(&self) -> u32 {
+        self.shared.frames.get()
+    }
+
+    /// Whether the last frame used dark visuals (`theme: "auto"` follows the page).
+    #[wasm_bindgen(js_name = darkMode)]
+    pub fn dark_mode(&self) -> bool {
+        self.shared.dark.get()
     }
 
     /// Sets options strictly: on an error nothing changes and the thrown `Error`
@@ -361,6 +477,7 @@ impl Widget {
     /// removes its canvas from the page.
     pub fn destroy(&self) {
         self.set_change_listener(None);
+        self.set_frame_listener(None);
         self.runner.destroy();
         if let Ok(mut ctx) = self.shared.ctx.try_borrow_mut() {
             *ctx = None;

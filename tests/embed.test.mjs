@@ -1,0 +1,510 @@
+// End-to-end tests of the embedding contract (issue #5), for one graphics
+// backend (MAT4LAB_GPU, as browser.test.mjs): the whole option vocabulary in
+// the three ways in, frames of off-screen and idle widgets, the accessibility
+// mirror, themes, share links, persistence, loading, and the example course page.
+// One browser for the file; the independent groups run on their own pages.
+
+import { describe, it, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launch, watch, waitForWidget, decodePng, pixelStats, writeOutput, BASE, GPU } from "./lib.mjs";
+
+const TIMEOUT = { timeout: 180_000 };
+const DEG = Math.PI / 180;
+let browser;
+const measurements = { backend: GPU };
+
+before(async () => {
+  browser = await launch(GPU);
+});
+after(async () => {
+  await writeOutput(`embed-${GPU}.json`, measurements);
+  await browser?.close();
+});
+
+async function openPage(path, { init } = {}) {
+  const page = await browser.context.newPage();
+  if (init) await page.addInitScript(init);
+  const log = watch(page);
+  await page.goto(BASE + path);
+  return { page, log };
+}
+
+// --- Independent math (tutorial sections 1-5), by rows: m[i][j] is M_ij. ---
+
+const I4 = () => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => (i === j ? 1 : 0)));
+const mul = (a, b) => a.map((row, i) => b[0].map((_, j) => row.reduce((s, _, k) => s + a[i][k] * b[k][j], 0)));
+const transpose = (a) => a[0].map((_, j) => a.map((row) => row[j]));
+const norm = (v) => v.map((x) => x / Math.hypot(...v));
+const cross = ([a, b, c], [x, y, z]) => [b * z - c * y, c * x - a * z, a * y - b * x];
+function rotation(axis, angle) {
+  const [x, y, z] = norm(axis);
+  const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
+  return [
+    [c + t * x * x, t * x * y - s * z, t * x * z + s * y, 0],
+    [t * x * y + s * z, c + t * y * y, t * y * z - s * x, 0],
+    [t * x * z - s * y, t * y * z + s * x, c + t * z * z, 0],
+    [0, 0, 0, 1],
+  ];
+}
+function translation([x, y, z]) {
+  const m = I4();
+  [m[0][3], m[1][3], m[2][3]] = [x, y, z];
+  return m;
+}
+/** [Rᵀ, −Rᵀ t; 0 1]: the inverse of a rigid T·R (section 3). */
+function rigidInverse(tr) {
+  const rt = transpose(tr.map((row) => [...row.slice(0, 3), 0]).slice(0, 3).concat([[0, 0, 0, 1]]));
+  const t = [tr[0][3], tr[1][3], tr[2][3]];
+  const m = rt.map((row) => [...row]);
+  for (let i = 0; i < 3; i++) m[i][3] = -(rt[i][0] * t[0] + rt[i][1] * t[1] + rt[i][2] * t[2]);
+  return m;
+}
+/** M = S Rᵀ with R = [u v u×v], S = [a b a×b] (section 4), homogenized. */
+function basis(u, v, a, b) {
+  const cols = (p, q) => {
+    const w = cross(p, q);
+    return [0, 1, 2].map((i) => [p[i], q[i], w[i], 0]).concat([[0, 0, 0, 1]]);
+  };
+  return mul(cols(a, b), transpose(cols(u, v)));
+}
+const mat = (text) => text.split(";").map((r) => r.trim().split(/[\s,]+/).map(Number));
+
+function assertClose(actual, expected, tol, what) {
+  assert.ok(Array.isArray(actual) && actual.length === 4, `${what}: 4 rows, got ${JSON.stringify(actual)}`);
+  for (let i = 0; i < 4; i++) {
+    for (let j = 0; j < 4; j++) {
+      assert.ok(
+        Math.abs(actual[i][j] - expected[i][j]) <= tol,
+        `${what}: M_${i}${j} = ${actual[i][j]}, expected ${expected[i][j]} (± ${tol})`,
+      );
+    }
+  }
+}
+
+// --- The vocabulary: every key of every lesson, in text form (data-*, query) and JSON form (mount()). ---
+
+const u = [0.6, 0.8, 0], v = [-0.8, 0.6, 0], a = [0, 0, 1], b = [1, 0, 0];
+const M_TEXT = "1 2 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1";
+const N_TEXT = "1 0 0 0.5; 3 1 0 0; 0 0 2 0; 0 0 0 1";
+const STEPS = [
+  { kind: "axis-angle", axis: "0 0 1", angle: "90deg" },
+  { kind: "translate", translation: [1, 2, 3] },
+  { kind: "matrix", m: "2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1" },
+  { kind: "inverse", of: { kind: "translate", translation: [0, 1, 0] } },
+  { kind: "basis", u: "1 0 0", v: "0 1 0", a: "0 1 0", b: "0 0 1" },
+];
+/** Every lesson: its keys as text and as JSON, what state() must hold, and matrix() computed here. */
+const LESSONS = {
+  "axis-angle": {
+    text: { axis: "1 2 2", angle: "20deg" },
+    json: { axis: [1, 2, 2], angle: "20deg" },
+    state: { axis: [1, 2, 2] },
+    expected: () => rotation([1, 2, 2], 20 * DEG),
+  },
+  homogeneous: {
+    text: { axis: "0,1,0", angle: "pi/3", translation: "1 -2 0.5" },
+    json: { axis: [0, 1, 0], angle: "pi/3", translation: [1, -2, 0.5] },
+    state: { axis: [0, 1, 0], translation: [1, -2, 0.5] },
+    expected: () => mul(translation([1, -2, 0.5]), rotation([0, 1, 0], Math.PI / 3)),
+  },
+  inverse: {
+    text: { axis: "1 0 0", angle: "30°", translation: "0 3 -1" },
+    json: { axis: [1, 0, 0], angle: "30°", translation: [0, 3, -1] },
+    state: { axis: [1, 0, 0], translation: [0, 3, -1] },
+    expected: () => rigidInverse(mul(translation([0, 3, -1]), rotation([1, 0, 0], 30 * DEG))),
+  },
+  basis: {
+    text: { u: u.join(" "), v: v.join(","), a: a.join(" "), b: b.join(" ") },
+    json: { u, v, a, b },
+    state: { u, v, a, b },
+    expected: () => basis(u, v, a, b),
+  },
+  multiply: {
+    text: { m: M_TEXT, n: N_TEXT, vector: "1 2 3 1" },
+    json: { m: mat(M_TEXT), n: mat(N_TEXT), vector: [1, 2, 3, 1] },
+    state: { m: mat(M_TEXT), n: mat(N_TEXT), vector: [1, 2, 3, 1] },
+    expected: () => mul(mat(M_TEXT), mat(N_TEXT)),
+  },
+  explore: {
+    text: { steps: JSON.stringify(STEPS) },
+    json: { steps: STEPS },
+    state: {},
+    expected: () =>
+      [
+        rotation([0, 0, 1], Math.PI / 2),
+        translation([1, 2, 3]),
+        mat("2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1"),
+        translation([0, -1, 0]),
+        basis([1, 0, 0], [0, 1, 0], [0, 1, 0], [0, 0, 1]),
+      ].reduce((composite, step) => mul(step, composite), I4()),
+  },
+};
+/** The keys of every lesson, in both forms (alternating values across lessons). */
+function commonKeys(k) {
+  return k % 2 === 0
+    ? { text: { theme: "dark", animate: "false", editable: "false", panels: "matrix checks" },
+        json: { theme: "dark", animate: false, editable: false, panels: ["matrix", "checks"] },
+        state: { theme: "dark", animate: false, editable: false, panels: ["matrix", "checks"] } }
+    : { text: { theme: "light", animate: "true", editable: "true", panels: "view,text" },
+        json: { theme: "light", animate: true, editable: true, panels: ["view", "text"] },
+        state: { theme: "light", animate: true, editable: true, panels: ["view", "text"] } };
+}
+
+/** Starts one widget of `lesson` through each way in, on `page`; returns their state() and matrix(). */
+async function threeWays(page, lesson, k) {
+  const c = LESSONS[lesson];
+  const common = commonKeys(k);
+  const text = { lesson, ...c.text, ...common.text };
+  const json = { lesson, ...c.json, ...common.json, persist: false };
+  return page.evaluate(
+    async ({ text, json, k }) => {
+      const { mount, mountFromQuery, autoMount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const make = (id) => {
+        const el = document.createElement("div");
+        el.id = id;
+        el.className = "widget";
+        main.append(el);
+        return el;
+      };
+      // 1. data-* attributes, auto-mounted.
+      const viaData = make(`data-${k}`);
+      viaData.dataset.mat4lab = "";
+      viaData.dataset.lazy = "false";
+      viaData.dataset.persist = "false";
+      for (const [key, value] of Object.entries(text)) viaData.dataset[key] = value;
+      // 2. mount() with JSON values.
+      const viaMount = make(`mount-${k}`);
+      // 3. the query string of embed.html.
+      const viaQuery = make(`query-${k}`);
+      const query = "?" + new URLSearchParams({ ...text, persist: "false" }).toString();
+      const [auto, w2, w3] = await Promise.all([autoMount(main), mount(viaMount, json), mountFromQuery(viaQuery, query)]);
+      const w1 = auto.find((w) => w.element === viaData);
+      const out = [w1, w2, w3].map((w) => ({ state: w.state(), matrix: w.matrix(), messages: w.messages }));
+      for (const w of [w1, w2, w3]) w.destroy();
+      for (const el of [viaData, viaMount, viaQuery]) el.remove();
+      return out;
+    },
+    { text, json, k },
+  );
+}
+
+describe(`Mat4 Lab embedding (${GPU})`, () => {
+  it("every option key of every lesson, through data-*, mount() and the query string, gives the same state() and the matrix computed here", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    let k = 0;
+    for (const [lesson, c] of Object.entries(LESSONS)) {
+      const ways = await threeWays(page, lesson, k);
+      const names = ["data-*", "mount()", "query"];
+      ways.forEach((w, i) => assert.deepEqual(w.messages, [], `${lesson} via ${names[i]}: no rejected option`));
+      // The three ways in are one parser: identical states and matrices, bit for bit.
+      assert.equal(JSON.stringify(ways[0].state), JSON.stringify(ways[1].state), `${lesson}: data-* and mount() states`);
+      assert.equal(JSON.stringify(ways[2].state), JSON.stringify(ways[1].state), `${lesson}: query and mount() states`);
+      assert.equal(JSON.stringify(ways[0].matrix), JSON.stringify(ways[1].matrix), `${lesson}: data-* and mount() matrices`);
+      assert.equal(JSON.stringify(ways[2].matrix), JSON.stringify(ways[1].matrix), `${lesson}: query and mount() matrices`);
+      // Against independent values.
+      const state = ways[1].state;
+      assert.equal(state.lesson, lesson);
+      for (const [key, value] of Object.entries({ ...c.state, ...commonKeys(k).state })) {
+        assert.deepEqual(state[key], value, `${lesson}: state().${key}`);
+      }
+      if (lesson === "explore") {
+        assert.deepEqual(state.steps.map((s) => s.kind), STEPS.map((s) => s.kind), "explore: the steps, in time order");
+        assert.ok(Math.abs(state.steps[0].angle - Math.PI / 2) < 1e-15, "explore: a step's angle in radians");
+      }
+      // Tolerance: a few ulps of f64 sums of products of numbers of size ~1-10.
+      assertClose(ways[1].matrix, c.expected(), 1e-12, `${lesson}: matrix()`);
+      k++;
+    }
+    // An angle given as a number of radians is kept bit for bit.
+    const angle = await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const el = document.createElement("div");
+      document.getElementById("sandbox").append(el);
+      const w = await mount(el, { lesson: "inverse", angle: 0.1 + 0.2, persist: false });
+      const out = w.state().angle;
+      w.destroy();
+      return out;
+    });
+    assert.equal(angle, 0.1 + 0.2);
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
+  it("off-screen, idle and paused widgets request no animation frames; prefers-reduced-motion starts still", TIMEOUT, async () => {
+    // Count every call of the page's requestAnimationFrame (the loader's gate sits on top of this).
+    const init = () => {
+      window.__raf = 0;
+      const raf = window.requestAnimationFrame.bind(window);
+      window.requestAnimationFrame = (cb) => {
+        window.__raf++;
+        return raf(cb);
+      };
+    };
+    const { page, log } = await openPage("sandbox.html", { init });
+    const frameCount = () => page.evaluate(() => window.__raf);
+    // A lazy widget below the fold, and a still one on screen.
+    await page.evaluate(async () => {
+      const { mount, autoMount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const still = document.createElement("div");
+      still.id = "still";
+      still.className = "widget";
+      const spacer = document.createElement("div");
+      spacer.id = "spacer";
+      spacer.style.setProperty("height", "3000px");
+      const later = document.createElement("div");
+      later.id = "later";
+      later.className = "widget";
+      later.dataset.mat4lab = "";
+      later.dataset.lesson = "basis";
+      main.append(still, spacer, later);
+      autoMount(main);
+      await mount(still, { lesson: "axis-angle", animate: false, persist: false });
+    });
+    await page.waitForFunction(() => document.getElementById("still").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    // Reserved before it starts: the lazy element has its height and a placeholder with a progress bar.
+    const lazy = await page.evaluate(() => {
+      const el = document.getElementById("later");
+      return { started: !!el.mat4lab, canvas: !!el.querySelector("canvas"), height: el.clientHeight, progress: !!el.querySelector(".mat4lab-loading progress") };
+    });
+    assert.deepEqual(lazy, { started: false, canvas: false, height: 540, progress: true }, "the widget below the fold waits");
+    // Let the first frames settle (fonts, the 3D pass), then count over 2 s.
+    await page.waitForTimeout(1500);
+    const idle0 = await frameCount();
+    const still0 = await page.evaluate(() => document.getElementById("still").mat4lab.stats);
+    await page.waitForTimeout(2000);
+    const idle1 = await frameCount();
+    const still1 = await page.evaluate(() => document.getElementById("still").mat4lab.stats);
+    measurements.idle_page_frames_per_s = (idle1 - idle0) / 2;
+    assert.equal(idle1 - idle0, 0, "an idle, paused widget and a not-yet-started one: no requestAnimationFrame calls in 2 s");
+    assert.equal(still1.frameRequests - still0.frameRequests, 0, "the still widget's own frame requests");
+
+    // set() wakes it for a frame, and the matrix follows.
+    await page.evaluate(() => document.getElementById("still").mat4lab.set({ angle: "50deg" }));
+    await page.waitForTimeout(500);
+    const still2 = await page.evaluate(() => document.getElementById("still").mat4lab.stats);
+    assert.ok(still2.frames > still1.frames, `set() paints (${still1.frames} → ${still2.frames} passes)`);
+
+    // An animating widget on screen requests frames; scrolled away it stops.
+    await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const el = document.createElement("div");
+      el.id = "spinning";
+      el.className = "widget";
+      document.getElementById("still").after(el);
+      await mount(el, { lesson: "axis-angle", animate: true, persist: false });
+    });
+    await page.waitForFunction(() => document.getElementById("spinning").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    const spin0 = await page.evaluate(() => document.getElementById("spinning").mat4lab.stats);
+    await page.waitForTimeout(1000);
+    const spin1 = await page.evaluate(() => document.getElementById("spinning").mat4lab.stats);
+    assert.ok(spin1.frames - spin0.frames >= 3, `the animation runs on screen (${spin1.frames - spin0.frames} passes in 1 s)`);
+    await page.evaluate(() => document.getElementById("spacer").scrollIntoView({ block: "center" }));
+    await page.waitForTimeout(800);
+    const off0 = await page.evaluate(() => ({ raf: window.__raf, s: document.getElementById("spinning").mat4lab.stats }));
+    await page.waitForTimeout(2000);
+    const off1 = await page.evaluate(() => ({ raf: window.__raf, s: document.getElementById("spinning").mat4lab.stats }));
+    assert.equal(off1.s.onScreen, false);
+    assert.equal(off1.s.frameRequests - off0.s.frameRequests, 0, "an animating widget off screen: no frame requests in 2 s");
+    assert.equal(off1.s.frames - off0.s.frames, 0, "… and no frames drawn");
+    assert.equal(off1.raf - off0.raf, 0, "the page as a whole: no requestAnimationFrame calls");
+
+    // Scrolled to, the lazy one starts (and the loader kept its size: no layout jump).
+    await waitForWidget(page, "#later");
+    const later = await page.evaluate(() => {
+      const el = document.getElementById("later");
+      return { height: el.clientHeight, placeholder: !!el.querySelector(".mat4lab-loading"), lesson: el.mat4lab.state().lesson };
+    });
+    assert.deepEqual(later, { height: 540, placeholder: false, lesson: "basis" });
+
+    // prefers-reduced-motion: animation off, unless the author asked for it.
+    await page.emulateMedia({ reducedMotion: "reduce" });
+    const motion = await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const out = [];
+      for (const options of [{ lesson: "axis-angle", persist: false }, { lesson: "axis-angle", animate: true, persist: false }]) {
+        const el = document.createElement("div");
+        document.getElementById("sandbox").prepend(el);
+        const w = await mount(el, options);
+        out.push(w.state().animate);
+        w.destroy();
+        el.remove();
+      }
+      return out;
+    });
+    assert.deepEqual(motion, [false, true], "reduced motion: still by default, animate: true wins");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
+  it("the accessibility mirror holds matrix() after set(), names the lesson, and is reachable with Tab; themes follow the page", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      for (const [id, theme] of [["auto", "auto"], ["light", "light"], ["dark", "dark"]]) {
+        const el = document.createElement("div");
+        el.id = id;
+        el.className = "widget";
+        main.append(el);
+        await mount(el, { lesson: "homogeneous", theme, persist: false });
+      }
+    });
+    for (const id of ["auto", "light", "dark"]) await waitForWidget(page, `#${id}`);
+    const r = await page.evaluate(() => {
+      const w = document.getElementById("auto").mat4lab;
+      w.set({ angle: "50deg", translation: [1 / 3, -2, 1e-7] });
+      const mirror = w.element.querySelector(".mat4lab-mirror");
+      const cells = [...mirror.querySelectorAll("tbody tr")].map((tr) => [...tr.querySelectorAll("td")]);
+      return {
+        matrix: w.matrix(),
+        values: cells.map((row) => row.map((td) => td.dataset.value)),
+        texts: cells.map((row) => row.map((td) => Number(td.textContent))),
+        colHeaders: [...mirror.querySelectorAll("thead th")].map((th) => th.textContent),
+        rowHeaders: [...mirror.querySelectorAll("tbody th")].map((th) => th.textContent),
+        checks: [...mirror.querySelectorAll(".mat4lab-mirror-checks li")].map((li) => li.textContent),
+        live: mirror.getAttribute("aria-live"),
+        label: w.element.querySelector("canvas").getAttribute("aria-label"),
+      };
+    });
+    assert.deepEqual(r.values, r.matrix.map((row) => row.map(String)), "the mirror's numbers are matrix()'s, exactly");
+    assertClose(r.texts, r.matrix, 5e-6 * 3, "the mirror's visible text (6 significant digits)");
+    assert.deepEqual(r.colHeaders, ["column 0", "column 1", "column 2", "column 3"]);
+    assert.deepEqual(r.rowHeaders, ["row 0", "row 1", "row 2", "row 3"]);
+    assert.ok(r.checks.some((c) => /det M = 1\.000000/.test(c)), `the checks: ${r.checks}`);
+    assert.equal(r.live, "polite");
+    assert.match(r.label, /Homogeneous coordinates/, "the canvas's aria-label names the lesson");
+    // Tab from the top of the page reaches the first widget's mirror, which then shows itself.
+    await page.evaluate(() => {
+      const start = document.createElement("button");
+      start.textContent = "before the widgets";
+      document.getElementById("sandbox").prepend(start);
+      start.focus();
+    });
+    await page.keyboard.press("Tab");
+    const focused = await page.evaluate(() => {
+      const el = document.activeElement;
+      return { mirror: el.classList.contains("mat4lab-mirror"), width: el.getBoundingClientRect().width, widget: el.parentElement.id };
+    });
+    assert.deepEqual({ ...focused, width: focused.width > 100 }, { mirror: true, width: true, widget: "auto" });
+
+    // Themes: auto follows prefers-color-scheme, light and dark are forced.
+    const schemes = async () => page.evaluate(() => ["auto", "light", "dark"].map((id) => document.getElementById(id).mat4lab.colorScheme));
+    const until = async (want) => {
+      for (let t = 0; t < 50; t++) {
+        const got = await schemes();
+        if (JSON.stringify(got) === JSON.stringify(want)) return got;
+        await page.waitForTimeout(100);
+      }
+      return schemes();
+    };
+    await page.emulateMedia({ colorScheme: "dark" });
+    assert.deepEqual(await until(["dark", "light", "dark"]), ["dark", "light", "dark"], "prefers-color-scheme: dark");
+    await page.emulateMedia({ colorScheme: "light" });
+    assert.deepEqual(await until(["light", "light", "dark"]), ["light", "light", "dark"], "prefers-color-scheme: light");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
+  it("a share link reproduces the view bit for bit in embed.html", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    const r = await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const el = document.createElement("div");
+      el.className = "widget";
+      document.getElementById("sandbox").append(el);
+      const w = await mount(el, { lesson: "inverse", persist: false, panels: ["matrix", "view"] });
+      w.set({ angle: 0.1 + 0.2, axis: [1 / 3, 2 / 7, 1e-5], translation: [Math.PI, -1e-300, 5e-324] });
+      return { link: w.shareLink(), state: JSON.stringify(w.state()), matrix: JSON.stringify(w.matrix()) };
+    });
+    assert.ok(r.link.startsWith(`${BASE}embed.html?state=`), r.link);
+    assert.match(new URL(r.link).searchParams.get("state"), /^[A-Za-z0-9_-]+$/, "base64url, no padding");
+    const other = await browser.context.newPage();
+    const otherLog = watch(other);
+    await other.goto(r.link);
+    await waitForWidget(other, "#mat4lab");
+    const back = await other.evaluate(() => {
+      const w = document.getElementById("mat4lab").mat4lab;
+      return { state: JSON.stringify(w.state()), matrix: JSON.stringify(w.matrix()), messages: w.messages };
+    });
+    assert.deepEqual(back.messages, []);
+    assert.equal(back.state, r.state, "state() round-trips exactly");
+    assert.equal(back.matrix, r.matrix, "matrix() round-trips exactly");
+    assert.deepEqual([...log.errors, ...otherLog.errors], [], "console errors");
+    await Promise.all([page.close(), other.close()]);
+  });
+
+  it("state survives a reload unless persist is false; reset() restores the author's options; destroy() then mount() works", TIMEOUT, async () => {
+    const angleOf = (page) => page.evaluate(() => document.getElementById("mat4lab").mat4lab.state().angle);
+    const { page, log } = await openPage("embed.html?lesson=axis-angle&angle=30deg&animate=false");
+    await waitForWidget(page, "#mat4lab");
+    await page.evaluate(() => document.getElementById("mat4lab").mat4lab.set({ angle: "50deg" }));
+    await page.reload();
+    await waitForWidget(page, "#mat4lab");
+    assert.ok(Math.abs((await angleOf(page)) - 50 * DEG) < 1e-15, "the reload restored 50deg");
+    await page.evaluate(() => document.getElementById("mat4lab").mat4lab.reset());
+    assert.ok(Math.abs((await angleOf(page)) - 30 * DEG) < 1e-15, "reset() gave back 30deg");
+    await page.reload();
+    await waitForWidget(page, "#mat4lab");
+    assert.ok(Math.abs((await angleOf(page)) - 30 * DEG) < 1e-15, "and forgot the saved state");
+
+    // persist=false: nothing is kept.
+    await page.goto(BASE + "embed.html?lesson=axis-angle&angle=30deg&animate=false&persist=false");
+    await waitForWidget(page, "#mat4lab");
+    await page.evaluate(() => document.getElementById("mat4lab").mat4lab.set({ angle: "50deg" }));
+    await page.reload();
+    await waitForWidget(page, "#mat4lab");
+    assert.ok(Math.abs((await angleOf(page)) - 30 * DEG) < 1e-15, "persist=false: the reload starts from the author's options");
+
+    // destroy(), then a new mount() on the same element.
+    const again = await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const el = document.getElementById("mat4lab");
+      el.mat4lab.destroy();
+      const gone = !el.querySelector("canvas") && !el.mat4lab && !el.querySelector(".mat4lab-mirror");
+      const w = await mount(el, { lesson: "basis", persist: false });
+      return { gone, lesson: w.state().lesson, same: el.mat4lab === w, canvases: el.querySelectorAll("canvas").length };
+    });
+    assert.deepEqual(again, { gone: true, lesson: "basis", same: true, canvases: 1 });
+    await waitForWidget(page, "#mat4lab");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
+  it("the example course page: every lesson renders, one wasm download, nothing from other origins, no console errors under a strict CSP", TIMEOUT, async () => {
+    const page = await browser.context.newPage();
+    const log = watch(page);
+    const downloads = [];
+    page.on("response", async (r) => {
+      // Content-Length (the server sends it): a streamed body is not always kept by the browser.
+      const length = Number(r.headers()["content-length"]);
+      const bytes = Number.isFinite(length) ? length : (await r.body().catch(() => Buffer.alloc(0))).length;
+      downloads.push({ url: r.url(), main: r.frame() === page.mainFrame(), bytes, csp: r.headers()["content-security-policy"] });
+    });
+    const started = Date.now();
+    await page.goto(BASE + "course.html");
+    const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
+    assert.equal(ids.length, 6, "one widget per lesson");
+    for (const id of ids) await waitForWidget(page, `#${id}`);
+    const iframe = page.frame({ url: /embed\.html/ });
+    await iframe.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    measurements.course_all_rendered_ms = Date.now() - started;
+    const lessons = await page.evaluate((ids) => ids.map((id) => document.getElementById(id).mat4lab.state().lesson), ids);
+    assert.deepEqual(lessons.sort(), ["axis-angle", "basis", "explore", "homogeneous", "inverse", "multiply"]);
+    for (const id of ids) {
+      const img = decodePng(await page.locator(`#${id} canvas`).screenshot());
+      const s = pixelStats(img);
+      assert.ok(s.std > 8 && s.colours > 64, `#${id} looks blank: luma std ${s.std.toFixed(1)}, ${s.colours} colours`);
+    }
+    await page.waitForTimeout(300);
+    const wasm = downloads.filter((d) => d.main && d.url.endsWith(".wasm"));
+    assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);
+    assert.match(downloads.find((d) => d.url.endsWith("course.html"))?.csp ?? "", /script-src 'self' 'wasm-unsafe-eval'/, "the server's CSP header");
+    measurements.course_bytes_main_frame = downloads.filter((d) => d.main).reduce((s, d) => s + d.bytes, 0);
+    measurements.course_bytes_with_iframe = downloads.reduce((s, d) => s + d.bytes, 0);
+    assert.deepEqual(log.foreign, [], "requests that left the origin");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+});
