@@ -189,6 +189,16 @@ async function threeWays(page, lesson, k) {
   );
 }
 
+/** An init script: counts every call of the page's requestAnimationFrame (the loader's gate sits on top). */
+function countFrames() {
+  window.__raf = 0;
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) => {
+    window.__raf++;
+    return raf(cb);
+  };
+}
+
 describe(`Mat4 Lab embedding (${GPU})`, () => {
   it("every option key of every lesson, through data-*, mount() and the query string, gives the same state() and the matrix computed here", TIMEOUT, async () => {
     const { page, log } = await openPage("sandbox.html");
@@ -232,16 +242,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("off-screen, idle and paused widgets request no animation frames; prefers-reduced-motion starts still", TIMEOUT, async () => {
-    // Count every call of the page's requestAnimationFrame (the loader's gate sits on top of this).
-    const init = () => {
-      window.__raf = 0;
-      const raf = window.requestAnimationFrame.bind(window);
-      window.requestAnimationFrame = (cb) => {
-        window.__raf++;
-        return raf(cb);
-      };
-    };
-    const { page, log } = await openPage("sandbox.html", { init });
+    const { page, log } = await openPage("sandbox.html", { init: countFrames });
     const frameCount = () => page.evaluate(() => window.__raf);
     // A lazy widget below the fold, and a still one on screen.
     await page.evaluate(async () => {
@@ -296,10 +297,14 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       await mount(el, { lesson: "axis-angle", animate: true, persist: false });
     });
     await page.waitForFunction(() => document.getElementById("spinning").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    // A software rasterizer on a loaded machine can be slow: up to 10 s for 3 passes.
     const spin0 = await page.evaluate(() => document.getElementById("spinning").mat4lab.stats);
-    await page.waitForTimeout(1000);
-    const spin1 = await page.evaluate(() => document.getElementById("spinning").mat4lab.stats);
-    assert.ok(spin1.frames - spin0.frames >= 3, `the animation runs on screen (${spin1.frames - spin0.frames} passes in 1 s)`);
+    let spin1 = spin0;
+    for (let t = 0; t < 40 && spin1.frames - spin0.frames < 3; t++) {
+      await page.waitForTimeout(250);
+      spin1 = await page.evaluate(() => document.getElementById("spinning").mat4lab.stats);
+    }
+    assert.ok(spin1.frames - spin0.frames >= 3, `the animation runs on screen (${spin1.frames - spin0.frames} passes; ${JSON.stringify(spin1)})`);
     await page.evaluate(() => document.getElementById("spacer").scrollIntoView({ block: "center" }));
     await page.waitForTimeout(800);
     const off0 = await page.evaluate(() => ({ raf: window.__raf, s: document.getElementById("spinning").mat4lab.stats }));
@@ -474,6 +479,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
 
   it("the example course page: every lesson renders, one wasm download, nothing from other origins, no console errors under a strict CSP", TIMEOUT, async () => {
     const page = await browser.context.newPage();
+    await page.addInitScript(countFrames);
     const log = watch(page);
     const downloads = [];
     page.on("response", async (r) => {
@@ -497,7 +503,14 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       const s = pixelStats(img);
       assert.ok(s.std > 8 && s.colours > 64, `#${id} looks blank: luma std ${s.std.toFixed(1)}, ${s.colours} colours`);
     }
-    await page.waitForTimeout(300);
+    // Everything drawn and idle: the page (and the iframe) requests no frames.
+    await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+    await page.waitForTimeout(1500);
+    const frames0 = [await page.evaluate(() => window.__raf), await iframe.evaluate(() => window.__raf)];
+    await page.waitForTimeout(2000);
+    const frames1 = [await page.evaluate(() => window.__raf), await iframe.evaluate(() => window.__raf)];
+    measurements.course_idle_frames_per_s = (frames1[0] - frames0[0] + frames1[1] - frames0[1]) / 2;
+    assert.deepEqual([frames1[0] - frames0[0], frames1[1] - frames0[1]], [0, 0], "idle course page: requestAnimationFrame calls in 2 s (page, iframe)");
     const wasm = downloads.filter((d) => d.main && d.url.endsWith(".wasm"));
     assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);
     assert.match(downloads.find((d) => d.url.endsWith("course.html"))?.csp ?? "", /script-src 'self' 'wasm-unsafe-eval'/, "the server's CSP header");

@@ -38,10 +38,33 @@ export interface Mat4LabOptions {
   animate?: boolean | "true" | "false";
   editable?: boolean | "true" | "false";
   panels?: PanelId[] | string;
+  /**
+   * Loader only (not in state()): keep this widget's state in `localStorage`
+   * (keyed by page path and element id or index) so it survives a reload.
+   * Default true; `data-persist="false"`, `?persist=false` turn it off.
+   */
+  persist?: boolean | "true" | "false";
+  /**
+   * Loader only: start when the element scrolls near the viewport. Default true
+   * for auto-mounted elements (`data-lazy="false"` starts at once), false for mount().
+   */
+  lazy?: boolean | "true" | "false";
 }
 
 /** The state of a widget: JSON options that reproduce its view exactly (numbers bit for bit). */
-export type Mat4LabState = Mat4LabOptions & { lesson: Lesson };
+export type Mat4LabState = Omit<Mat4LabOptions, "persist" | "lazy"> & { lesson: Lesson };
+
+/** Frame statistics of a widget (see `Mat4LabWidget.stats`). */
+export interface Mat4LabFrameStats {
+  /** UI passes run so far. */
+  frames: number;
+  /** Native `requestAnimationFrame` calls made for this widget so far. */
+  frameRequests: number;
+  /** Whether the widget is on screen (frames are held while it is not). */
+  onScreen: boolean;
+  /** Whether its next frame is being held (off screen, or idle). */
+  held: boolean;
+}
 
 /** A running widget. */
 export interface Mat4LabWidget {
@@ -71,7 +94,23 @@ export interface Mat4LabWidget {
   readonly messages: string[];
   /** `performance.now()` of the first rendered frame, `undefined` before it. */
   readonly firstFrameMs: number | undefined;
-  /** Stops the widget and frees its canvas and GPU resources. */
+  /**
+   * Back to the author's options (those of mount(), data-* or the query string),
+   * forgetting the saved state. Does not fire "change".
+   */
+  reset(): void;
+  /**
+   * A URL of `embed.html` (beside mat4lab.js) that reproduces this view exactly:
+   * `embed.html?state=<base64url of the state JSON>`; numbers round-trip bit for bit.
+   */
+  shareLink(): string;
+  /** Copies `shareLink()` to the clipboard; resolves with the link. */
+  copyLink(): Promise<string>;
+  /** The colours drawn with now: `theme: "auto"` follows `prefers-color-scheme`. */
+  readonly colorScheme: "light" | "dark";
+  /** Frame statistics (no frames are requested while off screen or idle). */
+  readonly stats: Mat4LabFrameStats;
+  /** Stops the widget and frees its canvas and GPU resources; a later mount() on the element works. */
   destroy(): void;
 }
 
@@ -83,13 +122,23 @@ export interface Mat4LabWidget {
  */
 export function mount(element: Element | string, options?: Mat4LabOptions): Promise<Mat4LabWidget>;
 
-/** Like `mount()`, with options from a query string (`"?lesson=axis-angle&angle=30deg"`), parsed as text. */
+/**
+ * Like `mount()`, with options from a query string (`"?lesson=axis-angle&angle=30deg"`),
+ * parsed as text; or a share link's `"?state=…"` (see `shareLink()`), read exactly.
+ */
 export function mountFromQuery(element: Element | string, query?: string): Promise<Mat4LabWidget>;
 
-/** Mounts every `[data-mat4lab]` element under `root` that has no widget yet. */
+/**
+ * Mounts every `[data-mat4lab]` element under `root` that has no widget yet, each
+ * when it scrolls near the viewport (`data-lazy="false"`: at once); every element's
+ * size is reserved, with a download progress bar, until its widget starts.
+ */
 export function autoMount(root?: ParentNode): Promise<Mat4LabWidget[]>;
 
-/** Resolves with the auto-mounted widgets once every `[data-mat4lab]` element of the page has started or failed. */
+/**
+ * Resolves with the auto-mounted widgets once every `[data-mat4lab]` element of the
+ * page has started or failed (widgets start as they scroll into view).
+ */
 export const ready: Promise<Mat4LabWidget[]>;
 
 declare global {
