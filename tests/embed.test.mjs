@@ -423,6 +423,16 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       w.set({ angle: 0.1 + 0.2, axis: [1 / 3, 2 / 7, 1e-5], translation: [Math.PI, -1e-300, 5e-324] });
       return { link: w.shareLink(), state: JSON.stringify(w.state()), matrix: JSON.stringify(w.matrix()) };
     });
+    // The mirror's "Copy a link" button: copies it, or shows it when there is no clipboard.
+    await page.context().grantPermissions(["clipboard-read", "clipboard-write"], { origin: new URL(BASE).origin });
+    await page.locator(".mat4lab-copy-link").focus();
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => document.querySelector(".mat4lab-copy-link + [role=status]").textContent !== "");
+    const copied = await page.evaluate(async () => {
+      const status = document.querySelector(".mat4lab-copy-link + [role=status]").textContent.trim();
+      return status === "Copied." ? navigator.clipboard.readText() : status;
+    });
+    assert.equal(copied, r.link, "the copied link");
     assert.ok(r.link.startsWith(`${BASE}embed.html?state=`), r.link);
     assert.match(new URL(r.link).searchParams.get("state"), /^[A-Za-z0-9_-]+$/, "base64url, no padding");
     const other = await browser.context.newPage();

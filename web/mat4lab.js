@@ -419,7 +419,7 @@ function createMirror(element) {
   return box;
 }
 
-function renderMirror(box, { lesson, rows, checks }) {
+function renderMirror(box, { lesson, rows, checks, shareLink }) {
   const title = LESSON_TITLES[lesson] ?? lesson;
   box.setAttribute("aria-label", `Mat4 Lab, ${title}: the matrix and checks as text`);
   const parts = [];
@@ -470,6 +470,24 @@ function renderMirror(box, { lesson, rows, checks }) {
     }
     parts.push(list);
   }
+  // The share action, for keyboard and screen-reader users (and anyone who tabs here).
+  const share = document.createElement("p");
+  const button = document.createElement("button");
+  button.type = "button";
+  button.className = "mat4lab-copy-link";
+  button.textContent = "Copy a link to this view";
+  const status = document.createElement("span");
+  status.setAttribute("role", "status");
+  button.addEventListener("click", () => {
+    const link = shareLink();
+    navigator.clipboard?.writeText(link).then(
+      () => (status.textContent = " Copied."),
+      // No clipboard (permissions, an insecure origin): show the link to copy by hand.
+      () => (status.textContent = ` ${link}`),
+    ) ?? (status.textContent = ` ${link}`);
+  });
+  share.append(button, status);
+  parts.push(share);
   box.replaceChildren(...parts);
 }
 
@@ -645,7 +663,12 @@ class Mat4LabWidget {
     const state = JSON.parse(w.state());
     const title = LESSON_TITLES[state.lesson] ?? state.lesson;
     this.#canvas.setAttribute("aria-label", `Mat4 Lab, ${title} lesson: interactive 4×4 matrix widget`);
-    renderMirror(this.#mirror, { lesson: state.lesson, rows: w.matrix(), checks: JSON.parse(w.checks()) });
+    renderMirror(this.#mirror, {
+      lesson: state.lesson,
+      rows: w.matrix(),
+      checks: JSON.parse(w.checks()),
+      shareLink: () => this.shareLink(),
+    });
   }
 
   /** After set(), reset(): save, mirror, and a frame. */
