@@ -53,7 +53,19 @@ pub enum InverseError {
     /// An entry is NaN or infinite.
     #[error("the matrix has an entry that is not a finite number")]
     NonFinite,
+    /// The inverse computed in f64 is dominated by rounding: `M M⁻¹` misses `I`.
+    #[error(
+        "the matrix is nearly singular: computed in f64, its inverse misses M M⁻¹ = I by {residual:e} (more than {NEARLY_SINGULAR_RESIDUAL:e}), so it would be rounding noise"
+    )]
+    NearlySingular {
+        /// `max |(M M⁻¹ − I)_ij|` (or of `M⁻¹ M`), whichever is larger.
+        residual: f64,
+    },
 }
+
+/// Largest residual `|M M⁻¹ − I|` that [`general_inverse`] accepts; above it the
+/// computed inverse is dominated by rounding (condition number beyond ~1e10).
+pub const NEARLY_SINGULAR_RESIDUAL: f64 = 1e-6;
 
 /// The transpose `Mᵀ` of a 3 × 3 matrix: `(Mᵀ)_ij = M_ji` (tutorial section 3).
 ///
@@ -163,8 +175,14 @@ pub fn rigid_inverse(tm: &DMat4, tol: f64) -> Result<RigidInverse, RigidError> {
 /// The general inverse `M⁻¹` (by cofactors, as glam computes it), for
 /// comparison with the rigid one; an error for a singular matrix.
 ///
-/// A matrix counts as singular when `|det M| ≤ 1e-12 · s⁴`, where `s` is its
-/// largest absolute entry: below that, the inverse is dominated by rounding.
+/// A matrix counts as singular when its determinant is 0, and as nearly
+/// singular when the computed inverse misses `M M⁻¹ = I` by more than
+/// [`NEARLY_SINGULAR_RESIDUAL`]. When the determinant itself overflows or
+/// underflows (entries near 1e±80 and beyond), each row is first scaled by a
+/// power of two, which is exact in binary floating point.
+///
+/// (Until issue #8 the test was `|det M| ≤ 1e-12 · s⁴` with `s` the largest
+/// entry, which called a translation by 1000, of determinant 1, singular.)
 ///
 /// ```
 /// use mat4lab_core::inverse::general_inverse;
@@ -172,24 +190,76 @@ pub fn rigid_inverse(tm: &DMat4, tol: f64) -> Result<RigidInverse, RigidError> {
 /// let m = DMat4::from_scale(DVec3::new(2.0, 4.0, 8.0));
 /// assert_approx_eq!(general_inverse(&m).unwrap() * m, DMat4::IDENTITY);
 /// assert!(general_inverse(&DMat4::ZERO).is_err());
+/// let far = DMat4::from_translation(DVec3::new(1e30, 0.0, 0.0));
+/// assert_eq!(general_inverse(&far).unwrap(), DMat4::from_translation(DVec3::new(-1e30, 0.0, 0.0)));
 /// ```
 pub fn general_inverse(m: &DMat4) -> Result<DMat4, InverseError> {
     if !m.is_finite() {
         return Err(InverseError::NonFinite);
     }
-    let det = m.determinant();
-    let scale = m
-        .to_cols_array()
-        .iter()
-        .fold(0.0_f64, |s, x| s.max(x.abs()));
-    if !(det.abs() > 1e-12 * scale.powi(4)) || !det.is_finite() {
-        return Err(InverseError::Singular { det });
+    // The inverse and its residual, when the determinant is a usable number.
+    let attempt = |x: &DMat4| -> Option<(DMat4, f64)> {
+        let det = x.determinant();
+        if !(det.abs() > 0.0) || !det.is_finite() {
+            return None;
+        }
+        let inv = x.inverse();
+        if !inv.is_finite() {
+            return None;
+        }
+        Some((inv, residual(x, &inv).max(residual(&inv, x))))
+    };
+    let accept = |(inv, miss): (DMat4, f64)| {
+        if miss <= NEARLY_SINGULAR_RESIDUAL {
+            Ok(inv)
+        } else {
+            Err(InverseError::NearlySingular { residual: miss })
+        }
+    };
+    if let Some(found) = attempt(m) {
+        return accept(found);
     }
-    let inv = m.inverse();
+    let singular = InverseError::Singular {
+        det: m.determinant(),
+    };
+    // Row equilibration: D M with D = diag(2^-e_i) brings each row's largest
+    // entry near 1; powers of two scale exactly, and M⁻¹ = (D M)⁻¹ D.
+    let mut rows = crate::rows(m);
+    let mut exponents = [0i32; 4];
+    for (row, e) in rows.iter_mut().zip(&mut exponents) {
+        let largest = row.iter().fold(0.0_f64, |s, x| s.max(x.abs()));
+        if largest == 0.0 {
+            return Err(singular);
+        }
+        // The exponent of a finite non-zero f64 is within ±1075: the cast is lossless.
+        #[allow(clippy::cast_possible_truncation)]
+        let exponent = largest.log2().round() as i32;
+        *e = exponent;
+        for x in row.iter_mut() {
+            *x = times_pow2(*x, -exponent);
+        }
+    }
+    let Some(found) = attempt(&crate::from_rows(rows)) else {
+        return Err(singular);
+    };
+    let mut inv = crate::rows(&accept(found)?);
+    for row in &mut inv {
+        for (x, e) in row.iter_mut().zip(exponents) {
+            *x = times_pow2(*x, -e);
+        }
+    }
+    let inv = crate::from_rows(inv);
     if !inv.is_finite() {
-        return Err(InverseError::Singular { det });
+        return Err(singular);
     }
     Ok(inv)
+}
+
+/// `x · 2^e`, exact unless the result overflows or goes subnormal; in two
+/// halves, so that `2^e` itself stays in range for `|e|` up to about 2000.
+fn times_pow2(x: f64, e: i32) -> f64 {
+    let half = e / 2;
+    x * 2f64.powi(half) * 2f64.powi(e - half)
 }
 
 /// The residual `max |(M M⁻¹ − I)_ij|` of a claimed inverse: how far the

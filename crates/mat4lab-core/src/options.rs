@@ -411,6 +411,7 @@ impl Options {
         let mut next = self.clone();
         next.set_unvalidated(key, value)?;
         next.validate_basis(&[key])?;
+        next.validate_finite(&[key])?;
         *self = next;
         Ok(())
     }
@@ -524,8 +525,15 @@ impl Options {
                 self.panels = panels;
             }
             other => {
+                // Found by the fuzzer: `?=x` or `{"": …}` gave `option '': …`,
+                // which names nothing; say that the name is empty.
+                let name = if other.is_empty() {
+                    "(empty name)"
+                } else {
+                    other
+                };
                 return Err(OptionError::new(
-                    other,
+                    name,
                     format!("unknown option; known options are {}", KEYS.join(", ")),
                 ));
             }
@@ -548,6 +556,7 @@ impl Options {
         // The basis pairs are checked as wholes, so u and v may change together.
         let keys: Vec<&str> = pairs.iter().map(|(k, _)| *k).collect();
         next.validate_basis(&keys)?;
+        next.validate_finite(&keys)?;
         *self = next;
         Ok(())
     }
@@ -575,6 +584,48 @@ impl Options {
             }
         }
         Ok(())
+    }
+
+    /// Checks that the lesson's result (and, for `multiply`, every product the
+    /// lesson shows) is finite: each entry may be as large as f64 allows, but
+    /// a product of two 1e200 entries is not a number the lesson can show.
+    ///
+    /// The error names the changed keys of the current lesson, or `lesson`.
+    fn validate_finite(&self, changed: &[&str]) -> Result<(), OptionError> {
+        let finite = match self.lesson {
+            Lesson::Multiply => {
+                let (m, n) = (crate::from_rows(self.m), crate::from_rows(self.n));
+                let v = glam::DVec4::from_array(self.vector);
+                let mn = m * n;
+                [mn * v, m * v, n * v].iter().all(|x| x.is_finite()) && mn.is_finite()
+            }
+            _ => self.result().is_none_or(|r| r.is_finite()),
+        };
+        if finite {
+            return Ok(());
+        }
+        let lesson = self.lesson;
+        let keys: Vec<&str> = changed
+            .iter()
+            .copied()
+            .filter(|k| key_lessons(k).is_some_and(|ls| ls.contains(&lesson)))
+            .collect();
+        let key = if keys.is_empty() {
+            "lesson".to_owned()
+        } else {
+            keys.join(", ")
+        };
+        let what = match lesson {
+            Lesson::Multiply => "M N, M v or N v",
+            Lesson::Explore => "the composite of the steps",
+            _ => "the lesson's matrix",
+        };
+        Err(OptionError::new(
+            &key,
+            format!(
+                "with this value {what} overflows (an entry beyond ±1.8e308, the largest f64); use smaller numbers"
+            ),
+        ))
     }
 
     /// Builds options for a new widget: every good option is applied, each bad

@@ -7,7 +7,7 @@
 
 mod common;
 
-use mat4lab_core::options::{KEYS, Options};
+use mat4lab_core::options::{KEYS, OptionError, Options, step_from_json};
 use mat4lab_core::parse::{parse_angle, parse_matrix4, parse_number, parse_vector};
 use proptest::prelude::*;
 use serde_json::{Value, json};
@@ -104,6 +104,10 @@ fn check_state(o: &Options) -> Result<(), TestCaseError> {
         "accepted state without a result: {o:?}"
     );
     prop_assert!(o.angle_rad.is_finite() && o.axis.is_finite() && o.translation.is_finite());
+    prop_assert!(
+        o.result().is_some_and(|r| r.is_finite()),
+        "accepted state with a non-finite result: {o:?}"
+    );
     let text = o.to_json().to_string();
     let back =
         Options::from_json(&text).map_err(|e| TestCaseError::fail(format!("{e}\n{text}")))?;
@@ -137,11 +141,49 @@ fn mutate(state: Value, key: String, value: Value, drop: bool) -> Value {
     Value::Object(map)
 }
 
-proptest! {
-    #![proptest_config(common::config(512))]
+/// Every message is bounded: a huge or hostile value is shortened, never echoed whole.
+const MAX_MESSAGE_CHARS: usize = 2000;
 
-    #[test]
-    fn parsers_never_panic(text in any_text()) {
+fn check_error(e: &OptionError) -> Result<(), TestCaseError> {
+    prop_assert!(!e.message.is_empty() && !e.key.is_empty(), "{e:?}");
+    prop_assert!(
+        e.to_string().chars().count() <= MAX_MESSAGE_CHARS,
+        "message of {} characters",
+        e.to_string().chars().count()
+    );
+    Ok(())
+}
+
+/// A query string built from pairs, each part percent-encoded or not, with
+/// stray `&`, `=`, `%` and `+` between them.
+fn query_text() -> impl Strategy<Value = String> {
+    let part = prop_oneof![
+        option_key(),
+        grammar_text(),
+        any_text(),
+        Just("30%C2%B0".to_owned()),
+        Just("%zz%".to_owned()),
+        Just("0+0+1".to_owned()),
+        Just("%".to_owned()),
+        Just("%F0%9F".to_owned()),
+    ];
+    prop::collection::vec((part.clone(), part, any::<bool>()), 0..6).prop_map(|pairs| {
+        let mut q = String::from("?");
+        for (k, v, encode) in pairs {
+            let v = if encode {
+                v.bytes().map(|b| format!("%{b:02X}")).collect()
+            } else {
+                v
+            };
+            q.push_str(&format!("{k}={v}&"));
+        }
+        q
+    })
+}
+
+#[test]
+fn parsers_never_panic() {
+    common::fuzz("number/angle/vector parser", 512, any_text(), |text| {
         check_number(parse_number(&text))?;
         check_number(parse_angle(&text))?;
         match parse_vector::<3>(&text) {
@@ -157,29 +199,52 @@ proptest! {
             Err(e) => prop_assert!(!e.message.is_empty()),
         }
         // Error positions point inside the text (or just past its end).
-        if let Err(e) = parse_number(&text) && let Some(p) = e.position {
-            prop_assert!(p <= text.chars().count(), "{e} in {text:?}");
+        let n = text.chars().count();
+        for r in [parse_number(&text), parse_angle(&text)] {
+            if let Err(e) = r
+                && let Some(p) = e.position
+            {
+                prop_assert!(p <= n, "{e} in {text:?}");
+            }
         }
-    }
+        if let Err(e) = parse_vector::<3>(&text)
+            && let Some(p) = e.position
+        {
+            prop_assert!(p <= n, "{e} in {text:?}");
+        }
+        Ok(())
+    });
+}
 
-    #[test]
-    fn matrices_from_grammar_rows(rows in prop::collection::vec(grammar_text(), 4)) {
+#[test]
+fn matrices_from_grammar_rows() {
+    let rows = prop::collection::vec(grammar_text(), 4);
+    common::fuzz("matrix parser", 256, rows, |rows| {
         let text = rows.join(";");
         match parse_matrix4(&text) {
             Ok(m) => prop_assert!(m.iter().flatten().all(|x| x.is_finite())),
-            Err(e) => prop_assert!(!e.message.is_empty()),
+            Err(e) => {
+                prop_assert!(!e.message.is_empty());
+                if let Some(p) = e.position {
+                    prop_assert!(p <= text.chars().count(), "{e} in {text:?}");
+                }
+            }
         }
-    }
+        Ok(())
+    });
+}
 
-    #[test]
-    fn strict_set_changes_nothing_on_error(pairs in prop::collection::vec((option_key(), option_value()), 1..6)) {
+#[test]
+fn strict_set_changes_nothing_on_error() {
+    let pairs = prop::collection::vec((option_key(), option_value()), 1..6);
+    common::fuzz("set() (strict options)", 512, pairs, |pairs| {
         let mut o = Options::default();
         for (key, value) in &pairs {
             let before = o.clone();
             match o.set(key, value) {
                 Ok(()) => check_state(&o)?,
                 Err(e) => {
-                    prop_assert!(!e.message.is_empty() && !e.to_string().is_empty());
+                    check_error(&e)?;
                     prop_assert_eq!(&o, &before);
                 }
             }
@@ -188,47 +253,196 @@ proptest! {
         match o.set_all(pairs.iter().map(|(k, v)| (k.as_str(), v))) {
             Ok(()) => check_state(&o)?,
             Err(e) => {
-                prop_assert!(!e.message.is_empty());
+                check_error(&e)?;
                 prop_assert_eq!(&o, &before);
             }
         }
-    }
+        Ok(())
+    });
+}
 
-    #[test]
-    fn lenient_and_query_strings(pairs in prop::collection::vec((option_key(), option_value()), 0..8), query in any_text()) {
+#[test]
+fn lenient_pairs() {
+    let pairs = prop::collection::vec((option_key(), option_value()), 0..8);
+    common::fuzz("lenient options (mount)", 512, pairs, |pairs| {
         let (o, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
         check_state(&o)?;
-        prop_assert!(errors.iter().all(|e| !e.message.is_empty()));
-        for q in [query.clone(), query.replace(' ', "&"), format!("lesson=basis&{query}")] {
+        for e in &errors {
+            check_error(e)?;
+        }
+        Ok(())
+    });
+}
+
+#[test]
+fn mount_objects() {
+    // What mount() receives: any JSON; an object is applied leniently, and set()
+    // with it strictly (all or nothing).
+    let object = prop_oneof![
+        any_json(),
+        prop::collection::vec((option_key(), option_value()), 0..8)
+            .prop_map(|kv| Value::Object(kv.into_iter().collect())),
+    ];
+    common::fuzz("mount() objects and set()", 512, object, |value| {
+        let Value::Object(map) = value else {
+            return Ok(());
+        };
+        let (o, errors) = Options::lenient(map.iter().map(|(k, v)| (k.as_str(), v)));
+        check_state(&o)?;
+        for e in &errors {
+            check_error(e)?;
+        }
+        let mut strict = o.clone();
+        match strict.set_all(map.iter().map(|(k, v)| (k.as_str(), v))) {
+            Ok(()) => check_state(&strict)?,
+            Err(e) => {
+                check_error(&e)?;
+                prop_assert_eq!(&strict, &o);
+            }
+        }
+        Ok(())
+    });
+}
+
+#[test]
+fn data_attributes() {
+    // data-* attributes: every value is text.
+    let pairs = prop::collection::vec((option_key(), any_text()), 0..8);
+    common::fuzz("data-* attributes", 512, pairs, |pairs| {
+        let values: Vec<(String, Value)> = pairs
+            .into_iter()
+            .map(|(k, v)| (k, Value::String(v)))
+            .collect();
+        let (o, errors) = Options::lenient(values.iter().map(|(k, v)| (k.as_str(), v)));
+        check_state(&o)?;
+        for e in &errors {
+            check_error(e)?;
+        }
+        Ok(())
+    });
+}
+
+#[test]
+fn query_strings() {
+    let queries = prop_oneof![any_text(), query_text()];
+    common::fuzz("query strings (embed.html)", 512, queries, |query| {
+        for q in [
+            query.clone(),
+            query.replace(' ', "&"),
+            format!("lesson=basis&{query}"),
+        ] {
             let pairs = Options::pairs_from_query(&q);
             let (o, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
             check_state(&o)?;
-            prop_assert!(errors.iter().all(|e| !e.message.is_empty()));
+            for e in &errors {
+                check_error(e)?;
+            }
         }
-    }
+        Ok(())
+    });
+}
 
-    #[test]
-    fn state_loader(text in any_text(), state in valid_state(), key in any::<String>(), value in option_value(), drop in any::<bool>(), cut in any::<usize>()) {
-        for candidate in [text.clone(), state.to_string()] {
-            match Options::from_json(&candidate) {
-                Ok(o) => check_state(&o)?,
-                Err(e) => prop_assert!(!e.message.is_empty()),
+#[test]
+fn steps() {
+    let step = prop_oneof![
+        any_json(),
+        (
+            prop::sample::select(vec![
+                "axis-angle",
+                "translate",
+                "basis",
+                "matrix",
+                "inverse"
+            ]),
+            prop::collection::vec(
+                (
+                    prop::sample::select(vec![
+                        "axis",
+                        "angle",
+                        "translation",
+                        "u",
+                        "v",
+                        "a",
+                        "b",
+                        "m",
+                        "of"
+                    ]),
+                    option_value()
+                ),
+                0..5
+            )
+        )
+            .prop_map(|(kind, fields)| {
+                let mut map: serde_json::Map<String, Value> =
+                    fields.into_iter().map(|(k, v)| (k.to_owned(), v)).collect();
+                map.insert("kind".to_owned(), json!(kind));
+                Value::Object(map)
+            }),
+    ];
+    let lists = prop::collection::vec(step, 0..5);
+    common::fuzz("explore steps", 512, lists, |steps| {
+        for s in &steps {
+            if let Err(e) = step_from_json(s) {
+                check_error(&e)?;
             }
         }
-        // Valid states load and reproduce themselves.
-        let loaded = Options::from_json(&state.to_string()).map_err(|e| TestCaseError::fail(format!("{e}\n{state}")))?;
-        prop_assert_eq!(loaded.to_json(), state.clone());
-        // Mutated: one value replaced or dropped, or the text cut short.
-        let mutated = mutate(state.clone(), key, value, drop).to_string();
-        let chars: Vec<char> = mutated.chars().collect();
-        let truncated: String = chars[..cut % (chars.len() + 1)].iter().collect();
-        for candidate in [mutated, truncated] {
-            match Options::from_json(&candidate) {
-                Ok(o) => check_state(&o)?,
-                Err(e) => prop_assert!(!e.message.is_empty()),
+        let mut o = Options::default();
+        o.set("lesson", &json!("explore"))
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let before = o.clone();
+        let list = Value::Array(steps);
+        for value in [list.clone(), Value::String(list.to_string())] {
+            match o.set("steps", &value) {
+                Ok(()) => check_state(&o)?,
+                Err(e) => {
+                    check_error(&e)?;
+                    prop_assert_eq!(&o, &before);
+                }
             }
+            o = before.clone();
         }
-    }
+        Ok(())
+    });
+}
+
+#[test]
+fn state_loader() {
+    let inputs = (
+        any_text(),
+        valid_state(),
+        any::<String>(),
+        option_value(),
+        any::<bool>(),
+        any::<usize>(),
+    );
+    common::fuzz(
+        "state JSON loader",
+        512,
+        inputs,
+        |(text, state, key, value, drop, cut)| {
+            for candidate in [text.clone(), state.to_string()] {
+                match Options::from_json(&candidate) {
+                    Ok(o) => check_state(&o)?,
+                    Err(e) => check_error(&e)?,
+                }
+            }
+            // Valid states load and reproduce themselves.
+            let loaded = Options::from_json(&state.to_string())
+                .map_err(|e| TestCaseError::fail(format!("{e}\n{state}")))?;
+            prop_assert_eq!(loaded.to_json(), state.clone());
+            // Mutated: one value replaced or dropped, or the text cut short.
+            let mutated = mutate(state.clone(), key, value, drop).to_string();
+            let chars: Vec<char> = mutated.chars().collect();
+            let truncated: String = chars[..cut % (chars.len() + 1)].iter().collect();
+            for candidate in [mutated, truncated] {
+                match Options::from_json(&candidate) {
+                    Ok(o) => check_state(&o)?,
+                    Err(e) => check_error(&e)?,
+                }
+            }
+            Ok(())
+        },
+    );
 }
 
 /// Found by the fuzzer: serde_json's default float parser is not exact, so a
@@ -249,4 +463,21 @@ fn regression_state_floats_round_trip_exactly() {
             Ok(o.angle_rad.to_bits())
         );
     }
+}
+
+/// Found by the fuzzer: an empty option name (`embed.html?=x`, `{"": 1}`) was
+/// reported as `option '': …`, naming nothing.
+#[test]
+fn regression_empty_option_name_is_named() {
+    let e = Options::default().set("", &json!(1)).unwrap_err();
+    assert_eq!(e.key, "(empty name)");
+    let pairs = Options::pairs_from_query("?=lesson&");
+    let (o, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
+    assert_eq!(o, Options::default());
+    assert_eq!(errors.len(), 1);
+    assert!(
+        errors[0].to_string().contains("(empty name)"),
+        "{}",
+        errors[0]
+    );
 }

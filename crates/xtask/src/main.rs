@@ -5,6 +5,7 @@
 //! - `build`: the wasm (`mat4lab-web`, profile `wasm-release`), wasm-bindgen run as
 //!   a library (target `web`), and the static site in `dist/`; prints sizes.
 //! - `serve [--port N]`: `build`, then serves `dist/` on `http://127.0.0.1:N`.
+//! - `fuzz [--cases N] [--seed S]`: the long run of the core's fuzz targets.
 //! - `test`: every check of the project (fmt, clippy, native tests, the build, the
 //!   browser tests with WebGPU and with WebGL2), with a summary at the end.
 //!
@@ -12,6 +13,7 @@
 //! tiny_http (the static server), flate2 (gzip sizes), anyhow (errors).
 
 mod build;
+mod fuzz;
 mod serve;
 mod test;
 
@@ -25,6 +27,8 @@ USAGE:
     cargo xtask build            build the wasm and the site into dist/
     cargo xtask serve [--port N] build, then serve dist/ on http://127.0.0.1:N (default 8080)
     cargo xtask test             run every test: fmt, clippy, native tests, build, browser tests
+    cargo xtask fuzz [--cases N] [--seed S]
+                                 long fuzz run of the core's parsers (default 200000 inputs per target)
 ";
 
 fn main() -> ExitCode {
@@ -33,6 +37,7 @@ fn main() -> ExitCode {
         Some("build") => build::build().map(|_| ExitCode::SUCCESS),
         Some("serve") => serve::serve_command(&args[1..]).map(|()| ExitCode::SUCCESS),
         Some("test") => test::test(),
+        Some("fuzz") => fuzz::fuzz_command(&args[1..]),
         Some("-h" | "--help" | "help") | None => {
             print!("{HELP}");
             Ok(ExitCode::SUCCESS)

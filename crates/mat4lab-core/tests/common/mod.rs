@@ -3,7 +3,11 @@
 
 #![allow(dead_code)]
 
-use proptest::test_runner::{Config, RngAlgorithm, RngSeed};
+use std::cell::Cell;
+use std::time::Instant;
+
+use proptest::strategy::Strategy;
+use proptest::test_runner::{Config, RngAlgorithm, RngSeed, TestCaseError, TestRunner};
 
 /// The number of cases: `MAT4LAB_FUZZ_CASES` if set to a number, else `default`.
 pub fn cases(default: u32) -> u32 {
@@ -27,5 +31,33 @@ pub fn config(default: u32) -> Config {
         failure_persistence: None,
         max_shrink_iters: 2048,
         ..Config::default()
+    }
+}
+
+/// Runs one fuzz target: `test` on `cases(default)` inputs from `strategy`,
+/// with [`config`]'s fixed seed; panics with the shrunk input on failure.
+///
+/// Prints `fuzz target NAME: N executions in T s` (with `--nocapture`, as
+/// `cargo xtask fuzz` runs it), so the count of inputs tried is on record.
+pub fn fuzz<S: Strategy>(
+    name: &str,
+    default: u32,
+    strategy: S,
+    test: impl Fn(S::Value) -> Result<(), TestCaseError>,
+) {
+    let mut runner = TestRunner::new(config(default));
+    let executions = Cell::new(0u64);
+    let started = Instant::now();
+    let result = runner.run(&strategy, |input| {
+        executions.set(executions.get() + 1);
+        test(input)
+    });
+    println!(
+        "fuzz target {name}: {} executions in {:.1} s",
+        executions.get(),
+        started.elapsed().as_secs_f64()
+    );
+    if let Err(e) = result {
+        panic!("fuzz target {name} failed: {e}");
     }
 }
