@@ -85,15 +85,11 @@ mod tests {
             .expect("valid");
         let p = scene_params(&o);
         mat4lab_core::assert_approx_eq!(p.world_from_model, o.result().expect("a result"));
-        mat4lab_core::assert_approx_eq!(p.rotation_axis.expect("an axis"), glam_z());
+        mat4lab_core::assert_approx_eq!(p.rotation_axis.expect("an axis"), mat4lab_core::DVec3::Z);
         assert!(p.show_ghost && p.dark_background);
         o.set_all([("lesson", &json!("basis")), ("theme", &json!("light"))])
             .expect("valid");
         let p = scene_params(&o);
         assert!(p.rotation_axis.is_none() && !p.dark_background);
-    }
-
-    fn glam_z() -> mat4lab_core::DVec3 {
-        mat4lab_core::DVec3::Z
     }
 }

@@ -218,10 +218,7 @@ impl DesktopApp {
     }
 
     fn write_state(&mut self, path: &Path) -> Result<(), String> {
-        let text = serde_json::to_string_pretty(&self.inner.options().to_json())
-            .map_err(|e| e.to_string())?;
-        std::fs::write(path, text + "\n")
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        crate::write_state(self.inner.options(), path).map_err(|e| format!("{e:#}"))?;
         self.current_file = Some(path.to_owned());
         self.settings.last_state_file = Some(path.to_owned());
         self.say(format!("Saved the state to {}", path.display()));
