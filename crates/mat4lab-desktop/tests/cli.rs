@@ -145,6 +145,7 @@ fn bad_arguments_exit_nonzero_and_say_what_was_wrong() {
         path(&bad_option),
         path(&not_object),
     );
+    let dir_arg = path(&dir);
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["--colour", "red"], "unknown option --colour"),
         (vec!["--angle"], "--angle needs a value"),
@@ -159,6 +160,7 @@ fn bad_arguments_exit_nonzero_and_say_what_was_wrong() {
         (vec!["--size", "99999x1"], "between 1 and 8192"),
         (vec!["--size", "abc"], "WIDTHxHEIGHT"),
         (vec!["--state", &missing], "cannot read the state file"),
+        (vec!["--state", &dir_arg], "cannot read the state file"),
         (vec!["--state", &invalid_json], "not valid JSON"),
         (vec!["--state", &bad_option], "option 'axis'"),
         (vec!["--state", &not_object], "expected a JSON object"),
