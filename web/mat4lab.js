@@ -37,7 +37,21 @@ function onPanic(message) {
     `Mat4 Lab stopped after an internal error (${message}). ` +
     "Reload the page to start it again.";
   console.error(text);
-  for (const w of live) showError(w.element, text);
+  for (const w of live) {
+    showError(w.element, text);
+    // After a panic the shared wasm instance cannot be trusted, so a reload is
+    // the way back; offer it in every widget (in an iframe it reloads just that).
+    const box = w.element.querySelector(":scope > .mat4lab-error");
+    if (box && !box.querySelector(":scope > button.mat4lab-reload")) {
+      const button = document.createElement("button");
+      button.type = "button";
+      button.className = "mat4lab-reload";
+      button.textContent = "Reload";
+      button.addEventListener("click", () => location.reload());
+      css(button, { "margin-left": "0.5em" });
+      box.append(" ", button);
+    }
+  }
 }
 
 /** Sets styles through the CSSOM (allowed under a strict CSP, unlike style="" attributes). */
