@@ -487,6 +487,48 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.close();
   });
 
+  it("while the wasm downloads the element shows its progress in bytes, then the first frame, at the same size", TIMEOUT, async () => {
+    const page = await browser.context.newPage();
+    const log = watch(page);
+    // A slow line (4 MB/s), so the download takes a few seconds.
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send("Network.enable");
+    await cdp.send("Network.emulateNetworkConditions", { offline: false, latency: 20, downloadThroughput: 4e6, uploadThroughput: -1 });
+    await page.goto(BASE + "sandbox.html");
+    const before = await page.evaluate(async () => {
+      const { autoMount } = await import("./mat4lab.js");
+      const el = document.createElement("div");
+      el.id = "slow";
+      el.dataset.mat4lab = "";
+      el.dataset.lazy = "false";
+      el.dataset.persist = "false";
+      document.getElementById("sandbox").append(el);
+      autoMount();
+      const r = el.getBoundingClientRect();
+      return { width: r.width, height: r.height, top: r.top };
+    });
+    const label = page.locator("#slow .mat4lab-loading div");
+    await page.waitForFunction(() => /MB of \d+\.\d MB/.test(document.querySelector("#slow .mat4lab-loading div")?.textContent ?? ""), null, { timeout: 60_000 });
+    const progress = await label.textContent();
+    const bar = await page.evaluate(() => {
+      const p = document.querySelector("#slow progress");
+      return { value: p.value, max: p.max };
+    });
+    assert.match(progress, /^Loading Mat4 Lab… \d+\.\d MB of \d+\.\d MB$/);
+    assert.ok(bar.max > 1e6 && bar.value > 0 && bar.value <= bar.max, `the bar: ${JSON.stringify(bar)}`);
+    await waitForWidget(page, "#slow");
+    const after = await page.evaluate(() => {
+      const el = document.getElementById("slow");
+      const r = el.getBoundingClientRect();
+      return { width: r.width, height: r.height, top: r.top, placeholder: !!el.querySelector(".mat4lab-loading") };
+    });
+    assert.deepEqual({ width: after.width, height: after.height }, { width: before.width, height: before.height }, "no layout jump");
+    assert.equal(after.placeholder, false, "the placeholder is gone after the first frame");
+    measurements.progress_label = progress;
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
   it("the example course page: every lesson renders, one wasm download, nothing from other origins, no console errors under a strict CSP", TIMEOUT, async () => {
     const page = await browser.context.newPage();
     await page.addInitScript(countFrames);

@@ -350,8 +350,8 @@ function reserve(element) {
       return;
     }
     if (download.done) {
-      label.textContent = "Mat4 Lab: starting…";
-      bar.removeAttribute("value");
+      label.textContent = "Mat4 Lab";
+      css(bar, { display: "none" });
     } else if (download.loaded > 0) {
       label.textContent = download.total
         ? `Loading Mat4 Lab… ${megabytes(download.loaded)} of ${megabytes(download.total)}`
@@ -364,9 +364,9 @@ function reserve(element) {
       label.textContent = "Mat4 Lab";
     }
   };
+  element.append(box);
   download.listeners.add(update);
   update();
-  element.append(box);
 }
 
 function prepare(element) {
