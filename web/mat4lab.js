@@ -18,17 +18,38 @@
 // `on("change") -> other.set()` cannot loop. Listeners run in a microtask, so a
 // listener may call `set()` on any widget.
 
-import init, { start, startFromQuery, setPanicListener } from "./mat4lab_web.js";
+// Two builds of the same widget sit beside this file: mat4lab_web_webgpu.* (only
+// wgpu's WebGPU backend, the smaller download) and mat4lab_web_webgl2.* (only
+// WebGL2). loadWasm() picks one, once per page, and imports only that one.
+
+/** The wasm-bindgen glue module of the build in use (set by loadWasm()). */
+let glue = null;
+const start = (...args) => glue.start(...args);
+const startFromQuery = (...args) => glue.startFromQuery(...args);
 
 /** @type {Promise<void> | null} */
 let wasmReady = null;
 /** Live widgets, to show a message in each if the shared wasm panics. */
 const live = new Set();
 
+/** "webgpu" when the browser's WebGPU gives an adapter, else "webgl2". */
+async function pickBuild() {
+  try {
+    if (navigator.gpu && (await navigator.gpu.requestAdapter())) return "webgpu";
+  } catch (e) {
+    console.info("Mat4 Lab: WebGPU is not usable here, using WebGL2", e);
+  }
+  return "webgl2";
+}
+
 function loadWasm() {
-  wasmReady ??= init({ module_or_path: fetchWithProgress(new URL("./mat4lab_web_bg.wasm", import.meta.url)) }).then(() => {
-    setPanicListener(onPanic);
-  });
+  wasmReady ??= (async () => {
+    const build = await pickBuild();
+    const module = await import(`./mat4lab_web_${build}.js`);
+    await module.default({ module_or_path: fetchWithProgress(new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url)) });
+    module.setPanicListener(onPanic);
+    glue = module;
+  })();
   return wasmReady;
 }
 

@@ -1,12 +1,14 @@
 //! The fonts Mat4 Lab ships: subsets of DejaVu Sans and DejaVu Sans Mono that
 //! hold what the lessons write (Latin, Greek, superscripts and subscripts, arrows,
-//! math operators, ×, ·, −, ✔, ✘, ⚠), about 200 kB in all.
+//! math operators, ×, ·, −, ✔, ✘, ⚠, ▶), about 160 kB in all. On the web they
+//! are the only fonts (egui's `default_fonts` is off there, issue #7), so every
+//! character the UI writes must be in these ranges.
 //!
 //! The subsets were made from Debian's fonts-dejavu-core with fonttools:
 //! `pyftsubset DejaVuSans.ttf --unicodes=U+0020-007E,U+00A0-00FF,U+0370-03FF,
-//! U+1D00-1DBF,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+2300-23FF,
-//! U+25A0-25FF,U+26A0,U+2713-2718,U+275A,U+27F2-27F3,U+FFFD --no-hinting
-//! --desubroutinize` (the same for the Mono face). License: fonts/LICENSE-DejaVu.txt.
+//! U+1D2C-1D6A,U+2000-206F,U+2070-209F,U+2190-21FF,U+2200-22FF,U+25B2-25C0,
+//! U+26A0,U+2713-2718,U+275A,U+27F2-27F3,U+FFFD --no-hinting --desubroutinize`
+//! (the same for the Mono face). License: fonts/LICENSE-DejaVu.txt.
 
 use std::sync::Arc;
 

@@ -1,4 +1,13 @@
-//! `cargo xtask build`: wasm, bindings, and the static site in `dist/`.
+//! `cargo xtask build`: two wasm builds (one per browser graphics API), their
+//! bindings, and the static site in `dist/`.
+//!
+//! The widget ships as two wasm files with the same features: a lean one with
+//! only wgpu's WebGPU backend, and one with only its WebGL2 backend (wgpu-core,
+//! naga and glow: about twice the bytes). `web/mat4lab.js` asks the browser for a
+//! WebGPU adapter once per page and fetches only the file it needs.
+//!
+//! A page downloads the loader, one glue module and one wasm: [`page_bytes`]
+//! adds them up per path and [`check_budgets`] holds them to [`BUDGETS`].
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -11,8 +20,75 @@ use crate::{cargo, target_dir, workspace_root};
 
 const WASM_TARGET: &str = "wasm32-unknown-unknown";
 const PROFILE: &str = "wasm-release";
-/// The base name of the wasm-bindgen output (`mat4lab_web.js`, `mat4lab_web_bg.wasm`).
-const OUT_NAME: &str = "mat4lab_web";
+
+/// One of the two wasm builds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Variant {
+    /// The backend's name as the loader and `Widget::backend` spell it.
+    pub backend: &'static str,
+    /// The Cargo feature of the web crate that selects it.
+    pub feature: &'static str,
+    /// Extra rustc flags of this build (beyond `.cargo/config.toml`'s).
+    pub rustflags: &'static [&'static str],
+}
+
+/// The wasm32 rustflags of `.cargo/config.toml`: a `RUSTFLAGS` given to cargo
+/// replaces them, so a variant with flags of its own repeats them.
+const CONFIG_RUSTFLAGS: [&str; 1] = ["--cfg=web_sys_unstable_apis"];
+
+/// The WebGPU-only build, then the WebGL2-only build.
+pub const VARIANTS: [Variant; 2] = [
+    Variant {
+        backend: "webgpu",
+        feature: "webgpu",
+        // Wasm SIMD: every browser with WebGPU has it (Chrome 113+, Firefox
+        // 141+, Safari 26). egui's font rasterizer (vello_cpu on fearless_simd)
+        // then compiles its SIMD128 code path alone instead of the scalar
+        // fallback, which is about 2 MB of wasm.
+        rustflags: &["-Ctarget-feature=+simd128"],
+    },
+    Variant {
+        backend: "webgl2",
+        feature: "webgl",
+        // No SIMD: this is the build for older browsers too (Safari before 16.4
+        // has WebGL2 but no wasm SIMD). It fits its budget without it.
+        rustflags: &[],
+    },
+];
+
+/// A wasm crate built the way the site's wasm is.
+#[derive(Debug, Clone, Copy)]
+pub struct WasmApp {
+    /// The Cargo package.
+    pub package: &'static str,
+    /// The library's file stem (`mat4lab_web`): outputs are `<stem>_<backend>.js`
+    /// and `<stem>_<backend>_bg.wasm`.
+    pub stem: &'static str,
+    /// Where its files go, relative to `dist/` (`""`: `dist/` itself).
+    pub subdir: &'static str,
+    /// Its own static files (a page, a loader), relative to the workspace root.
+    pub web_dir: Option<&'static str>,
+}
+
+/// The widget.
+pub const MAT4LAB: WasmApp = WasmApp {
+    package: "mat4lab-web",
+    stem: "mat4lab_web",
+    subdir: "",
+    web_dir: None,
+};
+
+/// The bare egui app the benchmarks compare against (built by `cargo xtask bench`).
+pub const BARE: WasmApp = WasmApp {
+    package: "bare-egui",
+    stem: "bare_egui",
+    subdir: "bare",
+    web_dir: Some("crates/bare-egui/web"),
+};
+
+/// Gzip byte budgets per path (wasm + JS a page downloads), from issue #7: what
+/// a class on school Wi-Fi can fetch for ten widgets without waiting.
+pub const BUDGETS: [(&str, u64); 2] = [("webgpu", 1_200_000), ("webgl2", 2_200_000)];
 
 /// One file of the built site and its sizes.
 #[derive(Debug, Clone)]
@@ -25,62 +101,29 @@ pub struct FileSize {
     pub gzip: u64,
 }
 
-/// Builds everything into `dist/` and returns the sizes of the wasm and JS files.
+/// What a page downloads on one backend's path.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PathBytes {
+    /// `"webgpu"` or `"webgl2"`.
+    pub backend: String,
+    /// The files counted (relative to `dist/`).
+    pub files: Vec<String>,
+    /// Their bytes on disk.
+    pub raw: u64,
+    /// Their bytes gzip-compressed.
+    pub gzip: u64,
+}
+
+/// Builds the widget (both variants) and the site into `dist/`; returns the
+/// sizes of its wasm and JS files.
 pub fn build() -> anyhow::Result<Vec<FileSize>> {
     let root = workspace_root();
     let dist = root.join("dist");
-    ensure_wasm_target()?;
-
-    let started = Instant::now();
-    println!("xtask build: cargo build -p mat4lab-web --target {WASM_TARGET} --profile {PROFILE}");
-    let status = Command::new(cargo())
-        .current_dir(&root)
-        .args([
-            "build",
-            "-p",
-            "mat4lab-web",
-            "--lib",
-            "--target",
-            WASM_TARGET,
-            "--profile",
-            PROFILE,
-        ])
-        .status()
-        .context("running cargo build for wasm32")?;
-    if !status.success() {
-        bail!("cargo build of mat4lab-web for {WASM_TARGET} failed ({status})");
-    }
-    println!(
-        "xtask build: wasm compiled in {:.1} s",
-        started.elapsed().as_secs_f64()
-    );
-
-    let wasm = target_dir()
-        .join(WASM_TARGET)
-        .join(PROFILE)
-        .join("mat4lab_web.wasm");
     if dist.exists() {
         std::fs::remove_dir_all(&dist).with_context(|| format!("removing {}", dist.display()))?;
     }
     std::fs::create_dir_all(&dist)?;
-
-    let started = Instant::now();
-    wasm_bindgen_cli_support::Bindgen::new()
-        .input_path(&wasm)
-        .out_name(OUT_NAME)
-        .web(true)?
-        .typescript(true)
-        // Function names (~1.9 MB) only serve stack traces; the panic message
-        // names the problem, and they would be a fifth of the download.
-        .remove_name_section(true)
-        .remove_producers_section(true)
-        .generate(&dist)
-        .with_context(|| format!("running wasm-bindgen on {}", wasm.display()))?;
-    println!(
-        "xtask build: wasm-bindgen in {:.1} s",
-        started.elapsed().as_secs_f64()
-    );
-
+    build_app(&MAT4LAB, &dist)?;
     copy_dir(&root.join("web"), &dist)?;
     std::fs::copy(root.join("index.html"), dist.join("index.html"))
         .context("copying index.html")?;
@@ -88,6 +131,97 @@ pub fn build() -> anyhow::Result<Vec<FileSize>> {
     let sizes = sizes(&dist)?;
     print_sizes(&sizes);
     Ok(sizes)
+}
+
+/// Builds `app` for both variants into `dist/<subdir>` (with its static files).
+pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
+    ensure_wasm_target()?;
+    let out_dir = dist.join(app.subdir);
+    std::fs::create_dir_all(&out_dir)?;
+    for variant in VARIANTS {
+        let wasm = compile(app, variant)?;
+        let started = Instant::now();
+        wasm_bindgen_cli_support::Bindgen::new()
+            .input_path(&wasm)
+            .out_name(&format!("{}_{}", app.stem, variant.backend))
+            .web(true)?
+            .typescript(true)
+            // Function names (~1.9 MB) only serve stack traces; the panic message
+            // names the problem, and they would be a fifth of the download.
+            .remove_name_section(true)
+            .remove_producers_section(true)
+            .generate(&out_dir)
+            .with_context(|| format!("running wasm-bindgen on {}", wasm.display()))?;
+        println!(
+            "xtask build: wasm-bindgen ({}, {}) in {:.1} s",
+            app.package,
+            variant.backend,
+            started.elapsed().as_secs_f64()
+        );
+    }
+    if let Some(web) = app.web_dir {
+        copy_dir(&workspace_root().join(web), &out_dir)?;
+    }
+    Ok(())
+}
+
+/// Compiles one variant of `app`; returns its wasm, kept under a name of its own.
+fn compile(app: &WasmApp, variant: Variant) -> anyhow::Result<PathBuf> {
+    let out = target_dir().join(WASM_TARGET).join(PROFILE);
+    let lib = format!("{}.wasm", app.stem);
+    // Both variants link to the same file name (a cdylib has no hash in it), so
+    // cargo could take the other variant's file as this one's up-to-date output.
+    // Without it, cargo relinks; the dependencies of each variant stay cached.
+    for stale in [out.join(&lib), out.join("deps").join(&lib)] {
+        if stale.exists() {
+            std::fs::remove_file(&stale)
+                .with_context(|| format!("removing {}", stale.display()))?;
+        }
+    }
+    let started = Instant::now();
+    let args = [
+        "build",
+        "-p",
+        app.package,
+        "--lib",
+        "--target",
+        WASM_TARGET,
+        "--profile",
+        PROFILE,
+        "--no-default-features",
+        "--features",
+        variant.feature,
+    ];
+    let mut command = Command::new(cargo());
+    command.current_dir(workspace_root()).args(args);
+    if !variant.rustflags.is_empty() {
+        let flags: Vec<&str> = CONFIG_RUSTFLAGS
+            .iter()
+            .chain(variant.rustflags)
+            .copied()
+            .collect();
+        println!("xtask build: RUSTFLAGS=\"{}\"", flags.join(" "));
+        command.env("RUSTFLAGS", flags.join(" "));
+    }
+    println!("xtask build: cargo {}", args.join(" "));
+    let status = command.status().context("running cargo build for wasm32")?;
+    if !status.success() {
+        bail!(
+            "cargo build of {} ({}) for {WASM_TARGET} failed ({status})",
+            app.package,
+            variant.backend
+        );
+    }
+    println!(
+        "xtask build: {} ({}) compiled in {:.1} s",
+        app.package,
+        variant.backend,
+        started.elapsed().as_secs_f64()
+    );
+    let kept = out.join(format!("{}_{}.wasm", app.stem, variant.backend));
+    std::fs::copy(out.join(&lib), &kept)
+        .with_context(|| format!("copying {lib} to {}", kept.display()))?;
+    Ok(kept)
 }
 
 /// Adds the wasm32 target through rustup when it is missing.
@@ -151,6 +285,13 @@ fn files(dir: &Path, out: &mut Vec<PathBuf>) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Bytes of `data` gzip-compressed at level 9.
+pub fn gzip_len(data: &[u8]) -> anyhow::Result<u64> {
+    let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    gz.write_all(data)?;
+    Ok(gz.finish()?.len() as u64)
+}
+
 /// Raw and gzip sizes of every `.wasm` and `.js` file in `dist`.
 pub fn sizes(dist: &Path) -> anyhow::Result<Vec<FileSize>> {
     let mut paths = Vec::new();
@@ -163,27 +304,180 @@ pub fn sizes(dist: &Path) -> anyhow::Result<Vec<FileSize>> {
             continue;
         }
         let bytes = std::fs::read(&p)?;
-        let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
-        gz.write_all(&bytes)?;
-        let gzip = gz.finish()?.len() as u64;
-        let name = p.strip_prefix(dist).unwrap_or(&p).display().to_string();
+        let name = p
+            .strip_prefix(dist)
+            .unwrap_or(&p)
+            .to_string_lossy()
+            .replace('\\', "/");
         out.push(FileSize {
             name,
             raw: bytes.len() as u64,
-            gzip,
+            gzip: gzip_len(&bytes)?,
         });
     }
     Ok(out)
 }
 
-/// Prints a size table (bytes), with totals.
+/// The files a page downloads on `backend`'s path for `app`: the loader (`loader`,
+/// relative to `dist/`), then the glue module and the wasm of that variant.
+pub fn path_files(app: &WasmApp, loader: &str, backend: &str) -> Vec<String> {
+    let prefix = if app.subdir.is_empty() {
+        String::new()
+    } else {
+        format!("{}/", app.subdir)
+    };
+    vec![
+        loader.to_owned(),
+        format!("{prefix}{}_{backend}.js", app.stem),
+        format!("{prefix}{}_{backend}_bg.wasm", app.stem),
+    ]
+}
+
+/// The bytes of the widget's two paths (loader `mat4lab.js` + glue + wasm).
+pub fn page_bytes(sizes: &[FileSize]) -> anyhow::Result<Vec<PathBytes>> {
+    VARIANTS
+        .iter()
+        .map(|v| path_bytes(sizes, path_files(&MAT4LAB, "mat4lab.js", v.backend), v))
+        .collect()
+}
+
+/// Sums the sizes of `files` (every one must have been built).
+pub fn path_bytes(
+    sizes: &[FileSize],
+    files: Vec<String>,
+    variant: &Variant,
+) -> anyhow::Result<PathBytes> {
+    let (mut raw, mut gzip) = (0, 0);
+    for f in &files {
+        let Some(s) = sizes.iter().find(|s| &s.name == f) else {
+            bail!("{f} is missing from dist/ (was the build complete?)");
+        };
+        raw += s.raw;
+        gzip += s.gzip;
+    }
+    Ok(PathBytes {
+        backend: variant.backend.to_owned(),
+        files,
+        raw,
+        gzip,
+    })
+}
+
+/// Checks every path against [`BUDGETS`]; the error lists each one over budget.
+pub fn check_budgets(paths: &[PathBytes]) -> anyhow::Result<String> {
+    let mut notes = Vec::new();
+    let mut over = Vec::new();
+    for (backend, budget) in BUDGETS {
+        let Some(p) = paths.iter().find(|p| p.backend == backend) else {
+            bail!("no {backend} path was measured");
+        };
+        let line = format!(
+            "{backend}: {} B gzip of {budget} B ({:.0} %)",
+            p.gzip,
+            100.0 * p.gzip as f64 / budget as f64
+        );
+        if p.gzip > budget {
+            over.push(format!(
+                "{line}, over by {} B ({})",
+                p.gzip - budget,
+                p.files.join(" + ")
+            ));
+        }
+        notes.push(line);
+    }
+    if !over.is_empty() {
+        bail!("over the byte budget: {}", over.join("; "));
+    }
+    Ok(notes.join(", "))
+}
+
+/// Prints a size table (bytes), with the total of each path.
 pub fn print_sizes(sizes: &[FileSize]) {
     println!("xtask build: dist/ sizes (bytes)");
-    println!("  {:<28} {:>10} {:>10}", "file", "raw", "gzip");
+    println!("  {:<34} {:>10} {:>10}", "file", "raw", "gzip");
     for s in sizes {
-        println!("  {:<28} {:>10} {:>10}", s.name, s.raw, s.gzip);
+        println!("  {:<34} {:>10} {:>10}", s.name, s.raw, s.gzip);
     }
-    let raw: u64 = sizes.iter().map(|s| s.raw).sum();
-    let gzip: u64 = sizes.iter().map(|s| s.gzip).sum();
-    println!("  {:<28} {:>10} {:>10}", "total (wasm + js)", raw, gzip);
+    if let Ok(paths) = page_bytes(sizes) {
+        for p in paths {
+            let label = format!("{} path (loader+glue+wasm)", p.backend);
+            println!("  {label:<34} {:>10} {:>10}", p.raw, p.gzip);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn size(name: &str, gzip: u64) -> FileSize {
+        FileSize {
+            name: name.to_owned(),
+            raw: gzip * 3,
+            gzip,
+        }
+    }
+
+    #[test]
+    fn each_path_counts_the_loader_its_glue_and_its_wasm() {
+        let sizes = [
+            size("mat4lab.js", 3_000),
+            size("mat4lab_web_webgpu.js", 20_000),
+            size("mat4lab_web_webgpu_bg.wasm", 1_000_000),
+            size("mat4lab_web_webgl2.js", 25_000),
+            size("mat4lab_web_webgl2_bg.wasm", 2_000_000),
+            size("demo.js", 500),
+        ];
+        let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(paths[0].gzip, 1_023_000);
+        assert_eq!(paths[1].gzip, 2_028_000);
+        assert!(check_budgets(&paths).is_ok());
+    }
+
+    #[test]
+    fn a_path_over_budget_fails_and_says_by_how_much() {
+        let sizes = [
+            size("mat4lab.js", 3_000),
+            size("mat4lab_web_webgpu.js", 20_000),
+            size("mat4lab_web_webgpu_bg.wasm", 1_200_000),
+            size("mat4lab_web_webgl2.js", 25_000),
+            size("mat4lab_web_webgl2_bg.wasm", 2_000_000),
+        ];
+        let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
+        let err = check_budgets(&paths).err().map(|e| e.to_string());
+        assert!(
+            err.as_deref()
+                .is_some_and(|e| e.contains("webgpu") && e.contains("over by 23000 B")),
+            "{err:?}"
+        );
+    }
+
+    #[test]
+    fn the_repeated_rustflags_are_those_of_the_cargo_config() {
+        let config = std::fs::read_to_string(workspace_root().join(".cargo/config.toml"))
+            .unwrap_or_else(|e| panic!("{e}"));
+        for flag in CONFIG_RUSTFLAGS {
+            assert!(
+                config.contains(&format!("\"{flag}\"")),
+                "{flag} left .cargo/config.toml"
+            );
+        }
+    }
+
+    #[test]
+    fn a_missing_file_is_an_error() {
+        assert!(page_bytes(&[size("mat4lab.js", 1)]).is_err());
+    }
+
+    #[test]
+    fn the_bare_app_lives_in_its_own_folder() {
+        assert_eq!(
+            path_files(&BARE, "bare/bare.js", "webgl2"),
+            [
+                "bare/bare.js",
+                "bare/bare_egui_webgl2.js",
+                "bare/bare_egui_webgl2_bg.wasm"
+            ]
+        );
+    }
 }

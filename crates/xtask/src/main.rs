@@ -2,16 +2,20 @@
 //!
 //! The project's build and test driver: `cargo xtask build | serve | test`.
 //!
-//! - `build`: the wasm (`mat4lab-web`, profile `wasm-release`), wasm-bindgen run as
-//!   a library (target `web`), and the static site in `dist/`; prints sizes.
+//! - `build`: the two wasm builds of `mat4lab-web` (WebGPU only, WebGL2 only;
+//!   profile `wasm-release`), wasm-bindgen run as a library (target `web`), and
+//!   the static site in `dist/`; prints sizes.
 //! - `serve [--port N]`: `build`, then serves `dist/` on `http://127.0.0.1:N`.
 //! - `fuzz [--cases N] [--seed S]`: the long run of the core's fuzz targets.
 //! - `test`: every check of the project (fmt, clippy, native tests, the build, the
-//!   browser tests with WebGPU and with WebGL2), with a summary at the end.
+//!   byte budgets, the browser tests with WebGPU and with WebGL2), with a summary.
+//! - `bench [--runs N]`: measures bytes, first frames, frame times and memory in
+//!   headless Chromium against a bare egui app, and writes `BENCHMARKS.md`.
 //!
 //! Depends on wasm-bindgen-cli-support (pinned to the workspace's wasm-bindgen),
 //! tiny_http (the static server), flate2 (gzip sizes), anyhow (errors).
 
+mod bench;
 mod build;
 mod fuzz;
 mod serve;
@@ -26,9 +30,10 @@ cargo xtask: build and test Mat4 Lab
 USAGE:
     cargo xtask build            build the wasm and the site into dist/
     cargo xtask serve [--port N] build, then serve dist/ on http://127.0.0.1:N (default 8080)
-    cargo xtask test             run every test: fmt, clippy, native tests, build, browser tests
+    cargo xtask test             run every test: fmt, clippy, native tests, build, budgets, browser tests
     cargo xtask fuzz [--cases N] [--seed S]
                                  long fuzz run of the core's parsers (default 200000 inputs per target)
+    cargo xtask bench [--runs N] measure against a bare egui app and write BENCHMARKS.md (default 5 runs)
 ";
 
 fn main() -> ExitCode {
@@ -38,6 +43,7 @@ fn main() -> ExitCode {
         Some("serve") => serve::serve_command(&args[1..]).map(|()| ExitCode::SUCCESS),
         Some("test") => test::test(),
         Some("fuzz") => fuzz::fuzz_command(&args[1..]),
+        Some("bench") => bench::bench_command(&args[1..]).map(|()| ExitCode::SUCCESS),
         Some("-h" | "--help" | "help") | None => {
             print!("{HELP}");
             Ok(ExitCode::SUCCESS)

@@ -102,6 +102,13 @@ pub fn test() -> anyhow::Result<ExitCode> {
         sizes = crate::build::build()?;
         Ok(String::new())
     });
+    // Issue #7: what a page downloads (loader + glue + wasm, gzip) per backend.
+    run("byte budgets (gzip, per path)", &mut || {
+        if !built {
+            bail!("skipped: the build failed");
+        }
+        crate::build::check_budgets(&crate::build::page_bytes(&sizes)?)
+    });
 
     let output = root.join("tests").join("output");
     let mut url = String::new();
@@ -203,7 +210,7 @@ fn system_packages() -> anyhow::Result<String> {
 }
 
 /// `npm ci` (or `npm install` when there is no lock file yet) in `tests/`.
-fn npm_install(dir: &Path) -> anyhow::Result<String> {
+pub(crate) fn npm_install(dir: &Path) -> anyhow::Result<String> {
     let lock = dir.join("package-lock.json").exists();
     let verb = if lock { "ci" } else { "install" };
     let mut c = Command::new("npm");

@@ -1,0 +1,530 @@
+//! `cargo xtask bench [--runs N]`: measures the widget on this machine against a
+//! bare egui app built the same way, and writes `BENCHMARKS.md` (issue #7).
+//!
+//! Steps: build the site (both wasm variants) and the bare app (`dist/bare/`),
+//! write the benchmark pages (`dist/bench/`), serve `dist/`, then run
+//! `tests/bench.mjs` in headless Chromium once per backend (the tests' flags:
+//! SwiftShader WebGPU, and no WebGPU so WebGL2). Each browser figure is measured
+//! in `N` runs (default 5), each in a fresh browser, and reported as
+//! min / median / max. Bytes are exact and the same in every run.
+
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::Command;
+
+use anyhow::{Context as _, anyhow, bail};
+use serde_json::Value;
+
+use crate::build::{self, BARE, PathBytes, VARIANTS};
+use crate::workspace_root;
+
+/// The heading of the hand-measured section of BENCHMARKS.md that reruns keep.
+const KEPT_SECTION: &str = "## Size levers";
+
+/// The benchmark pages, written to `dist/bench/` (no inline script or style: the
+/// server sends the same strict CSP as for the demo).
+const PAGES: [(&str, &str); 6] = [
+    ("bench.css", BENCH_CSS),
+    ("one.html", ONE_HTML),
+    ("heavy.html", HEAVY_HTML),
+    ("idle.html", IDLE_HTML),
+    ("offscreen.html", OFFSCREEN_HTML),
+    ("ten.html", ""),
+];
+
+const BENCH_CSS: &str = "body { margin: 0; font: 16px system-ui, sans-serif; }\n\
+main { padding: 8px; }\n\
+.w { display: inline-block; width: 600px; height: 400px; margin: 0 4px 4px 0; vertical-align: top; }\n\
+.big { width: 960px; height: 540px; }\n\
+.spacer { height: 6000px; }\n";
+
+const ONE_HTML: &str = r#"<div class="w" data-mat4lab data-lesson="axis-angle"></div>"#;
+const HEAVY_HTML: &str =
+    r#"<div class="w big" data-mat4lab data-lesson="explore" data-animate="true"></div>"#;
+const IDLE_HTML: &str =
+    r#"<div class="w" data-mat4lab data-lesson="axis-angle" data-animate="false"></div>"#;
+const OFFSCREEN_HTML: &str = r#"<div class="w" data-mat4lab data-lesson="axis-angle" data-animate="true"></div>
+<div class="spacer"></div>"#;
+
+/// The lessons of the ten-widget page, in order.
+const TEN_LESSONS: [&str; 10] = [
+    "axis-angle",
+    "multiply",
+    "homogeneous",
+    "inverse",
+    "basis",
+    "explore",
+    "axis-angle",
+    "multiply",
+    "homogeneous",
+    "basis",
+];
+
+fn page(title: &str, body: &str) -> String {
+    format!(
+        "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>{title}</title>\n<link rel=\"stylesheet\" href=\"bench.css\">\n\
+         <script type=\"module\" src=\"../mat4lab.js\"></script>\n</head>\n\
+         <body>\n<main>\n{body}\n</main>\n</body>\n</html>\n"
+    )
+}
+
+fn write_pages(dir: &Path) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    for (name, body) in PAGES {
+        let text = match name {
+            "bench.css" => body.to_owned(),
+            "ten.html" => {
+                let widgets: Vec<String> = TEN_LESSONS
+                    .iter()
+                    .map(|l| format!(r#"<div class="w" data-mat4lab data-lesson="{l}"></div>"#))
+                    .collect();
+                page("Mat4 Lab bench: ten widgets", &widgets.join("\n"))
+            }
+            _ => page(&format!("Mat4 Lab bench: {name}"), body),
+        };
+        std::fs::write(dir.join(name), text).with_context(|| format!("writing {name}"))?;
+    }
+    Ok(())
+}
+
+/// `cargo xtask bench [--runs N]`.
+pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
+    let mut runs: u32 = 5;
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        match arg.as_str() {
+            "--runs" => {
+                let v = it.next().ok_or_else(|| anyhow!("--runs needs a number"))?;
+                runs = v
+                    .parse()
+                    .with_context(|| format!("--runs expects a number, got '{v}'"))?;
+            }
+            other => bail!("unknown argument '{other}' (usage: cargo xtask bench [--runs N])"),
+        }
+    }
+    if runs == 0 {
+        bail!("--runs must be at least 1");
+    }
+    let root = workspace_root();
+    let dist = root.join("dist");
+    build::build()?;
+    build::build_app(&BARE, &dist)?;
+    write_pages(&dist.join("bench"))?;
+    let sizes = build::sizes(&dist)?;
+    let mut paths = build::page_bytes(&sizes)?;
+    for v in &VARIANTS {
+        let mut p = build::path_bytes(
+            &sizes,
+            build::path_files(&BARE, "bare/bare.js", v.backend),
+            v,
+        )?;
+        p.backend = format!("bare {}", v.backend);
+        paths.push(p);
+    }
+
+    crate::test::npm_install(&root.join("tests"))?;
+    let url = crate::serve::spawn(dist)?;
+    let mut browser = Vec::new();
+    for v in &VARIANTS {
+        println!("\n==> bench in Chromium ({}), {runs} runs", v.backend);
+        let out = Command::new("node")
+            .current_dir(root.join("tests"))
+            .arg("bench.mjs")
+            .env("MAT4LAB_URL", &url)
+            .env("MAT4LAB_GPU", v.backend)
+            .env("BENCH_RUNS", runs.to_string())
+            .output()
+            .context("running node tests/bench.mjs")?;
+        eprint!("{}", String::from_utf8_lossy(&out.stderr));
+        if !out.status.success() {
+            bail!("tests/bench.mjs ({}) failed ({})", v.backend, out.status);
+        }
+        let text = String::from_utf8_lossy(&out.stdout);
+        let last = text.lines().last().unwrap_or_default();
+        let value: Value = serde_json::from_str(last)
+            .with_context(|| format!("tests/bench.mjs printed no JSON: {text}"))?;
+        browser.push(value);
+    }
+    println!("\n==> native frame CPU (cargo run --release -p bare-egui --example frame_cpu)");
+    let native = native_frame_cpu(runs).unwrap_or_else(|e| {
+        eprintln!("xtask bench: native frame CPU not measured: {e:#}");
+        serde_json::json!({ "error": format!("{e:#}") })
+    });
+    let mut report = report(runs, &paths, &browser, &native)?;
+    let file = root.join("BENCHMARKS.md");
+    // The lever table is measured by hand (each lever is a build of its own);
+    // keep it across reruns.
+    if let Ok(old) = std::fs::read_to_string(&file)
+        && let Some(at) = old.find(KEPT_SECTION)
+    {
+        report.push('\n');
+        report.push_str(&old[at..]);
+    }
+    std::fs::write(&file, &report).with_context(|| format!("writing {}", file.display()))?;
+    println!("\n{report}");
+    println!("xtask bench: wrote {}", file.display());
+    Ok(())
+}
+
+/// egui's frame CPU time natively, the explore lesson against the bare app
+/// (`crates/bare-egui/examples/frame_cpu.rs`, release profile, lavapipe).
+fn native_frame_cpu(runs: u32) -> anyhow::Result<Value> {
+    let out = Command::new(crate::cargo())
+        .current_dir(workspace_root())
+        .args([
+            "run",
+            "--release",
+            "-p",
+            "bare-egui",
+            "--example",
+            "frame_cpu",
+            "--",
+            &runs.to_string(),
+            "300",
+        ])
+        .env("WGPU_BACKEND", "vulkan")
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .context("running the frame_cpu example")?;
+    if !out.status.success() {
+        bail!("the frame_cpu example failed ({})", out.status);
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    serde_json::from_str(text.lines().last().unwrap_or_default())
+        .with_context(|| format!("the frame_cpu example printed no JSON: {text}"))
+}
+
+/// Min, median and max of `values`.
+fn stats(values: &[f64]) -> Option<(f64, f64, f64)> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    let median = if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        f64::midpoint(v[n / 2 - 1], v[n / 2])
+    };
+    Some((v[0], median, v[n - 1]))
+}
+
+fn numbers(run: &Value, key: &str) -> Vec<f64> {
+    run.get(key)
+        .and_then(Value::as_array)
+        .map(|a| a.iter().filter_map(Value::as_f64).collect())
+        .unwrap_or_default()
+}
+
+fn median(run: &Value, key: &str) -> Option<f64> {
+    stats(&numbers(run, key)).map(|(_, m, _)| m)
+}
+
+fn cell(run: &Value, key: &str, scale: f64, digits: usize) -> String {
+    match stats(&numbers(run, key)) {
+        Some((lo, mid, hi)) => format!(
+            "{:.digits$} / {:.digits$} / {:.digits$}",
+            lo * scale,
+            mid * scale,
+            hi * scale
+        ),
+        None => "n/a".to_owned(),
+    }
+}
+
+fn command_text(program: &str, args: &[&str]) -> String {
+    Command::new(program)
+        .args(args)
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
+        .unwrap_or_else(|| "unknown".to_owned())
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|s| s.trim().to_owned())
+        })
+        .unwrap_or_else(|| "unknown CPU".to_owned());
+    let cores = std::thread::available_parallelism().map_or(0, std::num::NonZero::get);
+    let mem = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("MemTotal"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<f64>().ok())
+        })
+        .map_or_else(
+            || "?".to_owned(),
+            |kb| format!("{:.1} GiB", kb / 1024.0 / 1024.0),
+        );
+    format!(
+        "{cpu}, {cores} cores, {mem} RAM; {}; {}",
+        command_text("/usr/bin/chromium", &["--version"]),
+        command_text("rustc", &["--version"])
+    )
+}
+
+fn verdict(ok: Option<bool>) -> &'static str {
+    match ok {
+        Some(true) => "met",
+        Some(false) => "NOT met",
+        None => "not measured",
+    }
+}
+
+/// The BENCHMARKS.md text.
+fn report(
+    runs: u32,
+    paths: &[PathBytes],
+    browser: &[Value],
+    native: &Value,
+) -> anyhow::Result<String> {
+    let mut s = String::new();
+    let commit = command_text("git", &["rev-parse", "--short", "HEAD"]);
+    let dirty = command_text("git", &["status", "--porcelain", "--untracked-files=no"]);
+    let date = command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"]);
+    writeln!(s, "# Benchmarks\n")?;
+    writeln!(
+        s,
+        "Written by `cargo xtask bench` (issue #7); rerun it to refresh. Browser figures are \
+         min / median / max over {runs} runs, each in a fresh headless Chromium (no cache), with \
+         the browser tests' flags: SwiftShader WebGPU, and no WebGPU (so WebGL2, on SwiftShader \
+         GL). \"bare\" is `crates/bare-egui`, a heading, a label and a slider on the same eframe, \
+         wgpu, profile and wasm-bindgen steps: the floor of any egui app here.\n"
+    )?;
+    writeln!(s, "- Machine: {}", machine())?;
+    writeln!(s, "- Date: {date}")?;
+    writeln!(
+        s,
+        "- Commit: {commit}{}\n",
+        if dirty.is_empty() || dirty == "unknown" {
+            ""
+        } else {
+            " (with uncommitted changes)"
+        }
+    )?;
+
+    writeln!(s, "## Bytes a page downloads (loader + glue JS + wasm)\n")?;
+    writeln!(s, "| path | raw | gzip | budget (gzip) |")?;
+    writeln!(s, "|---|---:|---:|---:|")?;
+    for p in paths {
+        let budget = build::BUDGETS
+            .iter()
+            .find(|(b, _)| *b == p.backend)
+            .map_or_else(|| "".to_owned(), |(_, b)| format!("{b}"));
+        writeln!(s, "| {} | {} | {} | {budget} |", p.backend, p.raw, p.gzip)?;
+    }
+    writeln!(s)?;
+
+    writeln!(s, "## In the browser (min / median / max)\n")?;
+    let mut header = "| figure |".to_owned();
+    let mut rule = "|---|".to_owned();
+    for b in browser {
+        let name = b.get("backend").and_then(Value::as_str).unwrap_or("?");
+        write!(header, " {name} |")?;
+        rule.push_str("---|");
+    }
+    writeln!(s, "{header}\n{rule}")?;
+    let rows: [(&str, &str, f64, usize); 13] = [
+        (
+            "first frame, demo page (ms from navigation)",
+            "demo_first_frame_ms",
+            1.0,
+            0,
+        ),
+        (
+            "first frame, one-widget page (ms)",
+            "one_first_frame_ms",
+            1.0,
+            0,
+        ),
+        ("first frame, bare app (ms)", "bare_first_frame_ms", 1.0, 0),
+        (
+            "main thread per frame, explore animating (ms)",
+            "heavy_main_thread_ms_per_frame",
+            1.0,
+            2,
+        ),
+        ("frames per second, explore animating", "heavy_fps", 1.0, 1),
+        (
+            "main thread per frame, bare animating (ms)",
+            "bare_main_thread_ms_per_frame",
+            1.0,
+            2,
+        ),
+        ("frames per second, bare animating", "bare_fps", 1.0, 1),
+        (
+            "frames requested per second, idle widget",
+            "idle_raf_per_s",
+            1.0,
+            1,
+        ),
+        (
+            "frames requested per second, off-screen animating widget",
+            "offscreen_raf_per_s",
+            1.0,
+            1,
+        ),
+        (
+            "ten-widget page: all drawn (ms from navigation)",
+            "ten_all_drawn_ms",
+            1.0,
+            0,
+        ),
+        (
+            "ten-widget page: JS heap (MB)",
+            "ten_js_heap_bytes",
+            1e-6,
+            1,
+        ),
+        (
+            "ten-widget page: wasm memory (MB)",
+            "ten_wasm_memory_bytes",
+            1e-6,
+            1,
+        ),
+        ("widgets on the ten-widget page", "ten_widgets", 1.0, 0),
+    ];
+    for (label, key, scale, digits) in &rows {
+        let mut line = format!("| {label} |");
+        for b in browser {
+            write!(line, " {} |", cell(b, key, *scale, *digits))?;
+        }
+        writeln!(s, "{line}")?;
+    }
+    writeln!(s)?;
+
+    writeln!(
+        s,
+        "## Native: egui's frame CPU time, animating (ms per frame, min / median / max)\n"
+    )?;
+    if let Some(e) = native.get("error").and_then(Value::as_str) {
+        writeln!(s, "Not measured: {e}\n")?;
+    } else {
+        writeln!(
+            s,
+            "UI pass + tessellation, no GPU paint, in an egui_kittest harness (which builds \
+             the AccessKit tree each frame, for both apps), release profile; each run is the \
+             mean of {} frames.\n",
+            native
+                .get("frames_per_run")
+                .and_then(Value::as_u64)
+                .unwrap_or(0)
+        )?;
+        writeln!(s, "| app | ms per frame |\n|---|---|")?;
+        writeln!(
+            s,
+            "| explore lesson | {} |",
+            cell(native, "heavy_ms_per_frame", 1.0, 3)
+        )?;
+        writeln!(
+            s,
+            "| bare app | {} |\n",
+            cell(native, "bare_ms_per_frame", 1.0, 3)
+        )?;
+    }
+
+    writeln!(s, "## Targets (medians)\n")?;
+    writeln!(s, "| target | backend | measured | |")?;
+    writeln!(s, "|---|---|---:|---|")?;
+    let heavy = median(native, "heavy_ms_per_frame");
+    let bare = median(native, "bare_ms_per_frame");
+    let native_ratio = heavy.zip(bare).map(|(h, b)| h / b);
+    writeln!(
+        s,
+        "| native frame CPU ≤ 1.5 × bare | native | {} | {} |",
+        native_ratio.map_or("n/a".to_owned(), |r| format!("{r:.2} ×")),
+        verdict(native_ratio.map(|r| r <= 1.5))
+    )?;
+    writeln!(
+        s,
+        "| native frame CPU < 2 ms | native | {} | {} |",
+        heavy.map_or("n/a".to_owned(), |h| format!("{h:.3} ms")),
+        verdict(heavy.map(|h| h < 2.0))
+    )?;
+    for b in browser {
+        let name = b.get("backend").and_then(Value::as_str).unwrap_or("?");
+        let ratio = |a: &str, bare: &str| Some(median(b, a)? / median(b, bare)?);
+        let first = ratio("demo_first_frame_ms", "bare_first_frame_ms");
+        let first_one = ratio("one_first_frame_ms", "bare_first_frame_ms");
+        let frame = ratio(
+            "heavy_main_thread_ms_per_frame",
+            "bare_main_thread_ms_per_frame",
+        );
+        let ten = ratio("ten_all_drawn_ms", "one_first_frame_ms");
+        let idle = median(b, "idle_raf_per_s");
+        let off = median(b, "offscreen_raf_per_s");
+        let fmt =
+            |x: Option<f64>, unit: &str| x.map_or("n/a".to_owned(), |x| format!("{x:.2}{unit}"));
+        let lines = [
+            (
+                "first frame ≤ 1.25 × bare (demo page)",
+                fmt(first, " ×"),
+                first.map(|r| r <= 1.25),
+            ),
+            (
+                "first frame ≤ 1.25 × bare (one-widget page)",
+                fmt(first_one, " ×"),
+                first_one.map(|r| r <= 1.25),
+            ),
+            (
+                "main thread per frame ≤ 1.5 × bare",
+                fmt(frame, " ×"),
+                frame.map(|r| r <= 1.5),
+            ),
+            (
+                "zero frames requested by an idle widget",
+                fmt(idle, " /s"),
+                idle.map(|x| x == 0.0),
+            ),
+            (
+                "zero frames requested by an off-screen widget",
+                fmt(off, " /s"),
+                off.map(|x| x == 0.0),
+            ),
+            (
+                "ten-widget page ready ≤ 2 × one widget",
+                fmt(ten, " ×"),
+                ten.map(|r| r <= 2.0),
+            ),
+        ];
+        for (target, measured, ok) in lines {
+            writeln!(s, "| {target} | {name} | {measured} | {} |", verdict(ok))?;
+        }
+    }
+    let errors: Vec<&str> = browser
+        .iter()
+        .filter_map(|b| b.get("errors").and_then(Value::as_array))
+        .flatten()
+        .filter_map(Value::as_str)
+        .collect();
+    if !errors.is_empty() {
+        writeln!(s, "\nConsole errors during the runs:\n")?;
+        for e in errors {
+            writeln!(s, "- `{e}`")?;
+        }
+    }
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stats_are_min_median_max() {
+        assert_eq!(stats(&[3.0, 1.0, 2.0]), Some((1.0, 2.0, 3.0)));
+        assert_eq!(stats(&[4.0, 1.0, 2.0, 3.0]), Some((1.0, 2.5, 4.0)));
+        assert_eq!(stats(&[f64::NAN]), None);
+    }
+}

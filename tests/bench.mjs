@@ -1,0 +1,185 @@
+// Browser measurements for `cargo xtask bench` (issue #7), for one graphics
+// backend (MAT4LAB_GPU, the same Chromium flags as the tests), against dist/
+// served at MAT4LAB_URL, with dist/bare/ (the bare egui app) and dist/bench/
+// (pages written by xtask). Each run starts a fresh Chromium (empty profile,
+// no cache). Prints one JSON object: every figure as a list, one value per run.
+//
+// Not a *.test.mjs file: `cargo xtask test` does not run it.
+
+import { launch, BASE, GPU } from "./lib.mjs";
+
+const RUNS = Number(process.env.BENCH_RUNS ?? 5);
+/** How long a frame-rate window lasts (ms). */
+const WINDOW_MS = 3000;
+
+// Counts requestAnimationFrame calls (how eframe asks for a frame), per window.
+const COUNT_RAF = () => {
+  window.__raf = 0;
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) => {
+    window.__raf += 1;
+    return raf(cb);
+  };
+};
+
+async function open(context, path) {
+  const page = await context.newPage();
+  await page.setViewportSize({ width: 1240, height: 2200 });
+  await page.addInitScript(COUNT_RAF);
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+  await page.goto(BASE + path);
+  return { page, errors };
+}
+
+/** Waits until every `sel` element's handle has a first frame; returns their times (ms). */
+async function firstFrames(page, sel, bare = false) {
+  await page.waitForFunction(
+    ([sel, bare]) => {
+      const els = [...document.querySelectorAll(sel)];
+      return els.length > 0 && els.every((el) => (bare ? el.bare?.firstFrameMs() : el.mat4lab?.firstFrameMs) !== undefined);
+    },
+    [sel, bare],
+    { timeout: 120_000 },
+  );
+  return page.evaluate(
+    ([sel, bare]) => [...document.querySelectorAll(sel)].map((el) => (bare ? el.bare.firstFrameMs() : el.mat4lab.firstFrameMs)),
+    [sel, bare],
+  );
+}
+
+async function backendOf(page, sel, bare = false) {
+  return page.evaluate(([sel, bare]) => {
+    const el = document.querySelector(sel);
+    return bare ? el.bare.backend() : el.mat4lab.backend;
+  }, [sel, bare]);
+}
+
+/** Main-thread task time per requested frame (ms) and frames per second, over a window. */
+async function perFrame(context, page) {
+  const cdp = await context.newCDPSession(page);
+  await cdp.send("Performance.enable");
+  const task = async () => (await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "TaskDuration").value;
+  const t0 = await task();
+  const f0 = await page.evaluate(() => window.__raf);
+  const w0 = Date.now();
+  await page.waitForTimeout(WINDOW_MS);
+  const t1 = await task();
+  const f1 = await page.evaluate(() => window.__raf);
+  const seconds = (Date.now() - w0) / 1000;
+  await cdp.detach();
+  const frames = f1 - f0;
+  return { msPerFrame: frames > 0 ? ((t1 - t0) * 1000) / frames : null, fps: frames / seconds };
+}
+
+/** requestAnimationFrame calls per second over a window. */
+async function rafPerSecond(page) {
+  const f0 = await page.evaluate(() => window.__raf);
+  const w0 = Date.now();
+  await page.waitForTimeout(WINDOW_MS);
+  const f1 = await page.evaluate(() => window.__raf);
+  return (f1 - f0) / ((Date.now() - w0) / 1000);
+}
+
+const settle = (page) => page.waitForTimeout(1500);
+
+const results = { backend: GPU, runs: RUNS, errors: [] };
+function push(key, value) {
+  (results[key] ??= []).push(value);
+}
+
+for (let run = 0; run < RUNS; run++) {
+  const browser = await launch(GPU);
+  const { context } = browser;
+  try {
+    // First frame: the demo page (its first widget), a one-widget page, the bare app.
+    {
+      const { page, errors } = await open(context, "index.html");
+      const times = await firstFrames(page, "#widget-z, #widget-tilted, #widget-api");
+      push("demo_first_frame_ms", Math.min(...times));
+      push("backend_demo", await backendOf(page, "#widget-z"));
+      results.errors.push(...errors);
+      await page.close();
+    }
+    {
+      const { page, errors } = await open(context, "bench/one.html");
+      push("one_first_frame_ms", (await firstFrames(page, "[data-mat4lab]"))[0]);
+      results.errors.push(...errors);
+      await page.close();
+    }
+    {
+      const { page, errors } = await open(context, "bare/index.html");
+      push("bare_first_frame_ms", (await firstFrames(page, "#app", true))[0]);
+      push("backend_bare", await backendOf(page, "#app", true));
+      results.errors.push(...errors);
+      await page.close();
+    }
+    // Per frame, animating: the heaviest lesson (explore) against the animating bare app.
+    {
+      const { page, errors } = await open(context, "bench/heavy.html");
+      await firstFrames(page, "[data-mat4lab]");
+      await settle(page);
+      const r = await perFrame(context, page);
+      push("heavy_main_thread_ms_per_frame", r.msPerFrame);
+      push("heavy_fps", r.fps);
+      results.errors.push(...errors);
+      await page.close();
+    }
+    {
+      const { page, errors } = await open(context, "bare/index.html?animate");
+      await firstFrames(page, "#app", true);
+      await settle(page);
+      const r = await perFrame(context, page);
+      push("bare_main_thread_ms_per_frame", r.msPerFrame);
+      push("bare_fps", r.fps);
+      results.errors.push(...errors);
+      await page.close();
+    }
+    // Frames requested by a still widget, and by an animating one scrolled out of view.
+    {
+      const { page, errors } = await open(context, "bench/idle.html");
+      await firstFrames(page, "[data-mat4lab]");
+      await settle(page);
+      push("idle_raf_per_s", await rafPerSecond(page));
+      results.errors.push(...errors);
+      await page.close();
+    }
+    {
+      const { page, errors } = await open(context, "bench/offscreen.html");
+      await firstFrames(page, "[data-mat4lab]");
+      await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+      await settle(page);
+      push("offscreen_raf_per_s", await rafPerSecond(page));
+      results.errors.push(...errors);
+      await page.close();
+    }
+    // Ten widgets on one page: all drawn, memory.
+    {
+      const { page, errors } = await open(context, "bench/ten.html");
+      const times = await firstFrames(page, "[data-mat4lab]");
+      push("ten_all_drawn_ms", Math.max(...times));
+      push("ten_widgets", times.length);
+      await settle(page);
+      const cdp = await context.newCDPSession(page);
+      await cdp.send("HeapProfiler.collectGarbage");
+      const heap = await cdp.send("Runtime.getHeapUsage");
+      await cdp.detach();
+      push("ten_js_heap_bytes", heap.usedSize);
+      const wasm = await page.evaluate(async () => {
+        const backend = document.querySelector("[data-mat4lab]").mat4lab.backend;
+        // The glue module is already loaded and initialized: init() returns its exports.
+        const glue = await import(`../mat4lab_web_${backend}.js`);
+        return (await glue.default()).memory.buffer.byteLength;
+      });
+      push("ten_wasm_memory_bytes", wasm);
+      results.errors.push(...errors);
+      await page.close();
+    }
+  } finally {
+    await browser.close();
+  }
+  console.error(`bench (${GPU}): run ${run + 1}/${RUNS} done`);
+}
+
+console.log(JSON.stringify(results));
