@@ -343,6 +343,45 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.close();
   });
 
+  it("a hidden page (document.visibilityState) draws nothing and requests no frames; shown again, it animates", TIMEOUT, async () => {
+    // Headless Chromium never hides a tab, so the test hides it: document.hidden
+    // and visibilityState read a flag, and a visibilitychange event is sent.
+    const hideable = () => {
+      window.__hidden = false;
+      Object.defineProperty(Document.prototype, "hidden", { get: () => window.__hidden, configurable: true });
+      Object.defineProperty(Document.prototype, "visibilityState", { get: () => (window.__hidden ? "hidden" : "visible"), configurable: true });
+    };
+    const p = await browser.context.newPage();
+    await p.addInitScript(countFrames);
+    await p.addInitScript(hideable);
+    const plog = watch(p);
+    await p.goto(BASE + "embed.html?lesson=axis-angle&animate=true&persist=false");
+    await waitForWidget(p, "#mat4lab");
+    const stats = () => p.evaluate(() => ({ raf: window.__raf, frames: document.getElementById("mat4lab").mat4lab.stats.frames }));
+    await p.evaluate(() => {
+      window.__hidden = true;
+      document.dispatchEvent(new Event("visibilitychange"));
+    });
+    await p.waitForTimeout(1000);
+    const h0 = await stats();
+    await p.waitForTimeout(2000);
+    const h1 = await stats();
+    assert.equal(h1.raf - h0.raf, 0, "hidden: no requestAnimationFrame calls in 2 s");
+    assert.equal(h1.frames - h0.frames, 0, "hidden: no UI passes (the animation asks for none)");
+    await p.evaluate(() => {
+      window.__hidden = false;
+      document.dispatchEvent(new Event("visibilitychange"));
+    });
+    let v = h1;
+    for (let t = 0; t < 40 && v.frames - h1.frames < 3; t++) {
+      await p.waitForTimeout(250);
+      v = await stats();
+    }
+    assert.ok(v.frames - h1.frames >= 3, `shown again, the animation runs (${v.frames - h1.frames} passes)`);
+    assert.deepEqual(plog.errors, [], "console errors");
+    await p.close();
+  });
+
   it("the accessibility mirror holds matrix() after set(), names the lesson, and is reachable with Tab; themes follow the page", TIMEOUT, async () => {
     const { page, log } = await openPage("sandbox.html");
     await page.evaluate(async () => {
