@@ -92,10 +92,12 @@ pub fn options_from_query(query: &str) -> (Options, Vec<OptionError>) {
             .iter()
             .map(|(k, _)| k.as_str())
             .filter(|k| *k != "state")
+            .map(|k| if k.is_empty() { "(empty name)" } else { k })
             .collect();
         if !others.is_empty() {
             errors.push(OptionError {
-                key: others.join(", "),
+                // Shortened: a hostile link may carry thousands of keys (issue #8).
+                key: mat4lab_core::options::short(&others.join(", "), 80),
                 message: "ignored: a share link's state= already holds every option".to_owned(),
             });
         }

@@ -1,8 +1,9 @@
 //! `cargo xtask fuzz [--cases N] [--seed S]`: the long run of the core's fuzz
 //! targets (issue #8).
 //!
-//! The same proptest targets as the bounded run in `cargo xtask test`
-//! (`crates/mat4lab-core/tests/fuzz.rs`), built in release and given
+//! The same targets as the bounded run in `cargo xtask test` (the core's
+//! proptest targets in `crates/mat4lab-core/tests/fuzz.rs`, and the share-link
+//! decoder in `crates/mat4lab-web/tests/share_link_fuzz.rs`), given
 //! `MAT4LAB_FUZZ_CASES` inputs each (200 000 by default) from a fixed seed, so
 //! a failure reproduces with the same command. Prints the executions per target.
 
@@ -12,6 +13,21 @@ use anyhow::{Context as _, bail};
 
 /// Inputs per target when `--cases` is not given.
 const DEFAULT_CASES: u64 = 200_000;
+
+/// The fuzz test binaries: the core's targets in release (they are the bulk),
+/// and the share-link decoder of the web crate, in the dev profile the other
+/// native tests already built (a release build of the GPU stack would take
+/// far longer than the run).
+const RUNS: [(&str, &[&str]); 2] = [
+    (
+        "core: parsers, options, steps, state files (crates/mat4lab-core/tests/fuzz.rs, release)",
+        &["test", "-p", "mat4lab-core", "--test", "fuzz", "--release"],
+    ),
+    (
+        "web: the share-link decoder (crates/mat4lab-web/tests/share_link_fuzz.rs)",
+        &["test", "-p", "mat4lab-web", "--test", "share_link_fuzz"],
+    ),
+];
 
 /// Runs the fuzz targets with the arguments after `fuzz`.
 pub fn fuzz_command(args: &[String]) -> anyhow::Result<ExitCode> {
@@ -36,32 +52,33 @@ pub fn fuzz_command(args: &[String]) -> anyhow::Result<ExitCode> {
             other => bail!("unknown argument {other:?} for fuzz; use --cases N and --seed S"),
         }
     }
-    println!("fuzz: {cases} inputs per target (crates/mat4lab-core/tests/fuzz.rs, release)");
-    let mut command = Command::new(crate::cargo());
-    command
-        .current_dir(crate::workspace_root())
-        .args([
-            "test",
-            "-p",
-            "mat4lab-core",
-            "--test",
-            "fuzz",
-            "--release",
-            "--",
-            "--nocapture",
-        ])
-        .env("MAT4LAB_FUZZ_CASES", cases.to_string())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit());
-    if let Some(seed) = seed {
-        command.env("MAT4LAB_FUZZ_SEED", seed.to_string());
+    println!("fuzz: {cases} inputs per target");
+    let mut stdout = String::new();
+    let mut failed = Vec::new();
+    for (what, args) in RUNS {
+        println!("fuzz: {what}");
+        let mut command = Command::new(crate::cargo());
+        command
+            .current_dir(crate::workspace_root())
+            .args(args.iter().copied())
+            .args(["--", "--nocapture"])
+            .env("MAT4LAB_FUZZ_CASES", cases.to_string())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit());
+        if let Some(seed) = seed {
+            command.env("MAT4LAB_FUZZ_SEED", seed.to_string());
+        }
+        let output = command
+            .output()
+            .with_context(|| format!("run cargo test for {what}"))?;
+        let text = String::from_utf8_lossy(&output.stdout);
+        // Everything the tests printed (failures with their shrunk inputs included).
+        print!("{text}");
+        stdout.push_str(&text);
+        if !output.status.success() {
+            failed.push(what);
+        }
     }
-    let output = command
-        .output()
-        .context("run cargo test for the fuzz targets")?;
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    // Everything the tests printed (failures with their shrunk inputs included).
-    print!("{stdout}");
     let targets: Vec<&str> = stdout
         .lines()
         .filter_map(|l| l.strip_prefix("fuzz target "))
@@ -70,8 +87,11 @@ pub fn fuzz_command(args: &[String]) -> anyhow::Result<ExitCode> {
     for t in &targets {
         println!("  {t}");
     }
-    if !output.status.success() {
-        eprintln!("fuzz: FAILED (see above); add the shrunk input as a regression test");
+    if !failed.is_empty() {
+        eprintln!(
+            "fuzz: FAILED in {} (see above); add the shrunk input as a regression test",
+            failed.join(", ")
+        );
         return Ok(ExitCode::FAILURE);
     }
     if targets.is_empty() {
