@@ -9,6 +9,7 @@
 //! - `fuzz [--cases N] [--seed S]`: the long run of the core's fuzz targets.
 //! - `test`: every check of the project (fmt, clippy, native tests, the build, the
 //!   byte budgets, the browser tests with WebGPU and with WebGL2), with a summary.
+//! - `dist-desktop`: the stripped release binary of the desktop app in `dist-desktop/`.
 //! - `bench [--runs N]`: measures bytes, first frames, frame times and memory in
 //!   headless Chromium against a bare egui app, and writes `BENCHMARKS.md`.
 //!
@@ -17,6 +18,7 @@
 
 mod bench;
 mod build;
+mod dist_desktop;
 mod fuzz;
 mod serve;
 mod test;
@@ -34,6 +36,7 @@ USAGE:
     cargo xtask fuzz [--cases N] [--seed S]
                                  long fuzz run of the core's parsers (default 200000 inputs per target)
     cargo xtask bench [--runs N] measure against a bare egui app and write BENCHMARKS.md (default 5 runs)
+    cargo xtask dist-desktop     release build of the desktop app into dist-desktop/ (copy it to any Linux)
 ";
 
 fn main() -> ExitCode {
@@ -44,6 +47,7 @@ fn main() -> ExitCode {
         Some("test") => test::test(),
         Some("fuzz") => fuzz::fuzz_command(&args[1..]),
         Some("bench") => bench::bench_command(&args[1..]).map(|()| ExitCode::SUCCESS),
+        Some("dist-desktop") => dist_desktop::dist_desktop(),
         Some("-h" | "--help" | "help") | None => {
             print!("{HELP}");
             Ok(ExitCode::SUCCESS)
