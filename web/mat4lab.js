@@ -746,6 +746,15 @@ class Mat4LabWidget {
     this.#afterChange();
   }
 
+  /**
+   * Test only (issue #8): makes the wasm panic in this widget's next frame, as a
+   * bug would, to test the panic message. Not part of the API (not in mat4lab.d.ts).
+   */
+  __testPanic() {
+    this.#w.__testPanic();
+    this.#frames.release();
+  }
+
   /** The JSON options that reproduce this view exactly. */
   state() {
     return JSON.parse(this.#w.state());

@@ -72,6 +72,8 @@ struct Shared {
     frames: Cell<u32>,
     /// Whether the last pass used dark visuals.
     dark: Cell<bool>,
+    /// Test only: set by [`Widget::test_panic`]; the next UI pass panics.
+    panic_requested: Cell<bool>,
 }
 
 impl Shared {
@@ -111,6 +113,10 @@ impl eframe::App for WebApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        if self.shared.panic_requested.get() {
+            // Test only (issue #8): what a bug in a frame would do.
+            panic!("a test panic, requested with __testPanic()");
+        }
         self.app.ui(ui, frame);
         let shared = &self.shared;
         shared.frames.set(shared.frames.get().saturating_add(1));
@@ -465,6 +471,17 @@ impl Widget {
     #[wasm_bindgen(js_name = firstFrameMs)]
     pub fn first_frame_ms(&self) -> Option<f64> {
         self.shared.first_frame_ms.get()
+    }
+
+    /// **Test only** (issue #8): makes this widget's next frame panic, as a bug
+    /// in the UI would, so the browser tests can check what the page shows then
+    /// (the message with a Reload button in every widget, and the console).
+    /// Not part of the API: the loader's handle has it as `__testPanic()`, left
+    /// out of `mat4lab.d.ts`; nothing else calls it.
+    #[wasm_bindgen(js_name = __testPanic)]
+    pub fn test_panic(&self) {
+        self.shared.panic_requested.set(true);
+        self.shared.request_repaint();
     }
 
     /// The panic message, if the wasm code has panicked.
