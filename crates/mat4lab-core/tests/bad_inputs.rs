@@ -542,3 +542,69 @@ fn the_web_loader_never_parses_text_as_html() {
     }
     assert!(checked >= 1, "no scripts found in {}", web.display());
 }
+
+#[test]
+fn markup_in_every_string_option_stays_plain_text() {
+    // Hostile pages: every key, in a lesson it applies to, given markup as its
+    // text (as data-*, a query parameter, mount() or set() would deliver it).
+    // The message shows the markup only as the literal characters typed (or
+    // shortened, or as the one character the parser stopped at): text for
+    // textContent and egui labels, never HTML and never entity-escaped twice.
+    let long = format!("<b>{}</b>", "x".repeat(5000));
+    let markups = [
+        SCRIPT,
+        IMG,
+        "\"><svg onload=alert(1)>",
+        "javascript:alert(1)",
+        "{{constructor.constructor('alert(1)')()}}",
+        long.as_str(),
+    ];
+    let mut tried = 0;
+    for key in mat4lab_core::options::KEYS {
+        let lesson = mat4lab_core::options::key_lessons(key)
+            .and_then(|ls| ls.first())
+            .map_or("axis-angle", |l| l.id());
+        for markup in markups {
+            let value = json!(markup);
+            let mut o = before(lesson);
+            let was = o.clone();
+            let e = o
+                .set(key, &value)
+                .expect_err("markup is no valid value of any option");
+            assert_eq!(o, was);
+            assert_eq!(e.key, key);
+            let shown = e.to_string();
+            assert!(shown.chars().count() <= 600, "{key}: {shown}");
+            let mut rest = shown.clone();
+            // The whole text, shortened, or one of its words (panels are words).
+            let mut allowed = vec![
+                markup.to_owned(),
+                mat4lab_core::options::short(markup, 40),
+                "'<'".to_owned(),
+                "'\"'".to_owned(),
+                "'{'".to_owned(),
+            ];
+            allowed.extend(
+                markup
+                    .split(|c: char| c.is_whitespace() || c == ',')
+                    .map(|w| mat4lab_core::options::short(w, 40)),
+            );
+            for a in allowed.iter().filter(|a| !a.is_empty()) {
+                rest = rest.replace(a.as_str(), "");
+            }
+            assert!(
+                !rest.contains('<') && !rest.contains('>') && !rest.contains("&lt;"),
+                "{key} ← {}: {shown}",
+                mat4lab_core::options::short(markup, 40)
+            );
+            // The lenient ways report the same message and keep the default.
+            let l = json!(lesson);
+            let (lenient, errors) = Options::lenient([("lesson", &l), (key, &value)]);
+            assert_eq!(errors.len(), 1, "{key}: {errors:?}");
+            assert_eq!(errors[0].to_string(), shown);
+            assert_eq!(lenient, lenient_baseline(lesson));
+            tried += 1;
+        }
+    }
+    println!("markup in every string option: {tried} cases");
+}
