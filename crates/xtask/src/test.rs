@@ -66,15 +66,17 @@ pub fn test() -> anyhow::Result<ExitCode> {
             .current_dir(&root)
             .args(["fmt", "--all", "--check"]))
     });
-    run("cargo clippy (native)", &mut || {
-        cmd(Command::new(cargo()).current_dir(&root).args([
-            "clippy",
-            "--workspace",
-            "--all-targets",
-            "--",
-            "-D",
-            "warnings",
-        ]))
+    // Clippy lints the workspace's crates while they are compiled for the tests
+    // (clippy-driver as the workspace rustc wrapper, which is what `cargo clippy`
+    // does for `cargo check`), so the dependencies are compiled once, not once
+    // checked for clippy and again built for the tests: minutes saved on 2 cores.
+    let clippy_env = clippy_wrapper_env();
+    run("cargo clippy + build tests (native)", &mut || {
+        let mut c = Command::new(cargo());
+        c.current_dir(&root)
+            .args(["test", "--workspace", "--no-run"])
+            .envs(clippy_env.iter().cloned());
+        cmd(&mut c)
     });
     run("cargo clippy (mat4lab-web, wasm32)", &mut || {
         cmd(Command::new(cargo()).current_dir(&root).args([
@@ -90,7 +92,9 @@ pub fn test() -> anyhow::Result<ExitCode> {
     });
     run("cargo test --workspace", &mut || {
         let mut c = Command::new(cargo());
-        c.current_dir(&root).args(["test", "--workspace"]);
+        c.current_dir(&root)
+            .args(["test", "--workspace"])
+            .envs(clippy_env.iter().cloned());
         // The native render tests use lavapipe; no GL or X fallbacks.
         if std::env::var_os("WGPU_BACKEND").is_none() {
             c.env("WGPU_BACKEND", "vulkan");
@@ -249,4 +253,24 @@ fn browser_tests(root: &Path, url: &str, gpu: &str) -> anyhow::Result<String> {
         .env("MAT4LAB_GPU", gpu);
     cmd(&mut c)?;
     Ok(String::new())
+}
+
+/// The environment that makes cargo run clippy-driver on the workspace's crates
+/// with `-D warnings` while building them.
+fn clippy_wrapper_env() -> Vec<(String, String)> {
+    // clippy-driver sits beside the cargo that runs us (rustup's toolchain dir).
+    let beside_cargo = Path::new(&cargo()).with_file_name("clippy-driver");
+    let driver = if beside_cargo.is_file() {
+        beside_cargo.to_string_lossy().into_owned()
+    } else {
+        "clippy-driver".to_owned()
+    };
+    vec![
+        ("RUSTC_WORKSPACE_WRAPPER".to_owned(), driver),
+        // `cargo clippy -- -D warnings` passes its arguments the same way.
+        (
+            "CLIPPY_ARGS".to_owned(),
+            "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__".to_owned(),
+        ),
+    ]
 }
