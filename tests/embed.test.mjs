@@ -306,7 +306,9 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     }
     assert.ok(spin1.frames - spin0.frames >= 3, `the animation runs on screen (${spin1.frames - spin0.frames} passes; ${JSON.stringify(spin1)})`);
     await page.evaluate(() => document.getElementById("spacer").scrollIntoView({ block: "center" }));
-    await page.waitForTimeout(800);
+    // The IntersectionObserver reports in a rendering step, which can lag on a loaded machine.
+    await page.waitForFunction(() => document.getElementById("spinning").mat4lab.stats.onScreen === false, null, { polling: 100, timeout: 30_000 });
+    await page.waitForTimeout(1000);
     const off0 = await page.evaluate(() => ({ raf: window.__raf, s: document.getElementById("spinning").mat4lab.stats }));
     await page.waitForTimeout(2000);
     const off1 = await page.evaluate(() => ({ raf: window.__raf, s: document.getElementById("spinning").mat4lab.stats }));
