@@ -1,7 +1,7 @@
 // Browser measurements for `cargo xtask bench` (issue #7), for one graphics
-// backend (MAT4LAB_GPU, the same Chromium flags as the tests), against dist/
-// served at MAT4LAB_URL, with dist/bare/ (the bare egui app) and dist/bench/
-// (pages written by xtask). Each run starts a fresh Chromium (empty profile,
+// backend (MAT4LAB_GPU, the same Chromium flags as the tests), against the site
+// xtask builds in target/bench-site/ and serves at MAT4LAB_URL, with bare/ (the
+// bare egui app) and bench/ (pages written by xtask). Each run starts a fresh Chromium (empty profile,
 // no cache). Prints one JSON object: every figure as a list, one value per run.
 //
 // Not a *.test.mjs file: `cargo xtask test` does not run it.

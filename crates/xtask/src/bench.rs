@@ -1,8 +1,8 @@
-//! `cargo xtask bench [--runs N]`: measures the widget on this machine against a
+//! `cargo xtask bench [--runs N] [--no-native]`: measures the widget on this machine against a
 //! bare egui app built the same way, and writes `BENCHMARKS.md` (issue #7).
 //!
-//! Steps: build the site (both wasm variants) and the bare app (`dist/bare/`),
-//! write the benchmark pages (`dist/bench/`), serve `dist/`, then run
+//! Steps: build the site (both wasm variants) and the bare app (`bare/`), write
+//! the benchmark pages (`bench/`), all into `target/bench-site/`, serve it, then run
 //! `tests/bench.mjs` in headless Chromium once per backend (the tests' flags:
 //! SwiftShader WebGPU, and no WebGPU so WebGL2). Each browser figure is measured
 //! in `N` runs (default 5), each in a fresh browser, and reported as
@@ -32,11 +32,14 @@ const PAGES: [(&str, &str); 6] = [
     ("ten.html", ""),
 ];
 
+// Two columns of 600 × 400 widgets: the ten-widget page fits the benchmark's
+// 1240 × 2200 viewport, so every widget starts (the loader starts widgets as
+// they come near the viewport).
 const BENCH_CSS: &str = "body { margin: 0; font: 16px system-ui, sans-serif; }\n\
-main { padding: 8px; }\n\
-.w { display: inline-block; width: 600px; height: 400px; margin: 0 4px 4px 0; vertical-align: top; }\n\
-.big { width: 960px; height: 540px; }\n\
-.spacer { height: 6000px; }\n";
+main { padding: 8px; display: grid; grid-template-columns: repeat(2, 600px); gap: 4px; align-items: start; }\n\
+.w { width: 600px; height: 400px; }\n\
+.big { grid-column: span 2; width: 960px; height: 540px; }\n\
+.spacer { grid-column: span 2; height: 6000px; }\n";
 
 const ONE_HTML: &str = r#"<div class="w" data-mat4lab data-lesson="axis-angle"></div>"#;
 const HEAVY_HTML: &str =
@@ -63,7 +66,8 @@ const TEN_LESSONS: [&str; 10] = [
 fn page(title: &str, body: &str) -> String {
     format!(
         "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>{title}</title>\n<link rel=\"stylesheet\" href=\"bench.css\">\n\
+         <title>{title}</title>\n<link rel=\"icon\" href=\"../favicon.svg\" type=\"image/svg+xml\">\n\
+         <link rel=\"stylesheet\" href=\"bench.css\">\n\
          <script type=\"module\" src=\"../mat4lab.js\"></script>\n</head>\n\
          <body>\n<main>\n{body}\n</main>\n</body>\n</html>\n"
     )
@@ -88,27 +92,35 @@ fn write_pages(dir: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `cargo xtask bench [--runs N]`.
+/// `cargo xtask bench [--runs N] [--no-native]`.
 pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let mut runs: u32 = 5;
+    let mut native = true;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         match arg.as_str() {
+            // The native step builds the widget natively in release (minutes).
+            "--no-native" => native = false,
             "--runs" => {
                 let v = it.next().ok_or_else(|| anyhow!("--runs needs a number"))?;
                 runs = v
                     .parse()
                     .with_context(|| format!("--runs expects a number, got '{v}'"))?;
             }
-            other => bail!("unknown argument '{other}' (usage: cargo xtask bench [--runs N])"),
+            other => {
+                bail!(
+                    "unknown argument '{other}' (usage: cargo xtask bench [--runs N] [--no-native])"
+                )
+            }
         }
     }
     if runs == 0 {
         bail!("--runs must be at least 1");
     }
     let root = workspace_root();
-    let dist = root.join("dist");
-    build::build()?;
+    // A site of its own: `cargo xtask build` or `test` run meanwhile rebuild dist/.
+    let dist = crate::target_dir().join("bench-site");
+    build::build_into(&dist)?;
     build::build_app(&BARE, &dist)?;
     write_pages(&dist.join("bench"))?;
     let sizes = build::sizes(&dist)?;
@@ -146,11 +158,15 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
             .with_context(|| format!("tests/bench.mjs printed no JSON: {text}"))?;
         browser.push(value);
     }
-    println!("\n==> native frame CPU (cargo run --release -p bare-egui --example frame_cpu)");
-    let native = native_frame_cpu(runs).unwrap_or_else(|e| {
-        eprintln!("xtask bench: native frame CPU not measured: {e:#}");
-        serde_json::json!({ "error": format!("{e:#}") })
-    });
+    let native = if native {
+        println!("\n==> native frame CPU (cargo run --release -p bare-egui --example frame_cpu)");
+        native_frame_cpu(runs).unwrap_or_else(|e| {
+            eprintln!("xtask bench: native frame CPU not measured: {e:#}");
+            serde_json::json!({ "error": format!("{e:#}") })
+        })
+    } else {
+        serde_json::json!({ "error": "skipped (--no-native)" })
+    };
     let mut report = report(runs, &paths, &browser, &native)?;
     let file = root.join("BENCHMARKS.md");
     // The lever table is measured by hand (each lever is a build of its own);

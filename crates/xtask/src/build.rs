@@ -117,8 +117,13 @@ pub struct PathBytes {
 /// Builds the widget (both variants) and the site into `dist/`; returns the
 /// sizes of its wasm and JS files.
 pub fn build() -> anyhow::Result<Vec<FileSize>> {
+    build_into(&workspace_root().join("dist"))
+}
+
+/// Builds the widget and the site into `dist` (emptied first).
+pub fn build_into(dist: &Path) -> anyhow::Result<Vec<FileSize>> {
     let root = workspace_root();
-    let dist = root.join("dist");
+    let dist = dist.to_path_buf();
     if dist.exists() {
         std::fs::remove_dir_all(&dist).with_context(|| format!("removing {}", dist.display()))?;
     }

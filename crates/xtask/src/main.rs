@@ -35,7 +35,8 @@ USAGE:
     cargo xtask test             run every test: fmt, clippy, native tests, build, budgets, browser tests
     cargo xtask fuzz [--cases N] [--seed S]
                                  long fuzz run of the core's parsers (default 200000 inputs per target)
-    cargo xtask bench [--runs N] measure against a bare egui app and write BENCHMARKS.md (default 5 runs)
+    cargo xtask bench [--runs N] [--no-native]
+                                 measure against a bare egui app and write BENCHMARKS.md (default 5 runs)
     cargo xtask dist-desktop     release build of the desktop app into dist-desktop/ (copy it to any Linux)
 ";
 
