@@ -115,7 +115,7 @@ for (let run = 0; run < RUNS; run++) {
       results.errors.push(...errors);
       await page.close();
     }
-    // Per frame, animating: the heaviest lesson (explore) against the animating bare app.
+    // Per frame, animating: the axis-angle lesson (the one that animates) against the animating bare app.
     {
       const { page, errors } = await open(context, "bench/heavy.html");
       await firstFrames(page, "[data-mat4lab]");

@@ -1,4 +1,5 @@
-//! Native per-frame CPU time of the heaviest lesson (explore, animating) against
+//! Native per-frame CPU time of the animating lesson (axis-angle: the only one
+//! that animates continuously) against
 //! the bare app (animating): egui's frame CPU time, i.e. the UI pass plus
 //! tessellation (what eframe reports as `frame.info().cpu_usage`), without the
 //! GPU paint. Run by `cargo xtask bench`; prints one JSON object, the mean
@@ -52,7 +53,7 @@ fn main() -> Result<(), String> {
         let mut options = mat4lab_core::options::Options::default();
         options
             .set_all([
-                ("lesson", &serde_json::json!("explore")),
+                ("lesson", &serde_json::json!("axis-angle")),
                 ("animate", &serde_json::json!(true)),
             ])
             .map_err(|e| e.to_string())?;

@@ -42,8 +42,11 @@ main { padding: 8px; display: grid; grid-template-columns: repeat(2, 600px); gap
 .spacer { grid-column: span 2; height: 6000px; }\n";
 
 const ONE_HTML: &str = r#"<div class="w" data-mat4lab data-lesson="axis-angle"></div>"#;
+// The animating lesson: axis-angle is the one that animates continuously (its
+// sweep redraws the matrices, the checks and the 3D view every frame); explore
+// only animates while a replay runs.
 const HEAVY_HTML: &str =
-    r#"<div class="w big" data-mat4lab data-lesson="explore" data-animate="true"></div>"#;
+    r#"<div class="w big" data-mat4lab data-lesson="axis-angle" data-animate="true"></div>"#;
 const IDLE_HTML: &str =
     r#"<div class="w" data-mat4lab data-lesson="axis-angle" data-animate="false"></div>"#;
 const OFFSCREEN_HTML: &str = r#"<div class="w" data-mat4lab data-lesson="axis-angle" data-animate="true"></div>
@@ -183,7 +186,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// egui's frame CPU time natively, the explore lesson against the bare app
+/// egui's frame CPU time natively, the animating axis-angle lesson against the bare app
 /// (`crates/bare-egui/examples/frame_cpu.rs`, release profile, lavapipe).
 fn native_frame_cpu(runs: u32) -> anyhow::Result<Value> {
     let out = Command::new(crate::cargo())
@@ -366,12 +369,17 @@ fn report(
         ),
         ("first frame, bare app (ms)", "bare_first_frame_ms", 1.0, 0),
         (
-            "main thread per frame, explore animating (ms)",
+            "main thread per frame, axis-angle animating (ms)",
             "heavy_main_thread_ms_per_frame",
             1.0,
             2,
         ),
-        ("frames per second, explore animating", "heavy_fps", 1.0, 1),
+        (
+            "frames per second, axis-angle animating",
+            "heavy_fps",
+            1.0,
+            1,
+        ),
         (
             "main thread per frame, bare animating (ms)",
             "bare_main_thread_ms_per_frame",
@@ -440,7 +448,7 @@ fn report(
         writeln!(s, "| app | ms per frame |\n|---|---|")?;
         writeln!(
             s,
-            "| explore lesson | {} |",
+            "| axis-angle lesson | {} |",
             cell(native, "heavy_ms_per_frame", 1.0, 3)
         )?;
         writeln!(
