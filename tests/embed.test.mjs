@@ -531,10 +531,11 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   it("while the wasm downloads the element shows its progress in bytes, then the first frame, at the same size", TIMEOUT, async () => {
     const page = await browser.context.newPage();
     const log = watch(page);
-    // A slow line (4 MB/s), so the download takes a few seconds.
+    // A slow line (1 MB/s), so the download of the ~3.4 MB wasm takes seconds,
+    // long enough to be seen even when the machine is loaded.
     const cdp = await page.context().newCDPSession(page);
     await cdp.send("Network.enable");
-    await cdp.send("Network.emulateNetworkConditions", { offline: false, latency: 20, downloadThroughput: 4e6, uploadThroughput: -1 });
+    await cdp.send("Network.emulateNetworkConditions", { offline: false, latency: 20, downloadThroughput: 1e6, uploadThroughput: -1 });
     await page.goto(BASE + "sandbox.html");
     const before = await page.evaluate(async () => {
       const { autoMount } = await import("./mat4lab.js");
@@ -549,7 +550,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       return { width: r.width, height: r.height, top: r.top };
     });
     const label = page.locator("#slow .mat4lab-loading div");
-    await page.waitForFunction(() => /MB of \d+\.\d MB/.test(document.querySelector("#slow .mat4lab-loading div")?.textContent ?? ""), null, { timeout: 60_000 });
+    await page.waitForFunction(() => /MB of \d+\.\d MB/.test(document.querySelector("#slow .mat4lab-loading div")?.textContent ?? ""), null, { timeout: 60_000, polling: 50 });
     const progress = await label.textContent();
     const bar = await page.evaluate(() => {
       const p = document.querySelector("#slow progress");

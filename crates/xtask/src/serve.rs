@@ -86,7 +86,9 @@ fn respond(dist: &Path, url: &str) -> tiny_http::Response<std::io::Cursor<Vec<u8
         return tiny_http::Response::from_string("404 not found").with_status_code(404);
     };
     let mime = mime_type(&file);
-    let mut response = tiny_http::Response::from_data(bytes);
+    // Send Content-Length, never chunked: the loader's progress bar shows
+    // "x MB of y MB" from it (tiny_http chunks bodies over 32 kB by default).
+    let mut response = tiny_http::Response::from_data(bytes).with_chunked_threshold(usize::MAX);
     let headers = [
         header("Content-Type", mime),
         header("Cache-Control", "no-store"),
