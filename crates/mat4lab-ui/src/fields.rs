@@ -34,22 +34,9 @@ impl ParsedField {
         let mut out = None;
         ui.horizontal(|ui| {
             let label_response = ui.label(label);
-            let mut edit = egui::TextEdit::singleline(&mut self.text)
-                .id_salt(("parsed_field", label))
-                .desired_width(width)
-                .char_limit(400);
-            if self.error.is_some() {
-                edit = edit.text_color(ui.visuals().error_fg_color);
-            }
-            let response = ui.add_enabled(enabled, edit).labelled_by(label_response.id);
-            if self.error.is_some() {
-                ui.painter().rect_stroke(
-                    response.rect.expand(1.0),
-                    2.0,
-                    egui::Stroke::new(1.5, ui.visuals().error_fg_color),
-                    egui::StrokeKind::Outside,
-                );
-            }
+            let response = self
+                .edit_ui(ui, ("parsed_field", label), width, enabled)
+                .labelled_by(label_response.id);
             if response.changed() {
                 match parse(&self.text) {
                     Ok(v) => {
@@ -83,17 +70,30 @@ impl ParsedField {
         width: f32,
         enabled: bool,
     ) -> egui::Response {
+        let response = self.edit_ui(ui, ("parsed_cell", label), width, enabled);
+        let name = label.to_owned();
+        ui.ctx()
+            .accesskit_node_builder(response.id, move |node| node.set_label(name));
+        response
+    }
+
+    /// The text edit itself, in the error color and outlined in red while the
+    /// text is rejected (shared by [`Self::ui`] and [`Self::cell_ui`]).
+    fn edit_ui(
+        &mut self,
+        ui: &mut Ui,
+        id_salt: impl egui::AsIdSalt,
+        width: f32,
+        enabled: bool,
+    ) -> egui::Response {
         let mut edit = egui::TextEdit::singleline(&mut self.text)
-            .id_salt(("parsed_cell", label))
+            .id_salt(id_salt)
             .desired_width(width)
             .char_limit(400);
         if self.error.is_some() {
             edit = edit.text_color(ui.visuals().error_fg_color);
         }
         let response = ui.add_enabled(enabled, edit);
-        let name = label.to_owned();
-        ui.ctx()
-            .accesskit_node_builder(response.id, move |node| node.set_label(name));
         if self.error.is_some() {
             ui.painter().rect_stroke(
                 response.rect.expand(1.0),
