@@ -59,6 +59,24 @@ impl Mat4LabApp {
             .iter()
             .map(|e| format!("{e}; using the default instead"))
             .collect();
+        Self::fresh(options, has_gpu, notes)
+    }
+
+    /// Starts over from `options` as a newly created app would (every lesson's
+    /// fields, the camera, the animation), keeping the renderer and the change
+    /// listener. The desktop shell's recovery after a panic inside a frame: the
+    /// half-updated state of that frame is dropped, the last good options stay.
+    pub fn restart(&mut self, options: Options) {
+        let on_change = self.on_change.take();
+        let visible = self.visible;
+        *self = Self::fresh(options, self.has_gpu, Vec::new());
+        self.on_change = on_change;
+        self.visible = visible;
+    }
+
+    /// The app in its first state for `options` (fonts and renderer are installed
+    /// by [`Self::new`]).
+    fn fresh(options: Options, has_gpu: bool, notes: Vec<String>) -> Self {
         let mut app = Self {
             rigid: RigidFields::default(),
             multiply: MultiplyLesson::default(),
