@@ -35,6 +35,8 @@ export interface Mat4LabOptions {
   b?: Vec3Option;
   steps?: Step[] | string;
   theme?: "auto" | "light" | "dark";
+  /** The unit angles are shown in; typed angles are read in either. Default "deg". */
+  angle_unit?: "deg" | "rad";
   animate?: boolean | "true" | "false";
   editable?: boolean | "true" | "false";
   panels?: PanelId[] | string;

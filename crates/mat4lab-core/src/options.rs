@@ -102,6 +102,39 @@ impl Theme {
     }
 }
 
+/// The unit angles are shown in (typed angles are read in either unit).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AngleUnit {
+    /// Degrees: `30°`.
+    #[default]
+    Deg,
+    /// Radians: `0.5236`.
+    Rad,
+}
+
+impl AngleUnit {
+    /// The option value (`"deg"`, `"rad"`).
+    pub fn id(self) -> &'static str {
+        match self {
+            AngleUnit::Deg => "deg",
+            AngleUnit::Rad => "rad",
+        }
+    }
+
+    /// Parses an option value.
+    ///
+    /// ```
+    /// use mat4lab_core::options::AngleUnit;
+    /// assert_eq!(AngleUnit::from_id("rad"), Some(AngleUnit::Rad));
+    /// assert_eq!(AngleUnit::from_id("grad"), None);
+    /// ```
+    pub fn from_id(id: &str) -> Option<Self> {
+        [AngleUnit::Deg, AngleUnit::Rad]
+            .into_iter()
+            .find(|u| u.id() == id)
+    }
+}
+
 /// A part of the widget an author can show or hide.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Panel {
@@ -163,7 +196,7 @@ pub fn short(text: &str, max_chars: usize) -> String {
 }
 
 /// Every option key, in the order of the design's table.
-pub const KEYS: [&str; 16] = [
+pub const KEYS: [&str; 17] = [
     "lesson",
     "axis",
     "angle",
@@ -177,6 +210,7 @@ pub const KEYS: [&str; 16] = [
     "b",
     "steps",
     "theme",
+    "angle_unit",
     "animate",
     "editable",
     "panels",
@@ -228,6 +262,8 @@ pub struct Options {
     pub steps: Vec<Step>,
     /// Light, dark or auto.
     pub theme: Theme,
+    /// The unit angles are shown in (`angle_unit`; typed input takes both).
+    pub angle_unit: AngleUnit,
     /// Whether the model animates.
     pub animate: bool,
     /// Whether the student may edit values.
@@ -258,6 +294,7 @@ impl Default for Options {
             b: DVec3::Z,
             steps: Vec::new(),
             theme: Theme::Auto,
+            angle_unit: AngleUnit::Deg,
             animate: true,
             editable: true,
             panels: Panel::ALL.to_vec(),
@@ -480,6 +517,18 @@ impl Options {
                         ));
                     }
                 }
+            }
+            "angle_unit" => {
+                let id = json_text(key, value, "deg or rad")?;
+                self.angle_unit = AngleUnit::from_id(id).ok_or_else(|| {
+                    OptionError::new(
+                        key,
+                        format!(
+                            "expected deg (degrees) or rad (radians), got \"{}\"",
+                            short(id, 40)
+                        ),
+                    )
+                })?;
             }
             "animate" => self.animate = json_bool(key, value)?,
             "editable" => self.editable = json_bool(key, value)?,
@@ -723,6 +772,7 @@ impl Options {
             );
         }
         map.insert("theme".into(), json!(self.theme.id()));
+        map.insert("angle_unit".into(), json!(self.angle_unit.id()));
         map.insert("animate".into(), json!(self.animate));
         map.insert("editable".into(), json!(self.editable));
         let panels: Vec<&str> = self.panels.iter().map(|p| p.id()).collect();
@@ -1055,6 +1105,43 @@ mod tests {
             assert_eq!(e.key, key, "{e}");
             assert_eq!(o, before);
         }
+    }
+
+    #[test]
+    fn angle_unit_is_parsed_reported_and_checked() {
+        let mut o = Options::default();
+        assert_eq!(o.angle_unit, AngleUnit::Deg);
+        assert_eq!(o.to_json()["angle_unit"], json!("deg"));
+        o.set("angle_unit", &json!("rad")).unwrap();
+        assert_eq!(o.angle_unit, AngleUnit::Rad);
+        // The display unit changes nothing else, and the state carries it.
+        assert_eq!(o.angle_rad, Options::default().angle_rad);
+        let back = Options::from_json(&o.to_json().to_string()).unwrap();
+        assert_eq!(back.angle_unit, AngleUnit::Rad);
+        // Text from data-* or a query string, with stray spaces, works too.
+        let pairs = Options::pairs_from_query("angle_unit=+deg+");
+        let (q, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
+        assert!(errors.is_empty(), "{errors:?}");
+        assert_eq!(q.angle_unit, AngleUnit::Deg);
+        let before = o.clone();
+        for bad in [json!("degrees"), json!("°"), json!(1), json!(null)] {
+            let e = o.set("angle_unit", &bad).unwrap_err();
+            assert_eq!(e.key, "angle_unit");
+            assert!(
+                e.message.contains("deg") && e.message.contains("rad"),
+                "{e}"
+            );
+            assert_eq!(o, before);
+        }
+        let e = o.set("angle_unit", &json!("grad")).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "option 'angle_unit': expected deg (degrees) or rad (radians), got \"grad\""
+        );
+        // It applies to every lesson.
+        o.set("lesson", &json!("explore")).unwrap();
+        o.set("angle_unit", &json!("deg")).unwrap();
+        assert!(KEYS.contains(&"angle_unit"));
     }
 
     #[test]

@@ -27,6 +27,7 @@ LESSON OPTIONS (the same keys and values as the web widget's data-* attributes;
     --u/--v/--a/--b V  the basis lesson's vectors
     --steps JSON       the explore lesson's steps
     --theme T          auto, light or dark
+    --angle_unit U     deg or rad: the unit angles are shown in
     --animate B        true or false
     --editable B       true or false
     --panels LIST      some of matrix view text checks
