@@ -58,14 +58,22 @@ export type Mat4LabState = Omit<Mat4LabOptions, "persist" | "lazy"> & { lesson: 
 
 /** Frame statistics of a widget (see `Mat4LabWidget.stats`). */
 export interface Mat4LabFrameStats {
-  /** UI passes run so far. */
+  /** UI passes run so far (over all restarts). */
   frames: number;
-  /** Native `requestAnimationFrame` calls made for this widget so far. */
+  /** Native `requestAnimationFrame` calls made for this widget so far (over all restarts). */
   frameRequests: number;
   /** Whether the widget is on screen (frames are held while it is not). */
   onScreen: boolean;
   /** Whether its next frame is being held (off screen, or idle). */
   held: boolean;
+  /**
+   * Times the widget's graphics were started again, with its state, in the same
+   * element: after a lost WebGPU device or WebGL context, or after a panic in
+   * another widget of the page (which moves it to a fresh wasm instance).
+   */
+  restarts: number;
+  /** Whether a restart is under way (the methods throw until it is done). */
+  restarting: boolean;
 }
 
 /** A running widget. */
@@ -112,7 +120,10 @@ export interface Mat4LabWidget {
   readonly colorScheme: "light" | "dark";
   /** Frame statistics (no frames are requested while off screen or idle). */
   readonly stats: Mat4LabFrameStats;
-  /** Stops the widget and frees its canvas and GPU resources; a later mount() on the element works. */
+  /**
+   * Stops the widget and frees its canvas and GPU resources; a later mount() on the element works.
+   * After it (and after a panic in this widget) the methods throw an Error saying so.
+   */
   destroy(): void;
 }
 

@@ -20,17 +20,46 @@
 
 // Two builds of the same widget sit beside this file: mat4lab_web_webgpu.* (only
 // wgpu's WebGPU backend, the smaller download) and mat4lab_web_webgl2.* (only
-// WebGL2). loadWasm() picks one, once per page, and imports only that one.
+// WebGL2). compileWasm() picks one, once per page, and downloads and compiles
+// only that one.
+//
+// Instances: the inline widgets of a page share one wasm instance (one
+// download, one compile, one memory). The wasm is built with panic = abort, so
+// after a panic that instance cannot be trusted: the widget that panicked shows
+// the message with a Reload button, and every other widget of the instance is
+// started again, with its last state, on a fresh instance (the glue module
+// imported again under another URL, so its module globals are new, and
+// instantiated from the already compiled WebAssembly.Module: nothing is
+// downloaded or compiled twice but the glue JS). The same restart, on the same
+// instance, follows a lost GPU device or WebGL context.
 
-/** The wasm-bindgen glue module of the build in use (set by loadWasm()). */
-let glue = null;
-const start = (...args) => glue.start(...args);
-const startFromQuery = (...args) => glue.startFromQuery(...args);
-
+/** The page's build and its compiled wasm: { build, module } (set by compileWasm()). */
+let compiled = null;
 /** @type {Promise<void> | null} */
-let wasmReady = null;
-/** Live widgets, to show a message in each if the shared wasm panics. */
+let compiling = null;
+/** The instance new widgets start on (a promise of an Instance); a fresh one after a panic. */
+let instanceReady = null;
+/** Instances created so far (the n-th one imports its glue as `…js?instance=n`). */
+let instanceCount = 0;
+/** Live widgets, across instances (visibility, theme and drag events wake them). */
 const live = new Set();
+/** How long a notice ("Graphics were reset…") stays (ms). */
+const NOTICE_MS = 10_000;
+
+/** One wasm instance and the widgets running on it. */
+class Instance {
+  /** Set by the panic listener: nothing may call into this instance any more. */
+  dead = false;
+  /** Running widgets by their Rust id (Widget.id()). */
+  widgets = new Map();
+  /** Elements whose widget is starting on this instance (no id yet). */
+  starting = new Set();
+
+  constructor(glue, n) {
+    this.glue = glue;
+    this.n = n;
+  }
+}
 
 /** "webgpu" when the browser's WebGPU gives an adapter, else "webgl2". */
 async function pickBuild() {
@@ -42,37 +71,109 @@ async function pickBuild() {
   return "webgl2";
 }
 
-function loadWasm() {
-  wasmReady ??= (async () => {
+/** Downloads and compiles the page's wasm, once (while it streams in). */
+function compileWasm() {
+  compiling ??= (async () => {
     const build = await pickBuild();
-    const module = await import(`./mat4lab_web_${build}.js`);
-    await module.default({ module_or_path: fetchWithProgress(new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url)) });
-    module.setPanicListener(onPanic);
-    glue = module;
+    const url = new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url);
+    const response = await fetchWithProgress(url);
+    if (!response.ok) throw new Error(`Mat4 Lab could not download ${url.pathname}: HTTP ${response.status} ${response.statusText}`);
+    // Streaming compilation needs the wasm MIME type; a server without it still works, slower.
+    const module = (response.headers.get("Content-Type") ?? "").startsWith("application/wasm")
+      ? await WebAssembly.compileStreaming(response)
+      : await WebAssembly.compile(await response.arrayBuffer());
+    compiled = { build, module };
   })();
-  return wasmReady;
+  compiling.catch(() => (compiling = null));
+  return compiling;
 }
 
-function onPanic(message) {
+/** The instance new widgets start on: the current one, or a fresh one after a panic. */
+function loadWasm() {
+  if (!instanceReady) {
+    const ready = (async () => {
+      await compileWasm();
+      const n = instanceCount++;
+      // The first instance has the plain URL (what the bench imports to read its memory).
+      const glueUrl = `./mat4lab_web_${compiled.build}.js${n === 0 ? "" : `?instance=${n}`}`;
+      const glue = await import(glueUrl);
+      await glue.default({ module_or_path: compiled.module });
+      const inst = new Instance(glue, n);
+      glue.setPanicListener((message, id) => onPanic(inst, message, id));
+      return inst;
+    })();
+    ready.catch(() => {
+      if (instanceReady === ready) instanceReady = null;
+    });
+    instanceReady = ready;
+  }
+  return instanceReady;
+}
+
+/**
+ * The panic listener of instance `inst`, called inside the panicking wasm code
+ * with its message and the id of the widget that was running (if known). Marks
+ * the instance dead at once; the rest runs after the wasm call has unwound.
+ */
+function onPanic(inst, message, id) {
+  if (inst.dead) return;
+  inst.dead = true;
+  // New widgets, and the restarted ones, go to a fresh instance.
+  instanceReady = null;
   const text =
     `Mat4 Lab stopped after an internal error (${message}). ` +
     "Reload the page to start it again.";
   console.error(text);
-  for (const w of live) {
-    showError(w.element, text);
-    // After a panic the shared wasm instance cannot be trusted, so a reload is
-    // the way back; offer it in every widget (in an iframe it reloads just that).
-    const box = w.element.querySelector(":scope > .mat4lab-error");
-    if (box && !box.querySelector(":scope > button.mat4lab-reload")) {
-      const button = document.createElement("button");
-      button.type = "button";
-      button.className = "mat4lab-reload";
-      button.textContent = "Reload";
-      button.addEventListener("click", () => location.reload());
-      css(button, { "margin-left": "0.5em" });
-      box.append(" ", button);
+  const culprit = id === undefined ? undefined : inst.widgets.get(id);
+  queueMicrotask(() => {
+    if (culprit) culprit._crashed(text);
+    // A panic outside any running widget: one that was starting.
+    else for (const element of inst.starting) showCrash(element, text);
+    const others = [...inst.widgets.values()].filter((w) => w !== culprit);
+    if (others.length > 0) {
+      console.warn(`Mat4 Lab: restarting ${others.length} other widget(s) of this page on a fresh wasm instance, with their state`);
     }
+    for (const w of others) w._restart("panic");
+  });
+}
+
+/** The panic message in `element`, with a Reload button (in an iframe it reloads just that). */
+function showCrash(element, text) {
+  showError(element, text);
+  const box = element.querySelector(":scope > .mat4lab-error");
+  if (box && !box.querySelector(":scope > button.mat4lab-reload")) {
+    const button = document.createElement("button");
+    button.type = "button";
+    button.className = "mat4lab-reload";
+    button.textContent = "Reload";
+    button.addEventListener("click", () => location.reload());
+    css(button, { "margin-left": "0.5em" });
+    box.append(" ", button);
   }
+}
+
+/** A short notice over the widget (role=status), removed after NOTICE_MS. */
+function showNotice(element, text) {
+  element.querySelector(":scope > .mat4lab-notice")?.remove();
+  const box = document.createElement("div");
+  box.className = "mat4lab-notice";
+  box.setAttribute("role", "status");
+  css(box, {
+    position: "absolute",
+    top: "8px",
+    left: "50%",
+    transform: "translateX(-50%)",
+    padding: "0.4em 0.8em",
+    "border-radius": "6px",
+    background: "rgba(20, 20, 30, 0.85)",
+    color: "#fff",
+    font: "13px/1.4 system-ui, sans-serif",
+    "pointer-events": "none",
+    "z-index": "5",
+  });
+  box.textContent = text;
+  element.append(box);
+  setTimeout(() => box.remove(), NOTICE_MS);
 }
 
 /** Sets styles through the CSSOM (allowed under a strict CSP, unlike style="" attributes). */
@@ -401,6 +502,11 @@ function prepare(element) {
   element.querySelector(":scope > .mat4lab-messages")?.remove();
   element.classList.remove("mat4lab-failed");
   reserve(element);
+  return newCanvas(element);
+}
+
+/** A new canvas for the widget in `element` (the first, or after a restart). */
+function newCanvas(element) {
   const canvas = document.createElement("canvas");
   canvas.className = "mat4lab-canvas";
   canvas.setAttribute("aria-label", "Mat4 Lab: interactive 4×4 matrix widget");
@@ -606,9 +712,14 @@ function storageSet(key, value) {
 // ---------------------------------------------------------------------------
 // The handle.
 
-/** The handle of one widget (see mat4lab.d.ts). */
+/** The handle of one widget (see mat4lab.d.ts). It outlives restarts of its graphics. */
 class Mat4LabWidget {
-  #w;
+  /** The Rust Widget (null while restarting, after a crash, after destroy()). */
+  #w = null;
+  /** The Instance it runs on. */
+  #instance = null;
+  /** Its Rust id in that instance. */
+  #id = 0;
   #listeners = new Set();
   #frames = new FrameOwner();
   #author;
@@ -617,20 +728,55 @@ class Mat4LabWidget {
   #mirror;
   #canvas;
   #resize;
+  #backend;
+  /** The last state JSON (kept on every change, to restart with after a fault). */
+  #stateJson = null;
+  /** UI passes run, over all restarts. */
+  #frameCount = 0;
+  /** Native frame requests of the earlier runners (FrameOwner counts the current one's). */
+  #requestsBefore = 0;
+  #firstFrameMs;
+  #dark = false;
+  #restarts = 0;
+  #restarting = false;
+  /** Why the widget is down for good (its panic message), or null. */
+  #down = null;
+  #destroyed = false;
   #onInput = () => this.#frames.release();
+  #onContextLost = () => this.#lost("its WebGL2 context was lost");
 
-  constructor(element, w, { author, storageKey, canvas }) {
+  constructor(element, w, { author, storageKey, canvas, instance }) {
     this.element = element;
-    this.#w = w;
     this.#author = author;
     this.#storageKey = storageKey;
-    this.#canvas = canvas;
     this.#messages = w.messages();
     this.#mirror = createMirror(element);
+    for (const type of INPUT_EVENTS) element.addEventListener(type, this.#onInput, { capture: true, passive: true });
+    if (typeof ResizeObserver === "function") {
+      this.#resize = new ResizeObserver(() => this.#onInput());
+      this.#resize.observe(element);
+    }
+    visibility?.observe(element);
+    this.#attach(w, instance, canvas);
+  }
+
+  /** Connects the Rust Widget `w` (on `instance`, drawing into `canvas`) to this handle. */
+  #attach(w, instance, canvas) {
+    const onScreen = this.#frames.onScreen;
+    this.#frames = new FrameOwner();
+    this.#frames.onScreen = onScreen;
+    this.#w = w;
+    this.#instance = instance;
+    this.#id = w.id();
+    this.#canvas = canvas;
+    this.#backend = w.backend();
+    instance.widgets.set(this.#id, this);
+    live.add(this);
     w.setChangeListener((stateJson) => {
+      this.#stateJson = stateJson;
       this.#saved(stateJson);
       queueMicrotask(() => {
-        if (!this.#w) return;
+        if (!this.#alive()) return;
         this.#refresh();
         const state = JSON.parse(stateJson);
         for (const cb of [...this.#listeners]) {
@@ -643,16 +789,136 @@ class Mat4LabWidget {
       });
     });
     w.setFrameListener((wantsMore) => {
+      this.#frameCount++;
       this.#frames.framePainted(wantsMore);
       if (!this.#placeholderGone) this.#removePlaceholder();
     });
-    for (const type of INPUT_EVENTS) element.addEventListener(type, this.#onInput, { capture: true, passive: true });
-    if (typeof ResizeObserver === "function") {
-      this.#resize = new ResizeObserver(this.#onInput);
-      this.#resize.observe(element);
+    // A lost GPU: WebGPU reports it through wgpu (from inside the wasm, so the
+    // restart waits for that call to return); WebGL2 on the canvas.
+    if (this.#backend === "webgpu") {
+      w.setDeviceLostListener((message) => queueMicrotask(() => this.#lost(`its WebGPU device was lost (${message})`)));
     }
-    visibility?.observe(element);
+    canvas.addEventListener("webglcontextlost", this.#onContextLost);
+    if (!onScreen) w.setVisible(false);
     w.requestRepaint();
+  }
+
+  /** Whether the Rust Widget may be called. */
+  #alive() {
+    return this.#w !== null && !this.#instance.dead;
+  }
+
+  /** The Rust Widget, or an Error saying why there is none. */
+  #api() {
+    if (this.#alive()) return this.#w;
+    if (this.#down) throw new Error(this.#down);
+    if (this.#destroyed) throw new Error("Mat4 Lab: this widget was destroyed");
+    throw new Error("Mat4 Lab: this widget is restarting its graphics; try again in a moment");
+  }
+
+  /**
+   * Disconnects the Rust Widget: destroys it when its instance is alive; else
+   * (after a panic) calls nothing in it and just drops the canvas.
+   */
+  #detach() {
+    const w = this.#w;
+    if (!w) return;
+    const alive = this.#alive();
+    this.#w = null;
+    this.#instance.widgets.delete(this.#id);
+    live.delete(this);
+    const canvas = this.#canvas;
+    canvas.removeEventListener("webglcontextlost", this.#onContextLost);
+    if (alive) {
+      try {
+        w.destroy();
+        w.free();
+      } catch (e) {
+        console.warn("Mat4 Lab: stopping the widget's runner failed", e);
+      }
+    }
+    canvas.remove();
+    // Frames requested for this runner: held ones are dropped, scheduled ones cancelled.
+    for (const [id, rec] of gated) {
+      if (rec.owner !== this.#frames) continue;
+      if (rec.nativeId) nativeCancel(rec.nativeId);
+      gated.delete(id);
+    }
+    this.#frames.held.clear();
+    this.#requestsBefore += this.#frames.requests;
+    this.#frames.requests = 0;
+    // Give the WebGL context back now rather than at garbage collection: a page
+    // gets only about 16 live WebGL contexts. (A WebGPU device goes with its runner.)
+    if (this.#backend === "webgl2") canvas.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
+  }
+
+  /** A lost GPU device or context: restart with the state, on the same instance. */
+  #lost(why) {
+    if (!this.#alive() || this.#restarting) return;
+    console.warn(`Mat4 Lab: ${why}; restarting the widget with its state`);
+    this._restart("gpu");
+  }
+
+  /**
+   * Starts the widget again in the same element with its last state, on the
+   * current instance (a fresh one after a panic): `reason` is "gpu" or "panic".
+   */
+  async _restart(reason) {
+    if (this.#restarting || this.#destroyed || this.#down) return;
+    this.#restarting = true;
+    if (this.#alive()) {
+      try {
+        this.#stateJson = this.#w.state();
+      } catch {
+        // Keep the cached state.
+      }
+    }
+    this.#detach();
+    try {
+      let w, inst, canvas;
+      do {
+        canvas = newCanvas(this.element);
+        inst = await loadWasm();
+        inst.starting.add(this.element);
+        try {
+          w = await inst.glue.start(canvas, this.#stateJson === null ? this.#author.options ?? {} : JSON.parse(this.#stateJson));
+        } finally {
+          inst.starting.delete(this.element);
+        }
+        // The instance panicked meanwhile (in another widget): once more, on a fresh one.
+        if (inst.dead) canvas.remove();
+      } while (inst.dead);
+      if (this.#destroyed) {
+        w.destroy();
+        w.free();
+        return;
+      }
+      this.#restarts++;
+      this.#attach(w, inst, canvas);
+      this.#refresh();
+      showNotice(
+        this.element,
+        reason === "gpu"
+          ? "Graphics were reset; your matrix was kept"
+          : "Mat4 Lab restarted this widget after an error in another one; your matrix was kept",
+      );
+      console.info(`Mat4 Lab: widget restarted with ${this.#backend} (after ${reason === "gpu" ? "a GPU reset" : "a panic"})`);
+    } catch (e) {
+      const why = e instanceof Error ? e.message : String(e);
+      const text = why.startsWith("Mat4 Lab") ? why : `Mat4 Lab could not restart: ${why}`;
+      console.error(text);
+      this.#down = text;
+      showError(this.element, text);
+    } finally {
+      this.#restarting = false;
+    }
+  }
+
+  /** This widget's code panicked: show the message, call nothing in its instance. */
+  _crashed(text) {
+    this.#down = text;
+    this.#detach();
+    showCrash(this.element, text);
   }
 
   #placeholderGone = false;
@@ -673,7 +939,7 @@ class Mat4LabWidget {
     } catch {
       state = null;
     }
-    const messages = state ? this.#w.replace(state) : ["unreadable"];
+    const messages = state ? this.#api().replace(state) : ["unreadable"];
     if (messages.length > 0) {
       console.warn(`Mat4 Lab: the saved state of this widget was dropped (${messages.join("; ")})`);
       storageSet(this.#storageKey, null);
@@ -683,7 +949,8 @@ class Mat4LabWidget {
 
   #replaceWithAuthor() {
     const a = this.#author;
-    this.#messages = a.query !== undefined ? this.#w.replaceFromQuery(a.query) : this.#w.replace(a.options);
+    const w = this.#api();
+    this.#messages = a.query !== undefined ? w.replaceFromQuery(a.query) : w.replace(a.options);
     showMessages(this.element, this.#messages);
   }
 
@@ -691,11 +958,12 @@ class Mat4LabWidget {
     if (this.#storageKey) storageSet(this.#storageKey, stateJson);
   }
 
-  /** Updates the mirror and the canvas's label after any change. */
+  /** Updates the cached state, the mirror and the canvas's label after any change. */
   #refresh() {
+    if (!this.#alive()) return;
     const w = this.#w;
-    if (!w) return;
-    const state = JSON.parse(w.state());
+    this.#stateJson = w.state();
+    const state = JSON.parse(this.#stateJson);
     const title = LESSON_TITLES[state.lesson] ?? state.lesson;
     this.#canvas.setAttribute("aria-label", `Mat4 Lab, ${title} lesson: interactive 4×4 matrix widget`);
     renderMirror(this.#mirror, {
@@ -708,8 +976,8 @@ class Mat4LabWidget {
 
   /** After set(), reset(): save, mirror, and a frame. */
   #afterChange() {
-    this.#saved(this.#w.state());
     this.#refresh();
+    this.#saved(this.#stateJson);
     this.#frames.release();
   }
 
@@ -719,14 +987,14 @@ class Mat4LabWidget {
   }
 
   _visibilityChanged() {
-    if (!this.#w) return;
+    if (!this.#alive()) return;
     const visible = this.#frames.onScreen && !document.hidden;
     this.#w.setVisible(visible);
     if (visible) this._wake();
   }
 
   _wake() {
-    if (!this.#w) return;
+    if (!this.#alive()) return;
     this.#w.requestRepaint();
     this.#frames.release();
   }
@@ -737,12 +1005,12 @@ class Mat4LabWidget {
 
   /** The lesson's result as 4 rows: `matrix()[i][j]` is M_ij. */
   matrix() {
-    return this.#w.matrix();
+    return this.#api().matrix();
   }
 
   /** Sets options strictly; throws an Error naming the key, and changes nothing, on bad input. */
   set(options) {
-    this.#w.set(options);
+    this.#api().set(options);
     this.#afterChange();
   }
 
@@ -751,13 +1019,13 @@ class Mat4LabWidget {
    * bug would, to test the panic message. Not part of the API (not in mat4lab.d.ts).
    */
   __testPanic() {
-    this.#w.__testPanic();
+    this.#api().__testPanic();
     this.#frames.release();
   }
 
   /** The JSON options that reproduce this view exactly. */
   state() {
-    return JSON.parse(this.#w.state());
+    return JSON.parse(this.#api().state());
   }
 
   /** Back to the author's options (forgetting the saved state). */
@@ -770,7 +1038,7 @@ class Mat4LabWidget {
 
   /** A link to embed.html that reproduces this view exactly (`?state=` base64url state JSON). */
   shareLink() {
-    return new URL(`embed.html${this.#w.shareQuery()}`, import.meta.url).href;
+    return new URL(`embed.html${this.#api().shareQuery()}`, import.meta.url).href;
   }
 
   /** Copies shareLink() to the clipboard; resolves with the link. */
@@ -790,7 +1058,7 @@ class Mat4LabWidget {
 
   /** "webgpu" or "webgl2". */
   get backend() {
-    return this.#w.backend();
+    return this.#backend;
   }
 
   /** Messages about options rejected at start (the widget used the defaults). */
@@ -798,48 +1066,45 @@ class Mat4LabWidget {
     return [...this.#messages];
   }
 
-  /** performance.now() of the first rendered frame, or undefined before it. */
+  /** performance.now() of the first rendered frame (of the latest start), or undefined before it. */
   get firstFrameMs() {
-    return this.#w.firstFrameMs();
+    if (this.#alive()) this.#firstFrameMs = this.#w.firstFrameMs();
+    return this.#firstFrameMs;
   }
 
   /** "dark" or "light": the colours the widget draws with now (theme "auto" follows the page). */
   get colorScheme() {
-    return this.#w.darkMode() ? "dark" : "light";
+    if (this.#alive()) this.#dark = this.#w.darkMode();
+    return this.#dark ? "dark" : "light";
   }
 
-  /** Frame statistics: UI passes run, native animation frames requested, whether frames are held. */
+  /**
+   * Frame statistics: UI passes run and native animation frames requested
+   * (both over all restarts), whether frames are held, and how many times the
+   * graphics were restarted after a GPU loss or another widget's panic.
+   */
   get stats() {
     return {
-      frames: this.#w.frames(),
-      frameRequests: this.#frames.requests,
+      frames: this.#frameCount,
+      frameRequests: this.#requestsBefore + this.#frames.requests,
       onScreen: this.#frames.onScreen,
       held: this.#frames.held.size > 0,
+      restarts: this.#restarts,
+      restarting: this.#restarting,
     };
   }
 
   /** Stops the widget and frees its canvas and GPU resources. Idempotent. */
   destroy() {
-    if (!this.#w) return;
-    live.delete(this);
+    if (this.#destroyed) return;
+    this.#destroyed = true;
     this.#listeners.clear();
-    const w = this.#w;
-    this.#w = null;
     for (const type of INPUT_EVENTS) this.element.removeEventListener(type, this.#onInput, { capture: true });
     this.#resize?.disconnect();
     visibility?.unobserve(this.element);
-    const canvas = this.#canvas;
-    const backend = w.backend();
-    w.destroy();
-    w.free();
-    for (const rec of this.#frames.held) gated.delete(rec.gatedId);
-    this.#frames.held.clear();
-    // Give the WebGL context back now rather than at garbage collection: a page
-    // gets only about 16 live WebGL contexts. (The WebGPU device is destroyed
-    // when wgpu drops it.)
-    if (backend === "webgl2") canvas?.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
+    this.#detach();
     if (this.element.mat4lab === this) delete this.element.mat4lab;
-    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-loading"]) {
+    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-loading", ".mat4lab-notice"]) {
       this.element.querySelector(`:scope > ${sel}`)?.remove();
     }
   }
@@ -847,12 +1112,26 @@ class Mat4LabWidget {
 
 async function mountWith(element, author, persist, starter) {
   if (typeof element === "string") element = document.querySelector(element);
-  const canvas = prepare(element);
-  let w;
+  let canvas = prepare(element);
+  let w, inst;
   try {
     installGate();
-    await loadWasm();
-    w = await starter(canvas);
+    for (;;) {
+      inst = await loadWasm();
+      inst.starting.add(element);
+      try {
+        w = await starter(inst.glue, canvas);
+      } finally {
+        inst.starting.delete(element);
+      }
+      if (!inst.dead) break;
+      // The instance panicked while this widget started: start it on a fresh one
+      // (unless it was this start that panicked).
+      const crash = element.querySelector(":scope > .mat4lab-error");
+      if (crash) throw new Error(crash.firstChild?.textContent ?? "Mat4 Lab stopped after an internal error");
+      canvas.remove();
+      canvas = newCanvas(element);
+    }
   } catch (e) {
     const why = e instanceof Error ? e.message : String(e);
     const text = why.startsWith("Mat4 Lab") ? why : `Mat4 Lab could not start: ${why}`;
@@ -861,8 +1140,7 @@ async function mountWith(element, author, persist, starter) {
     throw new Error(text, { cause: e });
   }
   const key = persist ? storageKey(element, author.query !== undefined ? author.query : "") : null;
-  const handle = new Mat4LabWidget(element, w, { author, storageKey: key, canvas });
-  live.add(handle);
+  const handle = new Mat4LabWidget(element, w, { author, storageKey: key, canvas, instance: inst });
   element.mat4lab = handle;
   handle._restore();
   handle._started();
@@ -893,7 +1171,7 @@ export async function mount(element, options = {}) {
     reserve(element);
     await whenNearViewport(element);
   }
-  return mountWith(element, { options: core }, persist, (canvas) => start(canvas, core));
+  return mountWith(element, { options: core }, persist, (glue, canvas) => glue.start(canvas, core));
 }
 
 /**
@@ -902,7 +1180,7 @@ export async function mount(element, options = {}) {
  */
 export function mountFromQuery(element, query = location.search) {
   const split = splitQuery(query);
-  return mountWith(element, { query: split.query }, split.persist, (canvas) => startFromQuery(canvas, split.query));
+  return mountWith(element, { query: split.query }, split.persist, (glue, canvas) => glue.startFromQuery(canvas, split.query));
 }
 
 /** The options of an auto-mounted element: its data-* attributes, as text. */

@@ -10,8 +10,60 @@ use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
 thread_local! {
-    /// The loader's panic listener (one per page: all widgets share one wasm instance).
+    /// The loader's panic listener (one per wasm instance; the inline widgets of
+    /// a page share an instance until one of them panics).
     static PANIC_LISTENER: RefCell<Option<js_sys::Function>> = const { RefCell::new(None) };
+    /// The id of the widget whose code runs now: set for its frame (`logic`,
+    /// `ui` and the paint that follows in the same animation frame) and around
+    /// each handle method JS calls; passed to the panic listener, so the loader
+    /// knows which widget panicked.
+    static CURRENT: Cell<Option<u32>> = const { Cell::new(None) };
+    /// The id the next widget gets.
+    static NEXT_ID: Cell<u32> = const { Cell::new(1) };
+    /// The loader's device-lost listeners, by widget id (registered while the
+    /// widget runs; wgpu's lost callback must be `Send`, so it carries the id only).
+    static LOST_LISTENERS: RefCell<Vec<(u32, js_sys::Function)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Marks widget `id` as the one running until the guard drops (then the previous one).
+struct Running(Option<u32>);
+
+impl Running {
+    fn enter(id: u32) -> Self {
+        Self(CURRENT.with(|c| c.replace(Some(id))))
+    }
+}
+
+impl Drop for Running {
+    fn drop(&mut self) {
+        CURRENT.with(|c| c.set(self.0));
+    }
+}
+
+/// Calls the loader's device-lost listener of widget `id`, if it is still registered.
+fn device_lost(id: u32, reason: eframe::wgpu::DeviceLostReason, message: &str) {
+    log::warn!("Mat4 Lab: the graphics device of widget {id} was lost ({reason:?}): {message}");
+    let listener = LOST_LISTENERS.with(|l| {
+        l.try_borrow()
+            .ok()
+            .and_then(|l| l.iter().find(|(i, _)| *i == id).map(|(_, f)| f.clone()))
+    });
+    if let Some(f) = listener
+        && let Err(e) = f.call1(&JsValue::NULL, &JsValue::from_str(message))
+    {
+        log::error!("Mat4 Lab: the device-lost listener threw: {e:?}");
+    }
+}
+
+fn set_lost_listener(id: u32, listener: Option<js_sys::Function>) {
+    LOST_LISTENERS.with(|l| {
+        if let Ok(mut l) = l.try_borrow_mut() {
+            l.retain(|(i, _)| *i != id);
+            if let Some(f) = listener {
+                l.push((id, f));
+            }
+        }
+    });
 }
 
 static INIT: std::sync::Once = std::sync::Once::new();
@@ -26,13 +78,16 @@ fn init_once() {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
             let message = info.to_string();
+            let widget = CURRENT
+                .with(Cell::get)
+                .map_or(JsValue::UNDEFINED, JsValue::from);
             PANIC_LISTENER.with(|cell| {
                 // A panic inside the listener itself must not recurse.
                 if let Ok(listener) = cell.try_borrow()
                     && let Some(f) = listener.as_ref()
                 {
                     // An error thrown by the listener has nowhere better to go.
-                    let _ = f.call1(&JsValue::NULL, &JsValue::from_str(&message));
+                    let _ = f.call2(&JsValue::NULL, &JsValue::from_str(&message), &widget);
                 }
             });
             previous(info);
@@ -40,9 +95,11 @@ fn init_once() {
     });
 }
 
-/// Registers the function called with the panic message when the wasm code
-/// panics (the loader then shows a message in every widget: after a panic the
-/// shared wasm instance cannot be trusted).
+/// Registers the function called when the wasm code panics, with the panic
+/// message and the id ([`Widget::id`]) of the widget whose code was running
+/// (`undefined` if none). After a panic this wasm instance cannot be trusted:
+/// the loader shows the message in that widget and moves the others to a
+/// fresh instance.
 #[wasm_bindgen(js_name = setPanicListener)]
 pub fn set_panic_listener(listener: js_sys::Function) {
     init_once();
@@ -56,6 +113,8 @@ pub fn set_panic_listener(listener: js_sys::Function) {
 /// State shared between the handle and the running app.
 #[derive(Default)]
 struct Shared {
+    /// This widget's id (see [`Widget::id`]).
+    id: u32,
     /// `performance.now()` at the end of the first UI pass (its paint follows in
     /// the same animation frame).
     first_frame_ms: Cell<Option<f64>>,
@@ -109,10 +168,13 @@ struct WebApp {
 
 impl eframe::App for WebApp {
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
+        // Not reset at the end: the paint of this frame is this widget's too.
+        CURRENT.with(|c| c.set(Some(self.shared.id)));
         self.app.logic(ctx, frame);
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        CURRENT.with(|c| c.set(Some(self.shared.id)));
         if self.shared.panic_requested.get() {
             // Test only (issue #8): what a bug in a frame would do.
             panic!("a test panic, requested with __testPanic()");
@@ -238,7 +300,16 @@ async fn start_with(
     rejected: Vec<OptionError>,
 ) -> Result<Widget, JsValue> {
     let messages: Vec<String> = rejected.iter().map(crate::rejected_message).collect();
-    let shared = Rc::new(Shared::default());
+    let id = NEXT_ID.with(|n| {
+        let id = n.get();
+        n.set(id.wrapping_add(1));
+        id
+    });
+    let _running = Running::enter(id);
+    let shared = Rc::new(Shared {
+        id,
+        ..Shared::default()
+    });
     let runner = eframe::WebRunner::new();
     let creator: eframe::AppCreator<'static> = Box::new({
         let shared = Rc::clone(&shared);
@@ -251,6 +322,13 @@ async fn start_with(
                 None => ("none", String::new()),
             };
             log::info!("Mat4 Lab: rendering with {name} (adapter \"{adapter}\")");
+            if let Some(rs) = cc.wgpu_render_state.as_ref() {
+                // A lost device (driver reset, GPU process crash, `destroy()`)
+                // draws nothing more: the loader restarts the widget on a new one.
+                rs.device.set_device_lost_callback(move |reason, message| {
+                    device_lost(id, reason, &message);
+                });
+            }
             *shared.backend.borrow_mut() = name.to_owned();
             *shared.ctx.borrow_mut() = Some(cc.egui_ctx.clone());
             let mut app = Mat4LabApp::new(cc, options, rejected);
@@ -309,6 +387,7 @@ impl Widget {
         options: Options,
         rejected: &[OptionError],
     ) -> Result<Vec<String>, JsError> {
+        let _running = Running::enter(self.shared.id);
         {
             let mut app = self
                 .runner
@@ -333,6 +412,7 @@ impl Widget {
     /// The lesson's result matrix as 4 rows (`m[i][j]` is `M_ij`), or `null` for a
     /// lesson that has no result yet.
     pub fn matrix(&self) -> Result<JsValue, JsError> {
+        let _running = Running::enter(self.shared.id);
         let app = self
             .runner
             .app_mut::<WebApp>()
@@ -361,6 +441,7 @@ impl Widget {
     /// The query string of a share link (`?state=…`, the state JSON in base64url).
     #[wasm_bindgen(js_name = shareQuery)]
     pub fn share_query(&self) -> Result<String, JsError> {
+        let _running = Running::enter(self.shared.id);
         let app = self
             .runner
             .app_mut::<WebApp>()
@@ -370,6 +451,7 @@ impl Widget {
 
     /// The checks of the accessibility mirror, as JSON text: `[[name, residual], …]`.
     pub fn checks(&self) -> Result<String, JsError> {
+        let _running = Running::enter(self.shared.id);
         let app = self
             .runner
             .app_mut::<WebApp>()
@@ -382,6 +464,7 @@ impl Widget {
     /// widget is off screen or the page hidden it requests no frames.
     #[wasm_bindgen(js_name = setVisible)]
     pub fn set_visible(&self, visible: bool) -> Result<(), JsError> {
+        let _running = Running::enter(self.shared.id);
         {
             let mut app = self
                 .runner
@@ -424,6 +507,7 @@ impl Widget {
     /// Sets options strictly: on an error nothing changes and the thrown `Error`
     /// names the key and what was expected.
     pub fn set(&self, options: JsValue) -> Result<(), JsError> {
+        let _running = Running::enter(self.shared.id);
         let value = js_to_json(&options).map_err(|e| JsError::new(&e.to_string()))?;
         {
             let mut app = self
@@ -441,6 +525,7 @@ impl Widget {
     /// The options that reproduce this view exactly, as JSON text (numbers in
     /// shortest round-trip form).
     pub fn state(&self) -> Result<String, JsError> {
+        let _running = Running::enter(self.shared.id);
         let app = self
             .runner
             .app_mut::<WebApp>()
@@ -455,6 +540,21 @@ impl Widget {
         if let Ok(mut slot) = self.shared.on_change.try_borrow_mut() {
             *slot = listener;
         }
+    }
+
+    /// This widget's id, unique in its wasm instance (the panic listener gets
+    /// the id of the widget that panicked).
+    pub fn id(&self) -> u32 {
+        self.shared.id
+    }
+
+    /// Registers the function called (with the browser's message) when this
+    /// widget's WebGPU device is lost; `null` removes it. The widget draws
+    /// nothing more after that: the loader starts a new one with its state.
+    /// (A lost WebGL2 context is seen by the loader on the canvas itself.)
+    #[wasm_bindgen(js_name = setDeviceLostListener)]
+    pub fn set_device_lost_listener(&self, listener: Option<js_sys::Function>) {
+        set_lost_listener(self.shared.id, listener);
     }
 
     /// The wgpu backend in use: `"webgpu"` or `"webgl2"`.
@@ -475,11 +575,13 @@ impl Widget {
 
     /// **Test only** (issue #8): makes this widget's next frame panic, as a bug
     /// in the UI would, so the browser tests can check what the page shows then
-    /// (the message with a Reload button in every widget, and the console).
+    /// (the message with a Reload button in this widget, the console, and the
+    /// page's other widgets restarted on a fresh wasm instance).
     /// Not part of the API: the loader's handle has it as `__testPanic()`, left
     /// out of `mat4lab.d.ts`; nothing else calls it.
     #[wasm_bindgen(js_name = __testPanic)]
     pub fn test_panic(&self) {
+        let _running = Running::enter(self.shared.id);
         self.shared.panic_requested.set(true);
         self.shared.request_repaint();
     }
@@ -493,6 +595,9 @@ impl Widget {
     /// Stops the widget: unsubscribes its events, drops its GPU resources and
     /// removes its canvas from the page.
     pub fn destroy(&self) {
+        let _running = Running::enter(self.shared.id);
+        // First: dropping the device may report it lost, which is no fault here.
+        set_lost_listener(self.shared.id, None);
         self.set_change_listener(None);
         self.set_frame_listener(None);
         self.runner.destroy();

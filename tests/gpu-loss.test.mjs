@@ -1,0 +1,153 @@
+// A lost GPU (issue #8), for one graphics backend (MAT4LAB_GPU): the widget
+// starts again in the same element, with its state, without a page reload.
+//
+// How the loss is forced: WebGPU — an init script wraps
+// GPUAdapter.prototype.requestDevice before the loader runs, so the test holds
+// every widget's GPUDevice and calls destroy() on one; WebGL2 —
+// WEBGL_lose_context.loseContext() on the widget's canvas.
+//
+// Asserted: the widget draws again (a new first frame after the loss, more UI
+// passes, non-blank pixels), matrix() and state() are those it had before (after
+// a set() that changed them), it still answers set(), the notice is shown, the
+// page was not reloaded (a window variable survives), and the other widget of
+// the page was left alone.
+
+import { describe, it, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launch, watch, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
+
+const TIMEOUT = { timeout: 180_000 };
+let browser;
+
+before(async () => {
+  browser = await launch(GPU);
+});
+after(async () => {
+  await browser?.close();
+});
+
+/** Init script: keeps every GPUDevice the page creates in window.__devices. */
+const CAPTURE_DEVICES = () => {
+  window.__devices = [];
+  if (typeof GPUAdapter !== "function") return;
+  const request = GPUAdapter.prototype.requestDevice;
+  GPUAdapter.prototype.requestDevice = async function (...args) {
+    const device = await request.apply(this, args);
+    window.__devices.push(device);
+    return device;
+  };
+};
+
+describe(`a lost GPU (${GPU})`, () => {
+  it("restarts the widget in place with its state, without a reload", TIMEOUT, async () => {
+    const page = await browser.context.newPage();
+    const log = watch(page);
+    await page.addInitScript(CAPTURE_DEVICES);
+    await page.goto(BASE + "sandbox.html");
+    await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      for (const id of ["lost", "other"]) {
+        const el = document.createElement("div");
+        el.id = id;
+        el.className = "widget";
+        el.style.setProperty("height", "380px");
+        main.append(el);
+      }
+      await mount("#lost", { lesson: "axis-angle", animate: false, persist: false });
+      await mount("#other", { lesson: "homogeneous", animate: false, persist: false });
+    });
+    await page.waitForFunction(
+      () => ["lost", "other"].every((id) => document.getElementById(id).mat4lab?.firstFrameMs !== undefined),
+      null,
+      { timeout: 60_000 },
+    );
+    assert.equal(await page.evaluate(() => document.getElementById("lost").mat4lab.backend), GPU);
+
+    // A state that differs from the one it started with.
+    const initial = await page.evaluate(() => document.getElementById("lost").mat4lab.state());
+    const before = await page.evaluate(() => {
+      const w = document.getElementById("lost").mat4lab;
+      w.set({ axis: [1, 2, 2], angle: "50deg" });
+      window.__notReloaded = "still the same page";
+      const other = document.getElementById("other").mat4lab;
+      return { state: w.state(), matrix: w.matrix(), other: other.state(), otherMatrix: other.matrix() };
+    });
+    assert.notDeepEqual(before.state, initial, "set() changed the state");
+
+    const lostAt = await page.evaluate((gpu) => {
+      const el = document.getElementById("lost");
+      const t = performance.now();
+      window.__framesBefore = el.mat4lab.stats.frames;
+      window.__oldCanvas = el.querySelector("canvas.mat4lab-canvas");
+      if (gpu === "webgpu") {
+        // Widgets were mounted one after the other: the first device is #lost's.
+        if (window.__devices.length !== 2) throw new Error(`expected 2 GPU devices, captured ${window.__devices.length}`);
+        window.__devices[0].destroy();
+      } else {
+        const ext = window.__oldCanvas.getContext("webgl2")?.getExtension("WEBGL_lose_context");
+        if (!ext) throw new Error("no WEBGL_lose_context on the widget's canvas");
+        ext.loseContext();
+      }
+      return t;
+    }, GPU);
+
+    // It starts again and draws.
+    await page.waitForFunction(
+      (t) => {
+        const w = document.getElementById("lost").mat4lab;
+        return w.stats.restarts === 1 && !w.stats.restarting && w.firstFrameMs > t && w.stats.frames > window.__framesBefore;
+      },
+      lostAt,
+      { timeout: 60_000 },
+    );
+    const after = await page.evaluate(() => {
+      const el = document.getElementById("lost");
+      const w = el.mat4lab;
+      const canvases = el.querySelectorAll("canvas.mat4lab-canvas");
+      return {
+        state: w.state(),
+        matrix: w.matrix(),
+        notice: el.querySelector(":scope > .mat4lab-notice")?.textContent ?? null,
+        canvases: canvases.length,
+        newCanvas: canvases[0] !== window.__oldCanvas,
+        oldCanvasGone: !window.__oldCanvas.isConnected,
+        notReloaded: window.__notReloaded,
+        navigations: performance.getEntriesByType("navigation").length,
+        other: document.getElementById("other").mat4lab.stats.restarts,
+      };
+    });
+    assert.deepEqual(after.state, before.state, "state() is the one from before the loss");
+    assert.deepEqual(after.matrix, before.matrix, "matrix() is the one from before the loss");
+    assert.equal(after.notice, "Graphics were reset; your matrix was kept");
+    assert.equal(after.canvases, 1, "one canvas in the element");
+    assert.ok(after.newCanvas && after.oldCanvasGone, "the lost canvas was replaced");
+    assert.equal(after.notReloaded, "still the same page", "no page reload");
+    assert.equal(after.navigations, 1);
+    assert.equal(after.other, 0, "the other widget was not restarted");
+
+    // Pixels: the restarted widget draws its lesson, not a blank canvas.
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 300)))));
+    const img = decodePng(await page.locator("#lost canvas.mat4lab-canvas").screenshot());
+    const stats = pixelStats(img);
+    assert.ok(stats.std > 10 && stats.colours > 50, `the restarted widget draws (luma std ${stats.std.toFixed(1)}, ${stats.colours} colours)`);
+
+    // It still answers set(), and the other widget is as it was.
+    const later = await page.evaluate(() => {
+      const w = document.getElementById("lost").mat4lab;
+      w.set({ angle: "10deg" });
+      const other = document.getElementById("other").mat4lab;
+      return { angle: w.state().angle, other: other.state(), otherMatrix: other.matrix() };
+    });
+    assert.ok(Math.abs(later.angle - (10 * Math.PI) / 180) < 1e-15, `set() after the restart: angle ${later.angle}`);
+    assert.deepEqual(later.other, before.other, "the other widget's state");
+    assert.deepEqual(later.otherMatrix, before.otherMatrix, "the other widget's matrix");
+    assert.ok(
+      log.all.some((l) => /Mat4 Lab: its (WebGPU device|WebGL2 context) was lost/.test(l)),
+      `the console says why it restarted:\n${log.all.join("\n")}`,
+    );
+    if (process.env.MAT4LAB_DEBUG) console.log(log.all.join("\n"));
+    assert.deepEqual(log.errors, [], "no console errors");
+    await page.close();
+  });
+});
