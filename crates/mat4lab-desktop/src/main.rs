@@ -12,6 +12,7 @@
 //! (options, export), eframe (window), image (PNG), anyhow (errors).
 
 mod cli;
+mod crash;
 mod offscreen;
 mod settings;
 mod shell;
@@ -32,6 +33,7 @@ const EXIT_USAGE: u8 = 2;
 
 fn main() -> ExitCode {
     env_logger::init();
+    crash::install_hook();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let run_args = match cli::parse_args(&args) {
         Ok(Command::Help) => {
@@ -44,7 +46,7 @@ fn main() -> ExitCode {
             return ExitCode::from(EXIT_USAGE);
         }
     };
-    match run(*run_args) {
+    match run(*run_args, &args) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("mat4lab-desktop: {e:#}");
@@ -53,7 +55,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(args: RunArgs) -> anyhow::Result<()> {
+fn run(args: RunArgs, command_line: &[String]) -> anyhow::Result<()> {
     if let Some(path) = &args.save_state {
         write_state(&args.options, path)?;
         println!("wrote {}", path.display());
@@ -76,7 +78,7 @@ fn run(args: RunArgs) -> anyhow::Result<()> {
     if args.save_state.is_some() && args.window_screenshot.is_none() {
         return Ok(());
     }
-    run_window(args)
+    run_window(args, command_line)
 }
 
 /// Writes the options as a state file (the JSON of the web's `state()`).
@@ -86,9 +88,14 @@ fn write_state(options: &Options, path: &Path) -> anyhow::Result<()> {
         .with_context(|| format!("writing the state file {}", path.display()))
 }
 
-fn run_window(args: RunArgs) -> anyhow::Result<()> {
+fn run_window(args: RunArgs, command_line: &[String]) -> anyhow::Result<()> {
     let settings_path = settings_path();
     let mut notes = Vec::new();
+    if std::env::var_os(crash::RESTARTED_VAR).is_some() {
+        notes.push(
+            "The graphics device was lost and the window restarted; your state was kept".to_owned(),
+        );
+    }
     let settings = match (&settings_path, args.no_restore) {
         (Some(path), false) => {
             let (settings, problem) = Settings::load(path);
@@ -123,6 +130,7 @@ fn run_window(args: RunArgs) -> anyhow::Result<()> {
             .with_title("Mat4 Lab")
             .with_inner_size([width, height])
             .with_min_inner_size([600.0_f32.min(width), 400.0_f32.min(height)]),
+        wgpu_options: crash::surface_config(),
         ..Default::default()
     };
     let failure = Arc::new(Mutex::new(None));
@@ -134,16 +142,32 @@ fn run_window(args: RunArgs) -> anyhow::Result<()> {
         quit_after_frames: args.quit_after_frames,
         window_screenshot: args.window_screenshot,
         failure: failure.clone(),
+        args: command_line.to_vec(),
+        panic_at_frame: crash::frame_from_env(crash::PANIC_AT_FRAME_VAR),
+        lose_device_at_frame: crash::frame_from_env(crash::LOSE_DEVICE_AT_FRAME_VAR),
     };
-    eframe::run_native(
-        "Mat4 Lab",
-        native_options,
-        Box::new(move |cc| {
-            let inner = mat4lab_ui::Mat4LabApp::new(cc, options, Vec::new());
-            Ok(Box::new(DesktopApp::new(inner, config)))
-        }),
-    )
-    .map_err(|e| anyhow::anyhow!("could not open the window: {e}"))?;
+    // A panic the shell does not catch (outside the UI pass) ends the run with
+    // its report; the shell has written the last state to the settings by then.
+    let ran = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        eframe::run_native(
+            "Mat4 Lab",
+            native_options,
+            Box::new(move |cc| {
+                let inner = mat4lab_ui::Mat4LabApp::new(cc, options, Vec::new());
+                Ok(Box::new(DesktopApp::new(inner, config)))
+            }),
+        )
+    }));
+    match ran {
+        Ok(result) => result.map_err(|e| anyhow::anyhow!("could not open the window: {e}"))?,
+        Err(payload) => {
+            anyhow::bail!(
+                "Mat4 Lab hit a bug and closed: {}. The last state is in the settings \
+                 and opens on the next start",
+                crash::report(payload.as_ref())
+            )
+        }
+    }
     let failed = failure
         .lock()
         .unwrap_or_else(std::sync::PoisonError::into_inner)

@@ -11,6 +11,7 @@ use mat4lab_render::Headless;
 use mat4lab_ui::Mat4LabApp;
 
 use crate::cli::{parse_size, printable, read_state};
+use crate::crash::{DeviceLoss, LOSE_DEVICE_AT_FRAME_VAR, PANIC_AT_FRAME_VAR, RESTARTED_VAR};
 use crate::offscreen;
 use crate::settings::Settings;
 
@@ -46,6 +47,19 @@ pub struct ShellConfig {
     pub window_screenshot: Option<PathBuf>,
     /// Set when a scripted run fails (the exit status is then non-zero).
     pub failure: Arc<Mutex<Option<String>>>,
+    /// The command line, for the restart after a device loss.
+    pub args: Vec<String>,
+    /// Test hook: the shared app's UI pass panics in this frame.
+    pub panic_at_frame: Option<u64>,
+    /// Test hook: the graphics device is destroyed in this frame.
+    pub lose_device_at_frame: Option<u64>,
+}
+
+/// A panic caught in a frame: shown in the window until the user restarts.
+struct Crash {
+    report: String,
+    /// The options before the frame that panicked.
+    last_good: Options,
 }
 
 /// What a file dialog is for.
@@ -122,6 +136,11 @@ pub struct DesktopApp {
     failure: Arc<Mutex<Option<String>>>,
     quit_sent: bool,
     started: bool,
+    crash: Option<Crash>,
+    panic_at_frame: Option<u64>,
+    lose_device_at_frame: Option<u64>,
+    device_loss: DeviceLoss,
+    args: Vec<String>,
 }
 
 impl DesktopApp {
@@ -154,6 +173,11 @@ impl DesktopApp {
             failure: config.failure,
             quit_sent: false,
             started: false,
+            crash: None,
+            panic_at_frame: config.panic_at_frame,
+            lose_device_at_frame: config.lose_device_at_frame,
+            device_loss: DeviceLoss::default(),
+            args: config.args,
         }
     }
 
@@ -385,6 +409,154 @@ impl DesktopApp {
         }
     }
 
+    /// The shared app's UI pass, with a panic caught: the frame's half-made
+    /// changes are dropped and the last good state is kept for the restart.
+    fn guarded_ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        let last_good = self.inner.options().clone();
+        let panic_now = self.panic_at_frame == Some(self.frames);
+        let inner = &mut self.inner;
+        let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            if panic_now {
+                panic!("a test panic, requested with {PANIC_AT_FRAME_VAR}");
+            }
+            eframe::App::ui(inner, ui, frame);
+        }));
+        if let Err(payload) = outcome {
+            let report = crate::crash::report(payload.as_ref());
+            log::error!("Mat4 Lab hit a bug: {report}");
+            if self.persist {
+                // If the process dies after this, the next start still has the state.
+                self.settings.last_state = Some(last_good.clone());
+                if let Some(path) = &self.settings_path
+                    && let Err(e) = self.settings.save(path)
+                {
+                    log::warn!("could not save the last state: {e:#}");
+                }
+            }
+            self.crash = Some(Crash { report, last_good });
+            ui.ctx().request_repaint();
+        }
+    }
+
+    /// The report of a caught panic, in place of the lesson, with a restart.
+    fn crash_ui(&mut self, ui: &mut Ui) {
+        let Some(crash) = &self.crash else {
+            return;
+        };
+        let mut restart = false;
+        let mut copy = false;
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.heading("Mat4 Lab hit a bug");
+            ui.label(
+                RichText::new(&crash.report)
+                    .monospace()
+                    .color(ui.visuals().error_fg_color),
+            );
+            ui.add_space(8.0);
+            ui.label(format!(
+                "Nothing you entered is lost: the state before the bug (lesson {}) is kept. \
+                 Restart to go on from it. The report is also on the console (stderr); \
+                 please send it with the state file (File > Save state as…).",
+                crash.last_good.lesson.id()
+            ));
+            ui.horizontal(|ui| {
+                restart = ui.button("Restart with my last state").clicked();
+                copy = ui.button("Copy report").clicked();
+            });
+        });
+        if copy {
+            ui.ctx().copy_text(crash.report.clone());
+        }
+        if restart && let Some(crash) = self.crash.take() {
+            self.inner.restart(crash.last_good);
+            self.say("Restarted after a bug; your state was kept");
+        }
+    }
+
+    /// Registers the device-lost callback once, runs the device-loss test hook,
+    /// and restarts the process (with the state) once the device is lost.
+    fn watch_device(&mut self, frame: &eframe::Frame) {
+        let Some(render_state) = frame.wgpu_render_state() else {
+            return;
+        };
+        if self.frames == 0 {
+            self.device_loss.watch(&render_state.device);
+            let loss = self.device_loss.clone();
+            render_state
+                .device
+                .on_uncaptured_error(std::sync::Arc::new(move |error| {
+                    if loss.lost().is_some() {
+                        // Work sent to a lost device fails; the restart follows.
+                        log::debug!("after the device loss: {error}");
+                    } else {
+                        log::error!("graphics error: {error}");
+                    }
+                }));
+        }
+        if self.lose_device_at_frame == Some(self.frames) {
+            log::warn!("destroying the graphics device ({LOSE_DEVICE_AT_FRAME_VAR})");
+            render_state.device.destroy();
+            // The callback runs when wgpu next looks at the device.
+            render_state.device.poll(eframe::wgpu::PollType::Poll).ok();
+        }
+        if let Some(why) = self.device_loss.lost() {
+            self.restart_after_device_loss(&why);
+        }
+    }
+
+    /// Writes the state and re-executes the program with `--state` on it: a new
+    /// window on a new device, showing the same matrix. Returns only if that
+    /// fails (the reason is then reported and the run ends with an error).
+    fn restart_after_device_loss(&mut self, why: &str) {
+        let state = self.inner.options().clone();
+        if self.persist {
+            self.settings.last_state = Some(state.clone());
+            if let Some(path) = &self.settings_path
+                && let Err(e) = self.settings.save(path)
+            {
+                log::warn!("could not save the last state: {e:#}");
+            }
+        }
+        let file = crate::crash::restart_state_path();
+        let outcome = serde_json::to_string_pretty(&state.to_json())
+            .map_err(|e| e.to_string())
+            .and_then(|text| std::fs::write(&file, text).map_err(|e| e.to_string()))
+            .and_then(|()| {
+                let restarts = std::env::var(RESTARTED_VAR)
+                    .ok()
+                    .and_then(|v| v.parse::<u32>().ok())
+                    .unwrap_or(0);
+                if restarts >= 3 {
+                    return Err(format!(
+                        "the graphics device was lost {} times in a row; giving up",
+                        restarts + 1
+                    ));
+                }
+                eprintln!(
+                    "mat4lab-desktop: the graphics device was lost ({why}); \
+                     restarting with the state kept ({})",
+                    file.display()
+                );
+                let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+                let mut command = std::process::Command::new(exe);
+                command
+                    .args(crate::crash::restart_args(&self.args, &file))
+                    .env(RESTARTED_VAR, (restarts + 1).to_string())
+                    .env_remove(LOSE_DEVICE_AT_FRAME_VAR)
+                    .env_remove(PANIC_AT_FRAME_VAR);
+                exec(command)
+            });
+        if let Err(e) = outcome {
+            let why = format!("the graphics device was lost ({why}) and the restart failed: {e}");
+            eprintln!("mat4lab-desktop: {why}");
+            *self
+                .failure
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner) = Some(why);
+            std::process::exit(1);
+        }
+    }
+
     fn menu_ui(&mut self, ui: &mut Ui) {
         let ctx = ui.ctx().clone();
         egui::MenuBar::new().ui(ui, |ui| {
@@ -587,6 +759,20 @@ fn nearby_files_ui(ui: &mut Ui, path: &mut String, extension: &str) {
     }
 }
 
+/// Replaces this process with `command` (returns only on failure).
+#[cfg(unix)]
+fn exec(mut command: std::process::Command) -> Result<(), String> {
+    use std::os::unix::process::CommandExt as _;
+    Err(command.exec().to_string())
+}
+
+/// Starts `command` and ends this process.
+#[cfg(not(unix))]
+fn exec(mut command: std::process::Command) -> Result<(), String> {
+    command.spawn().map_err(|e| e.to_string())?;
+    std::process::exit(0);
+}
+
 impl eframe::App for DesktopApp {
     fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
@@ -596,11 +782,16 @@ impl eframe::App for DesktopApp {
                 self.set_presentation(&ctx, true);
             }
         }
+        self.watch_device(frame);
         self.receive_screenshots(&ctx);
         self.shortcuts(&ctx);
         egui::Panel::top("mat4lab_desktop_menu").show(ui, |ui| self.menu_ui(ui));
         self.dialog_ui(&ctx);
-        eframe::App::ui(&mut self.inner, ui, frame);
+        if self.crash.is_some() {
+            self.crash_ui(ui);
+        } else {
+            self.guarded_ui(ui, frame);
+        }
 
         self.frames += 1;
         self.script_ui(&ctx);
@@ -620,6 +811,26 @@ impl eframe::App for DesktopApp {
     fn on_exit(&mut self) {
         if self.persist {
             self.save_settings();
+        }
+    }
+}
+
+impl Drop for DesktopApp {
+    /// A panic outside the UI pass (a paint callback, the event loop) unwinds out
+    /// of `run_native` and drops the app: the last state is written to the
+    /// settings first, so the next start restores it.
+    fn drop(&mut self) {
+        if std::thread::panicking() && self.persist {
+            let last = match &self.crash {
+                Some(crash) => crash.last_good.clone(),
+                None => self.inner.options().clone(),
+            };
+            self.settings.last_state = Some(last);
+            if let Some(path) = &self.settings_path
+                && let Err(e) = self.settings.save(path)
+            {
+                eprintln!("mat4lab-desktop: could not save the last state: {e:#}");
+            }
         }
     }
 }

@@ -40,6 +40,10 @@ impl Xvfb {
                 "1280x1024x24",
                 "-nolisten",
                 "tcp",
+                // A desktop session's X server does not reset when one client leaves;
+                // Xvfb does by default, which refuses the window that a device-loss
+                // restart re-opens while the old one's connection closes.
+                "-noreset",
             ])
             .stdout(Stdio::piped())
             .stderr(Stdio::null())
@@ -83,7 +87,13 @@ const TIMEOUT: Duration = Duration::from_secs(60);
 
 /// Runs the windowed app on `xvfb` with settings in `config` and waits for it.
 fn run_window(xvfb: &Xvfb, config: &Path, args: &[&str]) -> Output {
+    run_window_with(xvfb, config, args, &[])
+}
+
+/// [`run_window`] with extra environment variables (the fault hooks).
+fn run_window_with(xvfb: &Xvfb, config: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     let mut child = common::command(config)
+        .envs(env.iter().copied())
         .env("DISPLAY", &xvfb.display)
         .env("WGPU_BACKEND", "vulkan")
         .env_remove("WAYLAND_DISPLAY")
@@ -282,5 +292,54 @@ fn window_screenshot_saves_the_whole_window_and_exits() {
         text(&output.stderr).contains("writing the PNG"),
         "{}",
         text(&output.stderr)
+    );
+}
+
+#[test]
+fn a_lost_graphics_device_restarts_the_window_with_the_state_kept() {
+    let xvfb = Xvfb::start();
+    let config = scratch_dir("device-loss");
+    let output = run_window_with(
+        &xvfb,
+        &config,
+        &[
+            "--lesson",
+            "inverse",
+            "--angle",
+            "25deg",
+            "--quit-after-frames",
+            "6",
+        ],
+        &[("MAT4LAB_TEST_LOSE_DEVICE_AT_FRAME", "3")],
+    );
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("the graphics device was lost")
+            && stderr.contains("restarting with the state kept"),
+        "{stderr}"
+    );
+    // The first process was replaced at frame 3; the restarted one ran its 6 frames.
+    assert_quit_cleanly(&output, 6);
+    assert_eq!(
+        text(&output.stdout).matches("rendered").count(),
+        1,
+        "only the restarted process reached its frame count"
+    );
+    // The restarted window had the state: its last state on exit is the lesson and angle.
+    assert_eq!(saved_lesson(&config), Lesson::Inverse);
+    let path = config.join("mat4lab").join("desktop.json");
+    let settings: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("the settings file"))
+            .expect("valid JSON");
+    let angle = settings["last_state"]["angle"]
+        .as_f64()
+        .expect("an angle in radians");
+    assert!(
+        mat4lab_core::approx::approx_eq(
+            angle,
+            25f64.to_radians(),
+            mat4lab_core::approx::DEFAULT_TOL
+        ),
+        "the angle survived the restart: {angle} rad"
     );
 }

@@ -64,6 +64,7 @@ fn harness(options: Options, dir: &std::path::Path) -> Harness<'static, DesktopA
         quit_after_frames: None,
         window_screenshot: None,
         failure: Arc::default(),
+        ..ShellConfig::default()
     };
     let mut h = Harness::builder()
         .with_size(egui::vec2(1100.0, 700.0))
@@ -247,5 +248,61 @@ fn export_view_and_window_write_pngs() {
     h.run_ok();
     let image = image::open(&window).expect("the window PNG").to_rgba8();
     assert_eq!(image.dimensions(), (1100, 700));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_panic_in_a_frame_is_shown_and_the_restart_keeps_the_last_state() {
+    let dir = scratch_dir("panic");
+    let mut h = harness(still(), &dir);
+    h.state_mut()
+        .inner
+        .set(&json!({"lesson": "inverse", "angle": "25deg"}))
+        .expect("a valid change");
+    h.run_ok();
+    let before = h.state().inner.options().clone();
+    let frame = h.state().frames;
+    h.state_mut().panic_at_frame = Some(frame);
+    h.run_ok();
+
+    // The report replaces the lesson, with the test panic's message in it.
+    h.get_by_label("Mat4 Lab hit a bug");
+    // (get_by_* fail the test when the text is not on screen.)
+    h.get_by_label_contains("a test panic, requested with MAT4LAB_TEST_PANIC_AT_FRAME");
+    assert!(h.state().crash.is_some());
+    // The last good state went to the settings at once (the process may die next).
+    let (settings, problem) = Settings::load(&dir.join("mat4lab").join("desktop.json"));
+    assert_eq!(problem, None);
+    assert_eq!(settings.last_state.as_ref(), Some(&before));
+
+    h.get_by_label("Copy report").click();
+    h.step();
+    let copied = h
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .any(|c| matches!(c, egui::OutputCommand::CopyText(t) if t.contains("a test panic")));
+    assert!(copied, "Copy report puts the report on the clipboard");
+
+    h.get_by_label("Restart with my last state").click();
+    h.run_ok();
+    assert!(h.state().crash.is_none(), "the report is gone");
+    assert_eq!(
+        h.state().inner.options(),
+        &before,
+        "the state is the last good one"
+    );
+    assert!(
+        h.query_by_label("Mat4 Lab hit a bug").is_none(),
+        "the lesson is back"
+    );
+    // And the app works again: an edit through the API changes the matrix.
+    h.state_mut()
+        .inner
+        .set(&json!({"angle": "50deg"}))
+        .expect("a valid change");
+    h.run_ok();
+    assert_ne!(h.state().inner.options(), &before);
     std::fs::remove_dir_all(&dir).ok();
 }
