@@ -1,7 +1,9 @@
 //! [`Mat4LabApp`]: the one app both shells run.
 
+use std::sync::Arc;
+
 use egui::{RichText, Ui};
-use mat4lab_core::options::{Lesson, OptionError, Options, Panel, Theme};
+use mat4lab_core::options::{AngleUnit, Lesson, OptionError, Options, Panel, Theme};
 use mat4lab_render::{OrbitCamera, SceneParams};
 use serde_json::Value;
 
@@ -13,6 +15,34 @@ use crate::view3d::view_ui;
 
 /// Called with the new options whenever the student changes something.
 pub type ChangeListener = Box<dyn FnMut(&Options)>;
+
+/// Receives the 3D view when the student saves it as PNG: `(width, height,
+/// rgba)`, the pixels row by row from the top, 4 bytes each (red, green, blue,
+/// alpha, not premultiplied), so `rgba.len()` is `width × height × 4`. The
+/// shell encodes and saves them (the browser's canvas on the web).
+pub type PngSink = Box<dyn FnMut(u32, u32, Vec<u8>)>;
+
+/// Where a "Save view as PNG" is.
+enum Shot {
+    /// Nothing asked.
+    Idle,
+    /// Asked: the screenshot is requested next frame, once the menu is closed.
+    Queued,
+    /// Requested: waiting for the integration to hand over the frame.
+    Waiting {
+        /// The 3D view, in points, when the screenshot was requested.
+        rect: egui::Rect,
+        /// Physical pixels per point then.
+        pixels_per_point: f32,
+        /// Filled by the screenshot callback (which must be `Send`).
+        slot: Arc<egui::mutex::Mutex<Option<Arc<egui::ColorImage>>>>,
+        /// Frames waited so far (the integration may not support screenshots).
+        frames: u32,
+    },
+}
+
+/// Frames to wait for a screenshot before saying it did not come.
+const SHOT_TIMEOUT_FRAMES: u32 = 60;
 
 /// Seconds for one sweep 0 → α → 0 of the animation.
 const SWEEP_PERIOD_S: f64 = 4.0;
@@ -40,6 +70,11 @@ pub struct Mat4LabApp {
     theme_applied: Option<Theme>,
     /// False while the widget is off screen or its page hidden: no animation frames.
     visible: bool,
+    /// Where saved PNGs of the view go (`None`: no "Save view as PNG").
+    png_sink: Option<PngSink>,
+    shot: Shot,
+    /// The 3D view's rect in the last frame, in points.
+    view_rect: Option<egui::Rect>,
 }
 
 impl Mat4LabApp {
@@ -93,6 +128,9 @@ impl Mat4LabApp {
             hovered_column: None,
             theme_applied: None,
             visible: true,
+            png_sink: None,
+            shot: Shot::Idle,
+            view_rect: None,
             options,
         };
         app.refresh_fields();
@@ -138,6 +176,12 @@ impl Mat4LabApp {
     /// Registers the listener called after every change made in the UI.
     pub fn set_on_change(&mut self, listener: ChangeListener) {
         self.on_change = Some(listener);
+    }
+
+    /// Installs where "Save view as PNG" sends the view's pixels (see
+    /// [`PngSink`]); without a sink the button is not shown.
+    pub fn set_png_sink(&mut self, sink: PngSink) {
+        self.png_sink = Some(sink);
     }
 
     /// True while the animation runs (the app then requests frames continuously).
@@ -214,6 +258,10 @@ impl Mat4LabApp {
             if ui.button("⟲ Reset view").clicked() {
                 self.camera = OrbitCamera::default();
             }
+            ui.menu_button("Settings ▾", |ui| self.settings_ui(ui))
+                .response
+                .on_hover_text("Light or dark, degrees or radians, save the view");
+            crate::flash::ui(ui);
         });
         let mut dismiss = false;
         for n in &self.notes {
@@ -226,6 +274,126 @@ impl Mat4LabApp {
         }
         if dismiss {
             self.notes.clear();
+        }
+    }
+
+    /// The settings menu: theme, angle unit, and saving the view.
+    fn settings_ui(&mut self, ui: &mut Ui) {
+        ui.label(RichText::new("Theme").strong());
+        let mut theme = self.options.theme;
+        ui.horizontal(|ui| {
+            ui.radio_value(&mut theme, Theme::Auto, "Auto")
+                .on_hover_text("Follow the page or the system");
+            ui.radio_value(&mut theme, Theme::Light, "Light");
+            ui.radio_value(&mut theme, Theme::Dark, "Dark");
+        });
+        if theme != self.options.theme {
+            self.set_option("theme", theme.id());
+        }
+        ui.separator();
+        ui.label(RichText::new("Show angles in").strong());
+        let mut unit = self.options.angle_unit;
+        ui.horizontal(|ui| {
+            ui.radio_value(&mut unit, AngleUnit::Deg, "Degrees");
+            ui.radio_value(&mut unit, AngleUnit::Rad, "Radians");
+        });
+        if unit != self.options.angle_unit && self.set_option("angle_unit", unit.id()) {
+            // Every angle field is rewritten in the new unit.
+            self.refresh_fields();
+        }
+        ui.label(
+            RichText::new("Typed angles are read in either: 30deg, 30°, pi/6, 0.5236.")
+                .small()
+                .weak(),
+        );
+        if self.can_save_png() {
+            ui.separator();
+            let busy = !matches!(self.shot, Shot::Idle);
+            if ui
+                .add_enabled(!busy, egui::Button::new("Save view as PNG"))
+                .on_hover_text("Save the 3D view as it is now, at screen resolution")
+                .clicked()
+            {
+                self.shot = Shot::Queued;
+                ui.ctx().request_repaint();
+                ui.close();
+            }
+        }
+    }
+
+    /// Sets one option from the top bar through the core and reports the
+    /// change; a rejection becomes a note. True when it was set.
+    fn set_option(&mut self, key: &str, value: &str) -> bool {
+        match self.options.set(key, &Value::from(value)) {
+            Ok(()) => {
+                self.changed();
+                true
+            }
+            Err(e) => {
+                self.notes.push(e.to_string());
+                false
+            }
+        }
+    }
+
+    /// Whether "Save view as PNG" applies: a sink, and a 3D view drawn by the GPU.
+    fn can_save_png(&self) -> bool {
+        self.png_sink.is_some() && self.has_gpu && self.options.panels.contains(&Panel::View)
+    }
+
+    /// Moves a "Save view as PNG" along: requests the screenshot once the
+    /// menu is closed, then crops the frame to the 3D view and hands it to the sink.
+    fn shot_step(&mut self, ctx: &egui::Context) {
+        match &mut self.shot {
+            Shot::Idle => {}
+            Shot::Queued => {
+                let Some(rect) = self.view_rect else {
+                    self.shot = Shot::Idle;
+                    crate::flash::show(ctx, "⚠ There is no 3D view to save".to_owned());
+                    return;
+                };
+                let slot = Arc::new(egui::mutex::Mutex::new(None));
+                let filled = Arc::clone(&slot);
+                let repaint = ctx.clone();
+                ctx.request_screenshot(move |image| {
+                    *filled.lock() = Some(image);
+                    repaint.request_repaint();
+                });
+                self.shot = Shot::Waiting {
+                    rect,
+                    pixels_per_point: ctx.pixels_per_point(),
+                    slot,
+                    frames: 0,
+                };
+            }
+            Shot::Waiting {
+                rect,
+                pixels_per_point,
+                slot,
+                frames,
+            } => {
+                let image = slot.lock().take();
+                let Some(image) = image else {
+                    *frames += 1;
+                    if *frames > SHOT_TIMEOUT_FRAMES {
+                        self.shot = Shot::Idle;
+                        crate::flash::show(ctx, "⚠ The view could not be captured here".to_owned());
+                    } else {
+                        ctx.request_repaint();
+                    }
+                    return;
+                };
+                let (rect, ppp) = (*rect, *pixels_per_point);
+                self.shot = Shot::Idle;
+                let Some((w, h, rgba)) = crop_rgba(&image, rect, ppp) else {
+                    crate::flash::show(ctx, "⚠ The view was empty; nothing saved".to_owned());
+                    return;
+                };
+                if let Some(sink) = self.png_sink.as_mut() {
+                    sink(w, h, rgba);
+                    crate::flash::show(ctx, format!("Saved the view as PNG ({w} × {h})"));
+                }
+            }
         }
     }
 
@@ -321,6 +489,30 @@ impl Mat4LabApp {
     }
 }
 
+/// The part of `image` (a whole-window screenshot) under `rect` (points), as
+/// `(width, height, rgba)` with unmultiplied RGBA bytes; `None` when the rect
+/// covers no pixel of the image.
+fn crop_rgba(image: &egui::ColorImage, rect: egui::Rect, ppp: f32) -> Option<(u32, u32, Vec<u8>)> {
+    let [iw, ih] = image.size;
+    // Rounded to whole pixels and clamped to the image; the casts stay in 0..=size.
+    let px = |v: f32, max: usize| ((v * ppp).round().max(0.0) as usize).min(max);
+    let (x0, x1) = (px(rect.min.x, iw), px(rect.max.x, iw));
+    let (y0, y1) = (px(rect.min.y, ih), px(rect.max.y, ih));
+    if x1 <= x0 || y1 <= y0 {
+        return None;
+    }
+    let mut rgba = Vec::with_capacity((x1 - x0) * (y1 - y0) * 4);
+    for y in y0..y1 {
+        let row = image.pixels.get(y * iw + x0..y * iw + x1)?;
+        for c in row {
+            rgba.extend_from_slice(&c.to_srgba_unmultiplied());
+        }
+    }
+    let w = u32::try_from(x1 - x0).ok()?;
+    let h = u32::try_from(y1 - y0).ok()?;
+    Some((w, h, rgba))
+}
+
 /// Whether animating makes sense for this lesson.
 fn animation_applies(options: &Options) -> bool {
     matches!(options.lesson, Lesson::AxisAngle)
@@ -330,6 +522,7 @@ impl eframe::App for Mat4LabApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.apply_theme(&ctx);
+        self.shot_step(&ctx);
         if self.is_animating() {
             let dt = ctx.input(|i| i.stable_dt).min(0.1);
             self.anim_time_s = (self.anim_time_s + f64::from(dt)) % SWEEP_PERIOD_S;
@@ -358,11 +551,15 @@ impl eframe::App for Mat4LabApp {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui));
             });
         }
+        if !show_view {
+            self.view_rect = None;
+        }
         if show_view {
             let params = self.scene_params(&ctx);
             egui::CentralPanel::default().show(ui, |ui| {
                 let r = view_ui(ui, &mut self.camera, &params, self.has_gpu);
                 self.hovered_column = r.hovered_column;
+                self.view_rect = Some(r.rect);
             });
         }
     }

@@ -10,11 +10,12 @@
 
 mod app;
 mod fields;
+mod flash;
 pub mod fonts;
 mod lessons;
 mod matrix_ui;
 mod view3d;
 
-pub use app::{ChangeListener, Mat4LabApp};
+pub use app::{ChangeListener, Mat4LabApp, PngSink};
 pub use matrix_ui::format_entry;
 pub use view3d::{SceneCallback, ViewResponse, install_renderer, view_ui};

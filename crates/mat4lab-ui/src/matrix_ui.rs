@@ -1,6 +1,7 @@
 //! Matrices drawn as grids of entries, row by row as in the tutorial.
 
 use egui::{Color32, RichText, Sense, Ui};
+use mat4lab_core::export::{ExportFormat, export};
 
 use crate::fields::ParsedField;
 
@@ -102,7 +103,7 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
     let mut hovered = None;
     let fill = mark_color(ui);
     ui.vertical(|ui| {
-        ui.label(RichText::new(caption).strong());
+        caption_ui(ui, name, caption, rows);
         let frame = egui::Frame::group(ui.style()).inner_margin(egui::Margin::symmetric(6, 4));
         let frame = match highlight {
             Some(c) => frame.stroke(egui::Stroke::new(2.0, c)),
@@ -158,11 +159,16 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
 /// accessible label `"<name> row i column j"`. When an entry's text changed and
 /// `parse` accepts it, returns `(i, j, value)`. Rejected texts are listed under
 /// the grid with their reasons; `marks` are outlined.
+///
+/// `values` are the entries in use (the last good ones), which the copy menu
+/// of a 4 × 4 grid exports.
+#[allow(clippy::too_many_arguments)] // One grid, described in full; a struct would only rename them.
 pub fn editable_grid<const R: usize, const C: usize>(
     ui: &mut Ui,
     name: &str,
     caption: &str,
     fields: &mut [[ParsedField; C]; R],
+    values: &[[f64; C]; R],
     enabled: bool,
     marks: Marks,
     parse: impl Fn(&str) -> Result<f64, String>,
@@ -170,7 +176,7 @@ pub fn editable_grid<const R: usize, const C: usize>(
     let mut out = None;
     let stroke = egui::Stroke::new(2.0, Color32::from_rgb(230, 160, 20));
     ui.vertical(|ui| {
-        ui.label(RichText::new(caption).strong());
+        caption_ui(ui, name, caption, values);
         let frame = egui::Frame::group(ui.style()).inner_margin(egui::Margin::symmetric(6, 4));
         frame.show(ui, |ui| {
             egui::Grid::new(("editable matrix", name))
@@ -226,4 +232,87 @@ pub fn sub(n: usize) -> String {
             None => c,
         })
         .collect()
+}
+
+/// A grid's caption, and for a 4 × 4 grid its copy menu beside it.
+fn caption_ui<const R: usize, const C: usize>(
+    ui: &mut Ui,
+    name: &str,
+    caption: &str,
+    rows: &[[f64; C]; R],
+) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new(caption).strong());
+        if let Some(m) = rows4(rows) {
+            copy_menu_ui(ui, name, &m);
+        }
+    });
+}
+
+/// The rows of a 4 × 4 grid; `None` for any other shape (the export formats
+/// are all 4 × 4).
+fn rows4<const R: usize, const C: usize>(rows: &[[f64; C]; R]) -> Option<[[f64; 4]; 4]> {
+    if R != 4 || C != 4 {
+        return None;
+    }
+    let mut out = [[0.0; 4]; 4];
+    for (out_row, row) in out.iter_mut().zip(rows) {
+        for (o, v) in out_row.iter_mut().zip(row) {
+            *o = *v;
+        }
+    }
+    Some(out)
+}
+
+/// The name of an export format in a "Copied M as …" message.
+pub fn format_name(format: ExportFormat) -> &'static str {
+    match format {
+        ExportFormat::Latex => "LaTeX",
+        ExportFormat::NumPy => "NumPy",
+        ExportFormat::Glam => "glam",
+        ExportFormat::Glsl => "GLSL",
+        ExportFormat::Wgsl => "WGSL",
+        ExportFormat::ThreeSet => "three.js (set)",
+        ExportFormat::ThreeElements => "three.js (elements)",
+        ExportFormat::Csv => "CSV",
+        ExportFormat::Rows => "Mat4 Lab rows",
+    }
+}
+
+/// The accessible name of the copy menu of the matrix called `name`: `"Copy M"`.
+pub fn copy_menu_label(name: &str) -> String {
+    format!("Copy {name}")
+}
+
+/// A small "Copy ▾" menu with one entry per export format of the core; the
+/// chosen one puts the matrix on the clipboard (through eframe, so on the web
+/// too) and flashes "Copied M as LaTeX" in the top bar.
+fn copy_menu_ui(ui: &mut Ui, name: &str, rows: &[[f64; 4]; 4]) {
+    let m = mat4lab_core::from_rows(*rows);
+    let response = ui
+        .menu_button(RichText::new("Copy ▾").small(), |ui| {
+            ui.label(RichText::new(format!("Copy {name} as")).weak());
+            for format in ExportFormat::ALL {
+                if ui.button(format.label()).clicked() {
+                    match export(&m, format) {
+                        Ok(text) => {
+                            ui.ctx().copy_text(text);
+                            crate::flash::show(
+                                ui.ctx(),
+                                format!("Copied {name} as {}", format_name(format)),
+                            );
+                        }
+                        Err(e) => crate::flash::show(ui.ctx(), format!("⚠ {name}: {e}")),
+                    }
+                    ui.close();
+                }
+            }
+        })
+        .response
+        .on_hover_text(format!(
+            "Copy {name} as LaTeX, NumPy, glam, GLSL, WGSL, three.js or CSV"
+        ));
+    let label = copy_menu_label(name);
+    ui.ctx()
+        .accesskit_node_builder(response.id, move |node| node.set_label(label));
 }

@@ -52,10 +52,12 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
 }
 
 /// What the view reports back after a frame.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct ViewResponse {
     /// The model axis (0, 1, 2) whose arrow tip the pointer is over, if any.
     pub hovered_column: Option<usize>,
+    /// Where the view is, in points (for saving it as an image).
+    pub rect: egui::Rect,
 }
 
 /// Shows the 3D view filling `ui`'s available space, with orbit (drag, arrow
@@ -75,7 +77,10 @@ pub fn view_ui(
             "3D view: drag or arrow keys to orbit, wheel or +/- to zoom, R to reset",
         )
     });
-    let mut out = ViewResponse::default();
+    let mut out = ViewResponse {
+        hovered_column: None,
+        rect,
+    };
 
     if response.dragged() {
         let d = response.drag_delta();

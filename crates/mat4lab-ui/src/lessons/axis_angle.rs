@@ -2,13 +2,13 @@
 //! angle and translation fields the homogeneous and inverse lessons share.
 
 use egui::{RichText, Ui};
-use mat4lab_core::options::{Options, Panel};
+use mat4lab_core::options::{AngleUnit, Options, Panel};
 use mat4lab_core::parse;
 use mat4lab_core::rodrigues::{RodriguesParts, UnitAxis};
 use mat4lab_render::SceneParams;
 use serde_json::json;
 
-use super::{CHECK_TOL, LessonCtx, W3, check_row, format_angle_deg, format_number};
+use super::{CHECK_TOL, LessonCtx, W3, angle_label, check_row, format_angle, format_number};
 use crate::fields::{ParsedField, note};
 use crate::matrix_ui::matrix_grid;
 
@@ -26,7 +26,7 @@ impl RigidFields {
     pub fn refresh(&mut self, options: &Options) {
         let a = options.axis.to_array();
         self.axis = std::array::from_fn(|k| ParsedField::new(format_number(a[k])));
-        self.angle = ParsedField::new(format_angle_deg(options.angle_rad));
+        self.angle = ParsedField::new(format_angle(options.angle_rad, options.angle_unit));
         let t = options.translation.to_array();
         self.translation = std::array::from_fn(|k| ParsedField::new(format_number(t[k])));
     }
@@ -87,17 +87,25 @@ impl RigidFields {
                 Err(e) => self.angle.error = Some(e),
             }
         }
-        let mut deg = cx.options.angle_rad.to_degrees();
-        let slider = egui::Slider::new(&mut deg, -360.0..=360.0)
-            .suffix("°")
+        let unit = cx.options.angle_unit;
+        // The slider works in the unit angles are shown in.
+        let (mut shown, range, suffix) = match unit {
+            AngleUnit::Deg => (cx.options.angle_rad.to_degrees(), 360.0, "°"),
+            AngleUnit::Rad => (cx.options.angle_rad, std::f64::consts::TAU, " rad"),
+        };
+        let slider = egui::Slider::new(&mut shown, -range..=range)
+            .suffix(suffix)
             // Neither snap nor clamp: the slider must never rewrite an angle the
             // student typed (0.5236 rad, or 720°); it only reports real drags.
             .clamping(egui::SliderClamping::Never)
             .text("Angle slider");
-        if ui.add_enabled(editable, slider).changed()
-            && cx.set("angle", json!(deg.to_radians())).is_ok()
-        {
-            self.angle = ParsedField::new(format_angle_deg(cx.options.angle_rad));
+        let dragged = ui.add_enabled(editable, slider).changed();
+        let rad = match unit {
+            AngleUnit::Deg => shown.to_radians(),
+            AngleUnit::Rad => shown,
+        };
+        if dragged && cx.set("angle", json!(rad)).is_ok() {
+            self.angle = ParsedField::new(format_angle(cx.options.angle_rad, unit));
             changed = true;
         }
         note(ui, "Type 30deg, 30°, pi/6 or 0.5236 (radians).");
@@ -189,9 +197,8 @@ pub(crate) fn ui(fields: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) 
 fn matrices_ui(ui: &mut Ui, cx: &LessonCtx<'_>, parts: &RodriguesParts) {
     let alpha = parts.angle_rad;
     ui.label(format!(
-        "α = {:.1}° ({:.4} rad){}:   sin α = {:.4},   1 − cos α = {:.4}",
-        alpha.to_degrees(),
-        alpha,
+        "α = {}{}:   sin α = {:.4},   1 − cos α = {:.4}",
+        angle_label(alpha, cx.options.angle_unit),
         if cx.animating { " (animated)" } else { "" },
         alpha.sin(),
         1.0 - alpha.cos()

@@ -5,13 +5,13 @@ use egui::{RichText, Ui};
 use glam::{DMat4, DVec3};
 use mat4lab_core::approx::max_abs_diff4;
 use mat4lab_core::inverse::{general_inverse, residual};
-use mat4lab_core::options::{Options, Panel, step_to_json};
-use mat4lab_core::pipeline::{MAX_STEPS, Step, partial_products, step_matrices};
+use mat4lab_core::options::{AngleUnit, Options, Panel, step_to_json};
+use mat4lab_core::pipeline::{MAX_STEPS, Step, partial_products, replay_matrix, step_matrices};
 use mat4lab_core::{parse, rows};
 use mat4lab_render::SceneParams;
 use serde_json::{Value, json};
 
-use super::{CHECK_TOL, LessonCtx, W4, check_row, format_angle_deg, format_vector};
+use super::{CHECK_TOL, LessonCtx, W4, check_row, format_angle, format_number, format_vector};
 use crate::fields::{ParsedField, note};
 use crate::matrix_ui::{matrix_grid, sub};
 
@@ -21,23 +21,42 @@ struct StepFields {
     axis: ParsedField,
     angle: ParsedField,
     translation: ParsedField,
+    /// A matrix step's 16 entries, as rows split by `;`.
+    matrix: ParsedField,
+    /// A basis step's u, v, a, b.
+    basis: [ParsedField; 4],
 }
 
+/// The names of a basis step's vectors, in the order of its fields.
+const BASIS_NAMES: [&str; 4] = ["u", "v", "a", "b"];
+
 impl StepFields {
-    fn of(step: &Step) -> Self {
+    fn of(step: &Step, unit: AngleUnit) -> Self {
         let mut f = Self::default();
         match step {
             Step::AxisAngle { axis, angle_rad } => {
                 f.axis = ParsedField::new(format_vector(axis.to_array()));
-                f.angle = ParsedField::new(format_angle_deg(*angle_rad));
+                f.angle = ParsedField::new(format_angle(*angle_rad, unit));
             }
             Step::Translate { translation } => {
                 f.translation = ParsedField::new(format_vector(translation.to_array()));
             }
-            _ => {}
+            Step::Matrix { m } => f.matrix = ParsedField::new(format_rows(m)),
+            Step::Basis { u, v, a, b } => {
+                f.basis = [u, v, a, b].map(|x| ParsedField::new(format_vector(x.to_array())));
+            }
+            Step::Inverse { .. } => {}
         }
         f
     }
+}
+
+/// A matrix as the rows form the parser reads: `1 0 0 0; 0 1 0 0; …`.
+fn format_rows(m: &[[f64; 4]; 4]) -> String {
+    m.iter()
+        .map(|r| r.map(format_number).join(" "))
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 /// What to do to the pipeline after this frame.
@@ -55,6 +74,9 @@ enum Field {
     Axis,
     Angle,
     Translation,
+    Matrix,
+    /// Vector `k` of a basis step (u, v, a, b).
+    Basis(usize),
 }
 
 /// The explore lesson's fields and the step the view stops after.
@@ -63,19 +85,40 @@ pub(crate) struct ExploreLesson {
     steps: Vec<StepFields>,
     /// Show the model after this many steps (`None`: all of them).
     shown_steps: Option<usize>,
-    /// Seconds into a step-by-step replay, while one runs.
-    replay_s: Option<f64>,
+    /// `ctx.input().time` when the running replay started.
+    replay_start_s: Option<f64>,
+    /// How far the running replay is, in steps (`1.5`: halfway through S₂).
+    replay_progress: Option<f64>,
 }
 
-/// Seconds each stage of a replay is shown.
-const REPLAY_STEP_S: f64 = 1.0;
+/// Seconds each step of a replay takes: it moves for [`REPLAY_MOVE_S`], then
+/// holds still for the rest, so the student sees where each step ends.
+const REPLAY_STEP_S: f64 = 1.2;
+/// See [`REPLAY_STEP_S`].
+const REPLAY_MOVE_S: f64 = 0.9;
+/// Seconds the model rests at the composite before the replay ends.
+const REPLAY_END_HOLD_S: f64 = 0.6;
+
+/// How many steps a replay has done `t` seconds in: whole steps, plus an
+/// eased fraction of the step moving now (slow start, slow stop).
+fn replay_progress(t: f64) -> f64 {
+    let done = (t / REPLAY_STEP_S).floor().max(0.0);
+    let x = ((t - done * REPLAY_STEP_S) / REPLAY_MOVE_S).clamp(0.0, 1.0);
+    done + x * x * (3.0 - 2.0 * x)
+}
 
 impl ExploreLesson {
     /// Rewrites every field from the options.
     pub fn refresh(&mut self, options: &Options) {
-        self.steps = options.steps.iter().map(StepFields::of).collect();
+        let unit = options.angle_unit;
+        self.steps = options
+            .steps
+            .iter()
+            .map(|s| StepFields::of(s, unit))
+            .collect();
         self.shown_steps = None;
-        self.replay_s = None;
+        self.replay_start_s = None;
+        self.replay_progress = None;
     }
 
     /// The lesson. Returns true when the options changed.
@@ -120,6 +163,20 @@ impl ExploreLesson {
                         v: DVec3::Y,
                         a: DVec3::Y,
                         b: DVec3::Z,
+                    }));
+                }
+                if ui
+                    .add_enabled(!full, egui::Button::new("+ Matrix"))
+                    .on_hover_text("Any 4 × 4 matrix, typed as rows (here a shear)")
+                    .clicked()
+                {
+                    edit = Some(Edit::Add(Step::Matrix {
+                        m: [
+                            [1.0, 0.5, 0.0, 0.0],
+                            [0.0, 1.0, 0.0, 0.0],
+                            [0.0, 0.0, 1.0, 0.0],
+                            [0.0, 0.0, 0.0, 1.0],
+                        ],
                     }));
                 }
                 if let Some(last) = steps.last()
@@ -205,12 +262,27 @@ impl ExploreLesson {
         }
         if cx.shows(Panel::View) && n > 0 {
             self.replay_ui(ui, n);
+            if let Some(p) = self.replay_progress
+                && cx.shows(Panel::Matrix)
+                && let Ok(now) = replay_matrix(&steps, p)
+            {
+                // The matrix the model is under at this moment of the replay.
+                matrix_grid(
+                    ui,
+                    "Model now",
+                    "the model now (during the replay)",
+                    &rows(&now),
+                    None,
+                );
+            }
             let mut shown = self.shown_steps.unwrap_or(n).min(n);
             if ui
                 .add(egui::Slider::new(&mut shown, 0..=n).text("Show the model after step"))
                 .changed()
             {
                 self.shown_steps = Some(shown);
+                self.replay_start_s = None;
+                self.replay_progress = None;
             }
         }
         if cx.shows(Panel::Checks) && n > 0 {
@@ -243,9 +315,19 @@ impl ExploreLesson {
         }
         match cx.set("steps", Value::Array(list)) {
             Ok(()) => {
-                if failed_field.is_none() {
+                match failed_field {
                     // The structure changed: rebuild the fields from the new steps.
-                    self.refresh(cx.options);
+                    None => self.refresh(cx.options),
+                    // The four vectors went in together: a clash marked on
+                    // one of them before is resolved now.
+                    Some((k, Field::Basis(_))) => {
+                        if let Some(f) = self.steps.get_mut(k) {
+                            for field in &mut f.basis {
+                                field.error = None;
+                            }
+                        }
+                    }
+                    Some(_) => {}
                 }
                 true
             }
@@ -254,11 +336,15 @@ impl ExploreLesson {
                     && let Some(f) = self.steps.get_mut(k)
                 {
                     let target = match field {
-                        Field::Axis => &mut f.axis,
-                        Field::Angle => &mut f.angle,
-                        Field::Translation => &mut f.translation,
+                        Field::Axis => Some(&mut f.axis),
+                        Field::Angle => Some(&mut f.angle),
+                        Field::Translation => Some(&mut f.translation),
+                        Field::Matrix => Some(&mut f.matrix),
+                        Field::Basis(i) => f.basis.get_mut(i),
                     };
-                    target.error = Some(e);
+                    if let Some(target) = target {
+                        target.error = Some(e);
+                    }
                 }
                 false
             }
@@ -266,43 +352,54 @@ impl ExploreLesson {
     }
 
     /// The replay button, and the replay's clock: the model starts at the
-    /// identity and takes one step per [`REPLAY_STEP_S`].
+    /// identity and each step happens in turn, smoothly (a turn by a growing
+    /// angle, a move along a straight line), [`REPLAY_STEP_S`] per step.
     fn replay_ui(&mut self, ui: &mut Ui, n: usize) {
-        if let Some(t) = self.replay_s {
-            let dt = f64::from(ui.input(|i| i.stable_dt).min(0.1));
-            let t = t + dt;
-            let stage = (t / REPLAY_STEP_S).floor();
-            if stage > n as f64 {
-                self.replay_s = None;
+        let now = ui.input(|i| i.time);
+        if let Some(start) = self.replay_start_s {
+            let t = (now - start).max(0.0);
+            if t > n as f64 * REPLAY_STEP_S + REPLAY_END_HOLD_S {
+                self.replay_start_s = None;
+                self.replay_progress = None;
                 self.shown_steps = None;
             } else {
-                self.replay_s = Some(t);
-                // `stage` is in 0..=n here, so the cast neither wraps nor truncates.
-                self.shown_steps = Some(stage as usize);
+                let p = replay_progress(t).min(n as f64);
+                self.replay_progress = Some(p);
+                // `p` is in 0..=n here, so the cast neither wraps nor truncates.
+                self.shown_steps = Some(p.floor() as usize);
                 ui.ctx().request_repaint();
             }
         }
-        let label = if self.replay_s.is_some() {
+        let label = if self.replay_start_s.is_some() {
             "❚❚ Stop"
         } else {
             "▶ Replay step by step"
         };
         if ui
             .button(label)
-            .on_hover_text("Start from the identity and apply one step per second")
+            .on_hover_text("Start from the identity and let each step happen in turn")
             .clicked()
         {
-            if self.replay_s.is_some() {
-                self.replay_s = None;
+            if self.replay_start_s.is_some() {
+                self.replay_start_s = None;
+                self.replay_progress = None;
             } else {
-                self.replay_s = Some(0.0);
+                self.replay_start_s = Some(now);
+                self.replay_progress = Some(0.0);
                 self.shown_steps = Some(0);
+                ui.ctx().request_repaint();
             }
         }
     }
 
-    /// The scene: the model after the chosen number of steps.
+    /// The scene: the model during the replay, or after the chosen number of steps.
     pub fn scene(&self, options: &Options, params: &mut SceneParams) {
+        if let Some(p) = self.replay_progress
+            && let Ok(m) = replay_matrix(&options.steps, p)
+        {
+            params.world_from_model = m;
+            return;
+        }
         let partials = partial_products(&options.steps).unwrap_or_default();
         let n = partials.len();
         let shown = self.shown_steps.unwrap_or(n).min(n);
@@ -379,7 +476,56 @@ fn step_fields_ui(ui: &mut Ui, k: usize, step: &Step, f: &mut StepFields) -> Opt
                 ));
             }
         }
-        _ => {}
+        Step::Matrix { .. } => {
+            if let Some(m) = f
+                .matrix
+                .ui(ui, &format!("Step {} matrix", k + 1), 260.0, true, |t| {
+                    parse::parse_matrix4(t).map_err(|e| e.to_string())
+                })
+            {
+                out = Some(Edit::Replace(
+                    k,
+                    json!({"kind": "matrix", "m": m}),
+                    Field::Matrix,
+                ));
+            }
+            note(ui, "Rows split by ;, entries by spaces or commas.");
+        }
+        Step::Basis { .. } => {
+            let mut edited = None;
+            ui.horizontal_wrapped(|ui| {
+                for (i, name) in BASIS_NAMES.iter().enumerate() {
+                    let label = format!("Step {} {name}", k + 1);
+                    if let Some(field) = f.basis.get_mut(i)
+                        && field
+                            .ui(ui, &label, 70.0, true, |t| {
+                                parse::parse_vector::<3>(t).map_err(|e| e.to_string())
+                            })
+                            .is_some()
+                    {
+                        edited = Some(i);
+                    }
+                }
+            });
+            // The four vectors go in together (u ⟂ v and a ⟂ b are checked as
+            // pairs), so a pair can be changed one vector at a time: a clash
+            // is marked on the vector just typed and clears once its partner fits.
+            if let Some(i) = edited {
+                let parsed: Vec<[f64; 3]> = f
+                    .basis
+                    .iter()
+                    .filter_map(|field| parse::parse_vector::<3>(&field.text).ok())
+                    .collect();
+                if let [u, v, a, b] = parsed[..] {
+                    out = Some(Edit::Replace(
+                        k,
+                        json!({"kind": "basis", "u": u, "v": v, "a": a, "b": b}),
+                        Field::Basis(i),
+                    ));
+                }
+            }
+        }
+        Step::Inverse { .. } => {}
     }
     out
 }
@@ -416,9 +562,9 @@ pub(crate) fn text_ui(ui: &mut Ui) {
         ui,
         "Build a transform out of steps that happen one after another: S₁ first, then S₂, \
          and so on. Each new step multiplies on the left, so the composite reads right to \
-         left. Next to every step you see where the model is after it. Swap two steps with \
-         the arrows and see whether the composite changes; add \"Undo the last step\" and \
-         watch the two cancel. Press Replay, or drag the slider, to see the model take one step at a time.",
+         left. Swap two steps with the arrows and see whether the composite changes; add \
+         \"Undo the last step\" and watch the two cancel. A matrix step takes any 16 \
+         numbers, row by row. Press Replay to watch each step happen in turn, or drag the slider.",
         "composite = Sₙ ⋯ S₂ S₁",
     );
 }

@@ -13,7 +13,7 @@ pub(crate) mod inverse;
 pub(crate) mod multiply;
 
 use egui::{RichText, Ui};
-use mat4lab_core::options::{Options, Panel};
+use mat4lab_core::options::{AngleUnit, Options, Panel};
 use serde_json::Value;
 
 /// What a lesson needs besides its own fields.
@@ -115,6 +115,29 @@ pub(crate) fn format_angle_deg(rad: f64) -> String {
     let deg = rad.to_degrees();
     let rounded = (deg * 1e6).round() / 1e6;
     format!("{rounded}°")
+}
+
+/// Formats an angle for an angle field in the chosen unit: `30°`, or
+/// `0.5236` (radians, 4 decimals; the parser reads a bare number as radians).
+pub(crate) fn format_angle(rad: f64, unit: AngleUnit) -> String {
+    match unit {
+        AngleUnit::Deg => format_angle_deg(rad),
+        AngleUnit::Rad => {
+            let rounded = (rad * 1e4).round() / 1e4;
+            // No "-0" for a tiny negative angle.
+            let rounded = if rounded == 0.0 { 0.0 } else { rounded };
+            format!("{rounded}")
+        }
+    }
+}
+
+/// Formats an angle for a label in the chosen unit, with the other unit in
+/// brackets: `30.0° (0.5236 rad)` or `0.5236 rad (30.0°)`.
+pub(crate) fn angle_label(rad: f64, unit: AngleUnit) -> String {
+    match unit {
+        AngleUnit::Deg => format!("{:.1}° ({rad:.4} rad)", rad.to_degrees()),
+        AngleUnit::Rad => format!("{rad:.4} rad ({:.1}°)", rad.to_degrees()),
+    }
 }
 
 /// A column vector's rows, for [`crate::matrix_ui::matrix_grid`].

@@ -138,16 +138,30 @@ impl MultiplyLesson {
 
         if cx.shows(Panel::Matrix) || editable {
             super::flow(ui, 2.0 * W4, |ui| {
-                if let Some((i, j, x)) =
-                    editable_grid(ui, "M", "M", &mut self.m, editable, m_marks, parse_entry)
-                {
+                if let Some((i, j, x)) = editable_grid(
+                    ui,
+                    "M",
+                    "M",
+                    &mut self.m,
+                    &cx.options.m,
+                    editable,
+                    m_marks,
+                    parse_entry,
+                ) {
                     let mut rows = cx.options.m;
                     rows[i][j] = x;
                     changed |= set_or_mark(cx, "m", json!(rows), &mut self.m[i][j]);
                 }
-                if let Some((i, j, x)) =
-                    editable_grid(ui, "N", "N", &mut self.n, editable, n_marks, parse_entry)
-                {
+                if let Some((i, j, x)) = editable_grid(
+                    ui,
+                    "N",
+                    "N",
+                    &mut self.n,
+                    &cx.options.n,
+                    editable,
+                    n_marks,
+                    parse_entry,
+                ) {
                     let mut rows = cx.options.n;
                     rows[i][j] = x;
                     changed |= set_or_mark(cx, "n", json!(rows), &mut self.n[i][j]);
@@ -181,9 +195,16 @@ impl MultiplyLesson {
             expansion_ui(ui, self.hover, &m, &n, v, &mn, &mv);
             ui.add_space(4.0);
             ui.horizontal_wrapped(|ui| {
-                if let Some((i, 0, x)) =
-                    editable_grid(ui, "v", "v", &mut self.v, editable, v_marks, parse_entry)
-                {
+                if let Some((i, 0, x)) = editable_grid(
+                    ui,
+                    "v",
+                    "v",
+                    &mut self.v,
+                    &column(cx.options.vector),
+                    editable,
+                    v_marks,
+                    parse_entry,
+                ) {
                     let mut vector = cx.options.vector;
                     vector[i] = x;
                     changed |= set_or_mark(cx, "vector", json!(vector), &mut self.v[i][0]);
