@@ -99,13 +99,15 @@ impl Mat4LabApp {
 
     /// Starts over from `options` as a newly created app would (every lesson's
     /// fields, the camera, the animation), keeping the renderer and the change
-    /// listener. The desktop shell's recovery after a panic inside a frame: the
+    /// listener (and the PNG sink). The desktop shell's recovery after a panic inside a frame: the
     /// half-updated state of that frame is dropped, the last good options stay.
     pub fn restart(&mut self, options: Options) {
         let on_change = self.on_change.take();
+        let png_sink = self.png_sink.take();
         let visible = self.visible;
         *self = Self::fresh(options, self.has_gpu, Vec::new());
         self.on_change = on_change;
+        self.png_sink = png_sink;
         self.visible = visible;
     }
 

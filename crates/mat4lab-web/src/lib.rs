@@ -26,6 +26,8 @@ use mat4lab_core::options::{OptionError, Options};
 use serde_json::Value;
 
 #[cfg(target_arch = "wasm32")]
+mod png_download;
+#[cfg(target_arch = "wasm32")]
 mod web;
 
 #[cfg(target_arch = "wasm32")]

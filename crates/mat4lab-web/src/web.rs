@@ -334,6 +334,8 @@ async fn start_with(
             let mut app = Mat4LabApp::new(cc, options, rejected);
             let notify = Rc::clone(&shared);
             app.set_on_change(Box::new(move |o: &Options| notify.notify(o)));
+            // "Save view as PNG": the browser encodes and downloads it.
+            app.set_png_sink(crate::png_download::sink());
             Ok(Box::new(WebApp { app, shared }))
         }
     });
