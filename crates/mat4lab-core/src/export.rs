@@ -232,6 +232,84 @@ pub fn export_rounded(
     export(&rounded, format)
 }
 
+/// True when `format` writes a grid of any shape (row by row: LaTeX, NumPy,
+/// CSV and the rows form); the others are 4 × 4 constructors.
+pub fn any_shape(format: ExportFormat) -> bool {
+    matches!(
+        format,
+        ExportFormat::Latex | ExportFormat::NumPy | ExportFormat::Csv | ExportFormat::Rows
+    )
+}
+
+/// Writes a grid of any shape (a 3 × 3 part, a column vector) given by rows,
+/// in one of the formats that take any shape ([`any_shape`]); for a 4 × 4
+/// grid the text is exactly [`export`]'s.
+///
+/// ```
+/// use mat4lab_core::export::{export_rows, ExportFormat};
+/// let u = [vec![0.0, -1.0, 0.0], vec![1.0, 0.0, 0.0], vec![0.0, 0.0, 0.0]];
+/// let numpy = export_rows(&u, ExportFormat::NumPy).unwrap();
+/// assert!(numpy.contains("[0.0, -1.0, 0.0],"));
+/// assert!(export_rows(&[vec![1.0], vec![2.0]], ExportFormat::Csv).unwrap() == "1.0\n2.0");
+/// assert!(export_rows(&u, ExportFormat::Glsl).is_err()); // mat4 only
+/// ```
+pub fn export_rows(rows: &[Vec<f64>], format: ExportFormat) -> Result<String, ExportRowsError> {
+    if !any_shape(format) {
+        return Err(ExportRowsError::NotAnyShape(format.label()));
+    }
+    for (row, r) in rows.iter().enumerate() {
+        for (col, value) in r.iter().enumerate() {
+            if !value.is_finite() {
+                return Err(ExportRowsError::NotFinite(ExportError {
+                    row,
+                    col,
+                    value: *value,
+                }));
+            }
+        }
+    }
+    let line = |r: &Vec<f64>, f: fn(f64) -> String, sep: &str| {
+        r.iter().map(|x| f(*x)).collect::<Vec<_>>().join(sep)
+    };
+    Ok(match format {
+        ExportFormat::Latex => format!(
+            "% rows: entry (i, j) is M_ij\n\\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}",
+            rows.iter()
+                .map(|r| format!("  {}", line(r, latex_number, " & ")))
+                .collect::<Vec<_>>()
+                .join(" \\\\\n")
+        ),
+        ExportFormat::NumPy => format!(
+            "# row-major: a[i][j] is M_ij\nnp.array([\n{}\n])",
+            rows.iter()
+                .map(|r| format!("    [{}],", line(r, number, ", ")))
+                .collect::<Vec<_>>()
+                .join("\n")
+        ),
+        ExportFormat::Csv => rows
+            .iter()
+            .map(|r| line(r, number, ","))
+            .collect::<Vec<_>>()
+            .join("\n"),
+        _ => rows
+            .iter()
+            .map(|r| line(r, number, " "))
+            .collect::<Vec<_>>()
+            .join("; "),
+    })
+}
+
+/// Why a grid could not be written by [`export_rows`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ExportRowsError {
+    /// The format is a 4 × 4 constructor.
+    #[error("{0} is for 4 × 4 matrices only; use LaTeX, NumPy, CSV or rows")]
+    NotAnyShape(&'static str),
+    /// An entry is not finite.
+    #[error(transparent)]
+    NotFinite(#[from] ExportError),
+}
+
 /// Longest text [`import`] reads.
 pub const MAX_IMPORT_CHARS: usize = 4000;
 
@@ -401,6 +479,40 @@ mod tests {
         for f in ExportFormat::ALL {
             assert!(!f.label().is_empty());
         }
+    }
+
+    #[test]
+    fn grids_of_any_shape_match_the_4x4_forms() {
+        let m = sample();
+        let rows: Vec<Vec<f64>> = crate::rows(&m).iter().map(|r| r.to_vec()).collect();
+        for f in ExportFormat::ALL {
+            if any_shape(f) {
+                assert_eq!(
+                    export_rows(&rows, f).unwrap(),
+                    export(&m, f).unwrap(),
+                    "{f:?}"
+                );
+            } else {
+                let e = export_rows(&rows, f).unwrap_err();
+                assert!(e.to_string().contains("4 × 4 matrices only"), "{e}");
+            }
+        }
+        let column = [vec![1.0], vec![-0.5], vec![1e-7]];
+        assert_eq!(
+            export_rows(&column, ExportFormat::Latex).unwrap(),
+            "% rows: entry (i, j) is M_ij\n\\begin{bmatrix}\n  1.0 \\\\\n  -0.5 \\\\\n  1 \\times 10^{-7}\n\\end{bmatrix}"
+        );
+        assert_eq!(
+            export_rows(&column, ExportFormat::Rows).unwrap(),
+            "1.0; -0.5; 1e-7"
+        );
+        let bad = [vec![0.0, f64::NAN]];
+        assert_eq!(
+            export_rows(&bad, ExportFormat::Csv)
+                .unwrap_err()
+                .to_string(),
+            "entry M_01 is NaN; only finite numbers can be exported"
+        );
     }
 
     #[test]

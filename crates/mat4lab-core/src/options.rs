@@ -1115,7 +1115,10 @@ mod tests {
         o.set("angle_unit", &json!("rad")).unwrap();
         assert_eq!(o.angle_unit, AngleUnit::Rad);
         // The display unit changes nothing else, and the state carries it.
-        assert_eq!(o.angle_rad, Options::default().angle_rad);
+        assert_eq!(
+            o.angle_rad.to_bits(),
+            Options::default().angle_rad.to_bits()
+        );
         let back = Options::from_json(&o.to_json().to_string()).unwrap();
         assert_eq!(back.angle_unit, AngleUnit::Rad);
         // Text from data-* or a query string, with stray spaces, works too.

@@ -1,7 +1,7 @@
 //! Matrices drawn as grids of entries, row by row as in the tutorial.
 
 use egui::{Color32, RichText, Sense, Ui};
-use mat4lab_core::export::{ExportFormat, export};
+use mat4lab_core::export::{ExportFormat, any_shape, export, export_rows};
 
 use crate::fields::ParsedField;
 
@@ -234,7 +234,7 @@ pub fn sub(n: usize) -> String {
         .collect()
 }
 
-/// A grid's caption, and for a 4 × 4 grid its copy menu beside it.
+/// A grid's caption, and its copy menu beside it.
 fn caption_ui<const R: usize, const C: usize>(
     ui: &mut Ui,
     name: &str,
@@ -243,15 +243,12 @@ fn caption_ui<const R: usize, const C: usize>(
 ) {
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new(caption).strong());
-        if let Some(m) = rows4(rows) {
-            copy_menu_ui(ui, name, &m);
-        }
+        copy_menu_ui(ui, name, rows);
     });
 }
 
-/// The rows of a 4 × 4 grid; `None` for any other shape (the export formats
-/// are all 4 × 4).
-fn rows4<const R: usize, const C: usize>(rows: &[[f64; C]; R]) -> Option<[[f64; 4]; 4]> {
+/// The rows of a 4 × 4 grid as a matrix; `None` for any other shape.
+fn matrix4<const R: usize, const C: usize>(rows: &[[f64; C]; R]) -> Option<glam::DMat4> {
     if R != 4 || C != 4 {
         return None;
     }
@@ -261,7 +258,7 @@ fn rows4<const R: usize, const C: usize>(rows: &[[f64; C]; R]) -> Option<[[f64; 
             *o = *v;
         }
     }
-    Some(out)
+    Some(mat4lab_core::from_rows(out))
 }
 
 /// The name of an export format in a "Copied M as …" message.
@@ -284,17 +281,26 @@ pub fn copy_menu_label(name: &str) -> String {
     format!("Copy {name}")
 }
 
-/// A small "Copy ▾" menu with one entry per export format of the core; the
-/// chosen one puts the matrix on the clipboard (through eframe, so on the web
-/// too) and flashes "Copied M as LaTeX" in the top bar.
-fn copy_menu_ui(ui: &mut Ui, name: &str, rows: &[[f64; 4]; 4]) {
-    let m = mat4lab_core::from_rows(*rows);
+/// A small "Copy ▾" menu with one entry per export format of the core (for a
+/// grid that is not 4 × 4, the formats of any shape: LaTeX, NumPy, CSV, rows);
+/// the chosen one puts the matrix on the clipboard (through eframe, so on the
+/// web too) and flashes "Copied M as LaTeX" in the top bar.
+fn copy_menu_ui<const R: usize, const C: usize>(ui: &mut Ui, name: &str, rows: &[[f64; C]; R]) {
+    let m = matrix4(rows);
     let response = ui
         .menu_button(RichText::new("Copy ▾").small(), |ui| {
             ui.label(RichText::new(format!("Copy {name} as")).weak());
             for format in ExportFormat::ALL {
+                let text = match m {
+                    Some(m) => export(&m, format).map_err(|e| e.to_string()),
+                    None if any_shape(format) => {
+                        let rows: Vec<Vec<f64>> = rows.iter().map(|r| r.to_vec()).collect();
+                        export_rows(&rows, format).map_err(|e| e.to_string())
+                    }
+                    None => continue,
+                };
                 if ui.button(format.label()).clicked() {
-                    match export(&m, format) {
+                    match text {
                         Ok(text) => {
                             ui.ctx().copy_text(text);
                             crate::flash::show(
@@ -309,9 +315,7 @@ fn copy_menu_ui(ui: &mut Ui, name: &str, rows: &[[f64; 4]; 4]) {
             }
         })
         .response
-        .on_hover_text(format!(
-            "Copy {name} as LaTeX, NumPy, glam, GLSL, WGSL, three.js or CSV"
-        ));
+        .on_hover_text(format!("Copy {name} as LaTeX, NumPy, CSV, or code"));
     let label = copy_menu_label(name);
     ui.ctx()
         .accesskit_node_builder(response.id, move |node| node.set_label(label));

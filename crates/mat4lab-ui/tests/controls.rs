@@ -159,6 +159,30 @@ fn copy_menu_puts_the_matrix_on_the_clipboard_in_each_format() {
 }
 
 #[test]
+fn copy_menu_of_a_3x3_grid_offers_the_formats_of_any_shape() {
+    let mut h = harness(common::still([0.0, 0.0, 1.0], "90deg"), BIG);
+    h.run();
+    h.get_by_label("Copy U").click();
+    h.run();
+    // mat4 constructors do not fit a 3 × 3 matrix.
+    assert!(h.query_by_label(ExportFormat::Glsl.label()).is_none());
+    h.get_by_label(ExportFormat::NumPy.label()).click();
+    h.step();
+    // U of the axis z: the cross product z × ·, three rows of three (every
+    // bit kept, so a zero may be written −0.0).
+    let numpy = copied(&h).concat();
+    assert!(numpy.starts_with("# row-major"), "{numpy}");
+    assert!(
+        numpy.contains("    [0.0, -1.0, 0.0],\n    [1.0, 0.0, "),
+        "{numpy}"
+    );
+    assert_eq!(numpy.matches("    [").count(), 3, "{numpy}");
+    assert_eq!(numpy.matches(", ").count(), 6, "{numpy}");
+    h.run();
+    h.get_by_label("Copied U as NumPy");
+}
+
+#[test]
 fn copy_menu_of_an_editable_grid_copies_the_values_in_use() {
     let m = [
         [1.0, 2.0, 3.0, 4.0],
