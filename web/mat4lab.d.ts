@@ -74,6 +74,13 @@ export interface Mat4LabFrameStats {
   restarts: number;
   /** Whether a restart is under way (the methods throw until it is done). */
   restarting: boolean;
+  /**
+   * WebGL2 only: whether the widget is paused because the page has more widgets
+   * than the 16 WebGL contexts a browser keeps at once (it lost its context to
+   * a newer one). It keeps its state and answers the API; a click on it, or a
+   * free context while it is on screen, starts it again.
+   */
+  paused: boolean;
 }
 
 /** A running widget. */

@@ -46,6 +46,42 @@ const live = new Set();
 /** How long a notice ("Graphics were reset…") stays (ms). */
 const NOTICE_MS = 10_000;
 
+// WebGL2 contexts: Chromium lets a page hold 16 at once and loses the oldest
+// when a 17th is made. Restarting a widget whose context was lost that way
+// would take the context of another (which would restart, and so on), so a
+// widget that loses its context while the page holds more than the limit is
+// paused instead: it keeps its state and answers the API, draws nothing, and
+// starts again on a click, or when it is on screen and a context is free.
+const GL_CONTEXT_LIMIT = 16;
+/** Widgets being started (or restarted) on WebGL2 now: each is about to hold a context. */
+let glStarting = 0;
+
+/** WebGL contexts the page's widgets hold, or are about to. */
+function glContextsHeld() {
+  let n = glStarting;
+  for (const w of live) if (w._holdsGl) n++;
+  return n;
+}
+
+/** Restarts paused widgets that are on screen while contexts are free. */
+function resumePaused() {
+  for (const w of live) {
+    if (glContextsHeld() >= GL_CONTEXT_LIMIT) return;
+    if (w._pausedOnScreen) w._resume();
+  }
+}
+
+/** Runs `start` counted in glStarting when the page uses the WebGL2 build. */
+async function countedStart(start) {
+  const gl = compiled?.build === "webgl2";
+  if (gl) glStarting++;
+  try {
+    return await start();
+  } finally {
+    if (gl) glStarting--;
+  }
+}
+
 /** One wasm instance and the widgets running on it. */
 class Instance {
   /** Set by the panic listener: nothing may call into this instance any more. */
@@ -743,7 +779,15 @@ class Mat4LabWidget {
   #down = null;
   #destroyed = false;
   #onInput = () => this.#frames.release();
-  #onContextLost = () => this.#lost("its WebGL2 context was lost");
+  /** Paused after losing its WebGL context to the browser's limit (see GL_CONTEXT_LIMIT). */
+  #paused = false;
+  #onContextLost = () => {
+    if (!this.#alive() || this.#restarting || this.#paused) return;
+    // This widget counts too: more than the limit means the browser dropped the oldest.
+    if (glContextsHeld() > GL_CONTEXT_LIMIT) this.#pause();
+    else this.#lost("its WebGL2 context was lost");
+  };
+  #onPausedClick = () => this._resume();
 
   constructor(element, w, { author, storageKey, canvas, instance }) {
     this.element = element;
@@ -801,6 +845,8 @@ class Mat4LabWidget {
     canvas.addEventListener("webglcontextlost", this.#onContextLost);
     if (!onScreen) w.setVisible(false);
     w.requestRepaint();
+    // Lost while it started (before the listener above): handled the same way.
+    if (this.#backend === "webgl2" && canvas.getContext("webgl2")?.isContextLost()) queueMicrotask(this.#onContextLost);
   }
 
   /** Whether the Rust Widget may be called. */
@@ -824,6 +870,7 @@ class Mat4LabWidget {
     const w = this.#w;
     if (!w) return;
     const alive = this.#alive();
+    const heldGl = this._holdsGl;
     this.#w = null;
     this.#instance.widgets.delete(this.#id);
     live.delete(this);
@@ -850,6 +897,8 @@ class Mat4LabWidget {
     // Give the WebGL context back now rather than at garbage collection: a page
     // gets only about 16 live WebGL contexts. (A WebGPU device goes with its runner.)
     if (this.#backend === "webgl2") canvas.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
+    // A context is free now: a paused widget on screen may have it (not while this one restarts).
+    if (heldGl && !this.#restarting) queueMicrotask(resumePaused);
   }
 
   /** A lost GPU device or context: restart with the state, on the same instance. */
@@ -866,6 +915,8 @@ class Mat4LabWidget {
   async _restart(reason) {
     if (this.#restarting || this.#destroyed || this.#down) return;
     this.#restarting = true;
+    this.#paused = false;
+    this.element.querySelector(":scope > .mat4lab-paused")?.remove();
     if (this.#alive()) {
       try {
         this.#stateJson = this.#w.state();
@@ -881,7 +932,8 @@ class Mat4LabWidget {
         inst = await loadWasm();
         inst.starting.add(this.element);
         try {
-          w = await inst.glue.start(canvas, this.#stateJson === null ? this.#author.options ?? {} : JSON.parse(this.#stateJson));
+          const options = this.#stateJson === null ? (this.#author.options ?? {}) : JSON.parse(this.#stateJson);
+          w = await countedStart(() => inst.glue.start(canvas, options));
         } finally {
           inst.starting.delete(this.element);
         }
@@ -914,9 +966,59 @@ class Mat4LabWidget {
     }
   }
 
+  /** Whether this widget holds a WebGL context (for the page's count). */
+  get _holdsGl() {
+    return this.#backend === "webgl2" && this.#w !== null && !this.#paused;
+  }
+
+  /** Whether this widget is paused (see GL_CONTEXT_LIMIT) and on screen. */
+  get _pausedOnScreen() {
+    return this.#paused && this.#frames.onScreen;
+  }
+
+  /** Lost its WebGL context to the page's limit: keep the widget (state, API), stop drawing. */
+  #pause() {
+    this.#paused = true;
+    this.#w.setVisible(false);
+    console.warn(
+      `Mat4 Lab: a widget lost its WebGL2 context: this page has more widgets than the ${GL_CONTEXT_LIMIT} ` +
+        "WebGL contexts a browser keeps at once; it is paused, with its state, until it is clicked",
+    );
+    const box = document.createElement("div");
+    box.className = "mat4lab-paused";
+    box.setAttribute("role", "status");
+    css(box, {
+      position: "absolute",
+      inset: "0",
+      display: "flex",
+      "align-items": "center",
+      "justify-content": "center",
+      "text-align": "center",
+      padding: "1em",
+      background: "rgba(128, 128, 128, 0.85)",
+      color: "#fff",
+      font: "14px/1.4 system-ui, sans-serif",
+      cursor: "pointer",
+      "z-index": "5",
+    });
+    box.textContent = "Paused: this page has more 3D widgets than the browser draws at once. Click to resume.";
+    box.addEventListener("click", this.#onPausedClick);
+    this.element.append(box);
+  }
+
+  /** Restarts a paused widget (its context was lost: it needs a new canvas). */
+  _resume() {
+    if (!this.#paused) return;
+    this.#paused = false;
+    this.element.querySelector(":scope > .mat4lab-paused")?.remove();
+    this._restart("gpu");
+  }
+
   /** This widget's code panicked: show the message, call nothing in its instance. */
   _crashed(text) {
     this.#down = text;
+    this.#paused = false;
+    this.element.querySelector(":scope > .mat4lab-paused")?.remove();
     this.#detach();
     showCrash(this.element, text);
   }
@@ -983,18 +1085,22 @@ class Mat4LabWidget {
 
   _onScreen(onScreen) {
     this.#frames.onScreen = onScreen;
+    if (this.#paused) {
+      if (onScreen) resumePaused();
+      return;
+    }
     this._visibilityChanged();
   }
 
   _visibilityChanged() {
-    if (!this.#alive()) return;
+    if (!this.#alive() || this.#paused) return;
     const visible = this.#frames.onScreen && !document.hidden;
     this.#w.setVisible(visible);
     if (visible) this._wake();
   }
 
   _wake() {
-    if (!this.#alive()) return;
+    if (!this.#alive() || this.#paused) return;
     this.#w.requestRepaint();
     this.#frames.release();
   }
@@ -1091,6 +1197,7 @@ class Mat4LabWidget {
       held: this.#frames.held.size > 0,
       restarts: this.#restarts,
       restarting: this.#restarting,
+      paused: this.#paused,
     };
   }
 
@@ -1104,7 +1211,8 @@ class Mat4LabWidget {
     visibility?.unobserve(this.element);
     this.#detach();
     if (this.element.mat4lab === this) delete this.element.mat4lab;
-    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-loading", ".mat4lab-notice"]) {
+    this.#paused = false;
+    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-loading", ".mat4lab-notice", ".mat4lab-paused"]) {
       this.element.querySelector(`:scope > ${sel}`)?.remove();
     }
   }
@@ -1120,7 +1228,7 @@ async function mountWith(element, author, persist, starter) {
       inst = await loadWasm();
       inst.starting.add(element);
       try {
-        w = await starter(inst.glue, canvas);
+        w = await countedStart(() => starter(inst.glue, canvas));
       } finally {
         inst.starting.delete(element);
       }
