@@ -7,8 +7,12 @@
 // Not a *.test.mjs file: `cargo xtask test` does not run it.
 
 import { launch, BASE, GPU } from "./lib.mjs";
+import { soak, SOAK_WIDGETS } from "./soak.mjs";
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
+/** The soak (issue #8): how long (s; 0 skips it) and when its first sample is taken. */
+const SOAK_SECONDS = Number(process.env.BENCH_SOAK_S ?? 300);
+const SOAK_FIRST_AT = Math.min(60, SOAK_SECONDS / 2);
 /** How long a frame-rate window lasts (ms). */
 const WINDOW_MS = 3000;
 
@@ -180,6 +184,36 @@ for (let run = 0; run < RUNS; run++) {
     await browser.close();
   }
   console.error(`bench (${GPU}): run ${run + 1}/${RUNS} done`);
+}
+
+// The soak, once (it is long): 20 animating widgets, memory after the first
+// minute and at the end (see soak.mjs).
+if (SOAK_SECONDS > 0) {
+  console.error(`bench (${GPU}): soak of ${SOAK_WIDGETS} widgets for ${SOAK_SECONDS} s`);
+  const browser = await launch(GPU);
+  try {
+    const r = await soak(browser.context, BASE, { seconds: SOAK_SECONDS, firstAt: SOAK_FIRST_AT });
+    const drew = r.end.frames.filter((f, i) => f > r.first.frames[i]).length;
+    results.soak = {
+      widgets: SOAK_WIDGETS,
+      seconds: r.seconds,
+      first_at_s: SOAK_FIRST_AT,
+      js_heap_first_bytes: r.first.jsHeap,
+      js_heap_end_bytes: r.end.jsHeap,
+      js_heap_change_pct: r.jsHeapChangePct,
+      wasm_first_bytes: r.first.wasm,
+      wasm_end_bytes: r.end.wasm,
+      wasm_change_pct: r.wasmChangePct,
+      answered_matrix: r.matrices.filter((m) => m !== null).length,
+      drew_after_first_sample: drew,
+      paused: r.end.paused.filter(Boolean).length,
+      restarts: r.end.restarts.reduce((a, b) => a + b, 0),
+      frames_per_widget: (r.end.frames.reduce((a, b) => a + b, 0) - r.first.frames.reduce((a, b) => a + b, 0)) / SOAK_WIDGETS,
+    };
+    results.errors.push(...r.errors);
+  } finally {
+    await browser.close();
+  }
 }
 
 console.log(JSON.stringify(results));

@@ -1,5 +1,7 @@
-//! `cargo xtask bench [--runs N] [--no-native]`: measures the widget on this machine against a
-//! bare egui app built the same way, and writes `BENCHMARKS.md` (issue #7).
+//! `cargo xtask bench [--runs N] [--no-native] [--soak-seconds S] [--soak-only]`: measures the
+//! widget on this machine against a bare egui app built the same way, and writes
+//! `BENCHMARKS.md` (issue #7); and the soak of issue #8: 20 animating widgets on one
+//! page for S seconds (default 300), memory after the first minute and at the end.
 //!
 //! Steps: build the site (both wasm variants) and the bare app (`bare/`), write
 //! the benchmark pages (`bench/`), all into `target/bench-site/`, serve it, then run
@@ -20,6 +22,12 @@ use crate::workspace_root;
 
 /// The heading of the hand-measured section of BENCHMARKS.md that reruns keep.
 const KEPT_SECTION: &str = "## Size levers";
+/// The heading of the soak's section (replaced alone by `--soak-only`).
+const SOAK_SECTION: &str = "## Soak: 20 animating widgets (issue #8)";
+/// The soak's bound: each memory figure at the end within this many percent of its value after the first minute.
+const SOAK_BOUND_PCT: f64 = 10.0;
+const USAGE: &str =
+    "usage: cargo xtask bench [--runs N] [--no-native] [--soak-seconds S] [--soak-only]";
 
 /// The benchmark pages, written to `dist/bench/` (no inline script or style: the
 /// server sends the same strict CSP as for the demo).
@@ -95,10 +103,14 @@ fn write_pages(dir: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `cargo xtask bench [--runs N] [--no-native]`.
+/// `cargo xtask bench [--runs N] [--no-native] [--soak-seconds S] [--soak-only]`.
+///
+/// `--soak-only` runs just the soak and replaces only its section of BENCHMARKS.md.
 pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let mut runs: u32 = 5;
     let mut native = true;
+    let mut soak_seconds: u32 = 300;
+    let mut soak_only = false;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         match arg.as_str() {
@@ -110,15 +122,26 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
                     .parse()
                     .with_context(|| format!("--runs expects a number, got '{v}'"))?;
             }
-            other => {
-                bail!(
-                    "unknown argument '{other}' (usage: cargo xtask bench [--runs N] [--no-native])"
-                )
+            "--soak-seconds" => {
+                let v = it
+                    .next()
+                    .ok_or_else(|| anyhow!("--soak-seconds needs a number"))?;
+                soak_seconds = v
+                    .parse()
+                    .with_context(|| format!("--soak-seconds expects a number, got '{v}'"))?;
             }
+            "--soak-only" => soak_only = true,
+            other => bail!("unknown argument '{other}' ({USAGE})"),
         }
     }
     if runs == 0 {
         bail!("--runs must be at least 1");
+    }
+    if soak_only {
+        if soak_seconds < 2 {
+            bail!("--soak-only needs --soak-seconds of at least 2");
+        }
+        return soak_only_command(soak_seconds);
     }
     let root = workspace_root();
     // A site of its own: `cargo xtask build` or `test` run meanwhile rebuild dist/.
@@ -140,27 +163,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
 
     crate::test::npm_install(&root.join("tests"))?;
     let url = crate::serve::spawn(dist)?;
-    let mut browser = Vec::new();
-    for v in &VARIANTS {
-        println!("\n==> bench in Chromium ({}), {runs} runs", v.backend);
-        let out = Command::new("node")
-            .current_dir(root.join("tests"))
-            .arg("bench.mjs")
-            .env("MAT4LAB_URL", &url)
-            .env("MAT4LAB_GPU", v.backend)
-            .env("BENCH_RUNS", runs.to_string())
-            .output()
-            .context("running node tests/bench.mjs")?;
-        eprint!("{}", String::from_utf8_lossy(&out.stderr));
-        if !out.status.success() {
-            bail!("tests/bench.mjs ({}) failed ({})", v.backend, out.status);
-        }
-        let text = String::from_utf8_lossy(&out.stdout);
-        let last = text.lines().last().unwrap_or_default();
-        let value: Value = serde_json::from_str(last)
-            .with_context(|| format!("tests/bench.mjs printed no JSON: {text}"))?;
-        browser.push(value);
-    }
+    let browser = run_bench_mjs(&url, runs, soak_seconds)?;
     let native = if native {
         println!("\n==> native frame CPU (cargo run --release -p bare-egui --example frame_cpu)");
         native_frame_cpu(runs).unwrap_or_else(|e| {
@@ -171,6 +174,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
         serde_json::json!({ "error": "skipped (--no-native)" })
     };
     let mut report = report(runs, &paths, &browser, &native)?;
+    report.push_str(&soak_section(&browser, None)?);
     let file = root.join("BENCHMARKS.md");
     // The lever table is measured by hand (each lever is a build of its own);
     // keep it across reruns.
@@ -184,6 +188,189 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     println!("\n{report}");
     println!("xtask bench: wrote {}", file.display());
     Ok(())
+}
+
+/// Runs `tests/bench.mjs` for each backend against `url` and returns its JSON.
+fn run_bench_mjs(url: &str, runs: u32, soak_seconds: u32) -> anyhow::Result<Vec<Value>> {
+    let root = workspace_root();
+    let mut out_values = Vec::new();
+    for v in &VARIANTS {
+        println!(
+            "\n==> bench in Chromium ({}), {runs} runs, soak {soak_seconds} s",
+            v.backend
+        );
+        let out = Command::new("node")
+            .current_dir(root.join("tests"))
+            .arg("bench.mjs")
+            .env("MAT4LAB_URL", url)
+            .env("MAT4LAB_GPU", v.backend)
+            .env("BENCH_RUNS", runs.to_string())
+            .env("BENCH_SOAK_S", soak_seconds.to_string())
+            .output()
+            .context("running node tests/bench.mjs")?;
+        eprint!("{}", String::from_utf8_lossy(&out.stderr));
+        if !out.status.success() {
+            bail!("tests/bench.mjs ({}) failed ({})", v.backend, out.status);
+        }
+        let text = String::from_utf8_lossy(&out.stdout);
+        let last = text.lines().last().unwrap_or_default();
+        let value: Value = serde_json::from_str(last)
+            .with_context(|| format!("tests/bench.mjs printed no JSON: {text}"))?;
+        out_values.push(value);
+    }
+    Ok(out_values)
+}
+
+/// `--soak-only`: builds the site, runs the soak on each backend and replaces the
+/// soak's section of BENCHMARKS.md (the rest is kept as it is).
+fn soak_only_command(soak_seconds: u32) -> anyhow::Result<()> {
+    let root = workspace_root();
+    let dist = crate::target_dir().join("bench-site");
+    build::build_into(&dist)?;
+    crate::test::npm_install(&root.join("tests"))?;
+    let url = crate::serve::spawn(dist)?;
+    let browser = run_bench_mjs(&url, 0, soak_seconds)?;
+    let commit = command_text("git", &["rev-parse", "--short", "HEAD"]);
+    let date = command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"]);
+    let section = soak_section(&browser, Some(&format!("{date}, commit {commit}")))?;
+    let file = root.join("BENCHMARKS.md");
+    let old = std::fs::read_to_string(&file).unwrap_or_default();
+    let text = splice_section(&old, SOAK_SECTION, &section, KEPT_SECTION);
+    std::fs::write(&file, &text).with_context(|| format!("writing {}", file.display()))?;
+    println!("\n{section}");
+    println!("xtask bench: wrote the soak section of {}", file.display());
+    Ok(())
+}
+
+/// `text` with the section that starts at `heading` (up to the next `## ` heading)
+/// replaced by `section`; without one, `section` goes before `before` (or at the end).
+fn splice_section(text: &str, heading: &str, section: &str, before: &str) -> String {
+    if let Some(at) = text.find(heading) {
+        let rest = &text[at + heading.len()..];
+        let end = rest
+            .find("\n## ")
+            .map_or(text.len(), |i| at + heading.len() + i + 1);
+        return format!("{}{section}{}", &text[..at], &text[end..]);
+    }
+    match text.find(before) {
+        Some(at) => format!("{}{section}\n{}", &text[..at], &text[at..]),
+        None => format!("{text}\n{section}"),
+    }
+}
+
+fn soak_number(soak: &Value, key: &str) -> Option<f64> {
+    soak.get(key).and_then(Value::as_f64)
+}
+
+/// The soak's section of BENCHMARKS.md, from each backend's `soak` figures.
+fn soak_section(browser: &[Value], stamp: Option<&str>) -> anyhow::Result<String> {
+    let mut s = String::new();
+    writeln!(s, "{SOAK_SECTION}\n")?;
+    let soaks: Vec<(&str, &Value)> = browser
+        .iter()
+        .filter_map(|b| Some((b.get("backend")?.as_str()?, b.get("soak")?)))
+        .collect();
+    let Some((_, any)) = soaks.first() else {
+        writeln!(s, "Not measured (`--soak-seconds 0`).\n")?;
+        return Ok(s);
+    };
+    let widgets = soak_number(any, "widgets").unwrap_or(0.0);
+    writeln!(
+        s,
+        "{widgets:.0} axis-angle widgets (the lesson that animates), all playing, on one page \
+         (`tests/soak.mjs`: a grid of 310 × 235 px widgets in a 1600 × 1000 viewport, so every \
+         widget is on screen: the loader holds the frames of off-screen widgets); one run per \
+         backend of {:.0} s, first sample at {:.0} s. Memory after a forced garbage collection: \
+         the JS heap (CDP `Runtime.getHeapUsage`) and the wasm memory of the widgets' instance \
+         (it never shrinks, so a leak in the Rust heap shows as growth). On WebGL2 a browser \
+         keeps 16 WebGL contexts per page, so the loader pauses the widgets beyond that (state \
+         and API kept, no drawing, a click resumes one); they still answer `matrix()`.",
+        soak_number(any, "seconds").unwrap_or(0.0),
+        soak_number(any, "first_at_s").unwrap_or(0.0),
+    )?;
+    if let Some(stamp) = stamp {
+        writeln!(s, "\nMeasured {stamp}, by `cargo xtask bench --soak-only`.")?;
+    }
+    writeln!(s)?;
+    let mut header = "| figure |".to_owned();
+    let mut rule = "|---|".to_owned();
+    for (name, _) in &soaks {
+        write!(header, " {name} |")?;
+        rule.push_str("---:|");
+    }
+    writeln!(s, "{header}\n{rule}")?;
+    let rows: [(&str, &str, f64, usize); 11] = [
+        (
+            "JS heap after the first minute (MB)",
+            "js_heap_first_bytes",
+            1e-6,
+            2,
+        ),
+        ("JS heap at the end (MB)", "js_heap_end_bytes", 1e-6, 2),
+        ("JS heap change (%)", "js_heap_change_pct", 1.0, 1),
+        (
+            "wasm memory after the first minute (MB)",
+            "wasm_first_bytes",
+            1e-6,
+            1,
+        ),
+        ("wasm memory at the end (MB)", "wasm_end_bytes", 1e-6, 1),
+        ("wasm memory change (%)", "wasm_change_pct", 1.0, 1),
+        (
+            "widgets answering matrix() at the end",
+            "answered_matrix",
+            1.0,
+            0,
+        ),
+        (
+            "widgets that drew after the first sample",
+            "drew_after_first_sample",
+            1.0,
+            0,
+        ),
+        ("widgets paused (WebGL context limit)", "paused", 1.0, 0),
+        ("restarts", "restarts", 1.0, 0),
+        (
+            "frames per widget after the first sample",
+            "frames_per_widget",
+            1.0,
+            0,
+        ),
+    ];
+    for (label, key, scale, digits) in rows {
+        let mut line = format!("| {label} |");
+        for (_, soak) in &soaks {
+            let cell = soak_number(soak, key)
+                .map_or("n/a".to_owned(), |x| format!("{:.digits$}", x * scale));
+            write!(line, " {cell} |")?;
+        }
+        writeln!(s, "{line}")?;
+    }
+    writeln!(s, "\n| target | backend | measured | |\n|---|---|---:|---|")?;
+    for (name, soak) in &soaks {
+        let heap = soak_number(soak, "js_heap_change_pct");
+        let wasm = soak_number(soak, "wasm_change_pct");
+        let within = heap
+            .zip(wasm)
+            .map(|(h, w)| h.abs() <= SOAK_BOUND_PCT && w.abs() <= SOAK_BOUND_PCT);
+        let fmt = |x: Option<f64>| x.map_or("n/a".to_owned(), |x| format!("{x:+.1}%"));
+        writeln!(
+            s,
+            "| memory within {SOAK_BOUND_PCT:.0}% of its value after the first minute | {name} | heap {}, wasm {} | {} |",
+            fmt(heap),
+            fmt(wasm),
+            verdict(within)
+        )?;
+        let answered = soak_number(soak, "answered_matrix");
+        writeln!(
+            s,
+            "| every widget answers matrix() at the end | {name} | {}/{widgets:.0} | {} |",
+            answered.map_or("n/a".to_owned(), |a| format!("{a:.0}")),
+            verdict(answered.map(|a| (a - widgets).abs() < 0.5))
+        )?;
+    }
+    writeln!(s)?;
+    Ok(s)
 }
 
 /// egui's frame CPU time natively, the animating axis-angle lesson against the bare app
@@ -544,6 +731,29 @@ fn report(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn splice_replaces_only_its_section() {
+        let text = "# B\n\n## A\nx\n\n## Soak\nold\n\n## Size levers\nkept\n";
+        assert_eq!(
+            splice_section(text, "## Soak", "## Soak\nnew\n\n", "## Size levers"),
+            "# B\n\n## A\nx\n\n## Soak\nnew\n\n## Size levers\nkept\n"
+        );
+        // Without one: before the kept section, or at the end.
+        assert_eq!(
+            splice_section(
+                "# B\n## Size levers\nk\n",
+                "## Soak",
+                "## Soak\nn\n",
+                "## Size levers"
+            ),
+            "# B\n## Soak\nn\n\n## Size levers\nk\n"
+        );
+        assert_eq!(
+            splice_section("# B\n", "## Soak", "## Soak\n", "## Size levers"),
+            "# B\n\n## Soak\n"
+        );
+    }
 
     #[test]
     fn stats_are_min_median_max() {

@@ -35,8 +35,10 @@ USAGE:
     cargo xtask test             run every test: fmt, clippy, native tests, build, budgets, browser tests
     cargo xtask fuzz [--cases N] [--seed S]
                                  long fuzz run of the core's parsers (default 200000 inputs per target)
-    cargo xtask bench [--runs N] [--no-native]
-                                 measure against a bare egui app and write BENCHMARKS.md (default 5 runs)
+    cargo xtask bench [--runs N] [--no-native] [--soak-seconds S] [--soak-only]
+                                 measure against a bare egui app and write BENCHMARKS.md (default 5 runs);
+                                 the 20-widget soak runs S seconds (default 300, 0 skips it);
+                                 --soak-only runs just the soak and rewrites just its section
     cargo xtask dist-desktop     release build of the desktop app into dist-desktop/ (copy it to any Linux)
 ";
 
