@@ -263,7 +263,6 @@ impl Mat4LabApp {
             ui.menu_button("Settings ▾", |ui| self.settings_ui(ui))
                 .response
                 .on_hover_text("Light or dark, degrees or radians, save the view");
-            crate::flash::ui(ui);
         });
         let mut dismiss = false;
         for n in &self.notes {
@@ -317,6 +316,8 @@ impl Mat4LabApp {
                 .clicked()
             {
                 self.shot = Shot::Queued;
+                // A message floating over the view would be in the picture.
+                crate::flash::clear(ui.ctx());
                 ui.ctx().request_repaint();
                 ui.close();
             }
@@ -564,5 +565,6 @@ impl eframe::App for Mat4LabApp {
                 self.view_rect = Some(r.rect);
             });
         }
+        crate::flash::ui(ui);
     }
 }

@@ -23,7 +23,14 @@ pub fn show(ctx: &Context, text: String) {
     ctx.request_repaint();
 }
 
-/// Draws the message while it lasts, and asks for the frame that removes it.
+/// Removes the message (before a screenshot of the view, which it would cover).
+pub fn clear(ctx: &Context) {
+    ctx.data_mut(|d| d.remove::<Flash>(id()));
+}
+
+/// Draws the message while it lasts, floating at the top right under the top
+/// bar (so nothing moves when it comes and goes), and asks for the frame that
+/// removes it.
 pub fn ui(ui: &mut Ui) {
     let ctx = ui.ctx().clone();
     let now = ctx.input(|i| i.time);
@@ -34,6 +41,17 @@ pub fn ui(ui: &mut Ui) {
         ctx.data_mut(|d| d.remove::<Flash>(id()));
         return;
     }
-    ui.label(RichText::new(flash.text).strong());
+    egui::Area::new(egui::Id::unique("mat4lab_flash_area"))
+        .order(egui::Order::Foreground)
+        .anchor(egui::Align2::RIGHT_TOP, egui::vec2(-8.0, 32.0))
+        .interactable(false)
+        .show(&ctx, |ui| {
+            egui::Frame::popup(ui.style()).show(ui, |ui| {
+                ui.add(
+                    egui::Label::new(RichText::new(flash.text).strong())
+                        .wrap_mode(egui::TextWrapMode::Extend),
+                );
+            });
+        });
     ctx.request_repaint_after(std::time::Duration::from_secs_f64(flash.until_s - now));
 }

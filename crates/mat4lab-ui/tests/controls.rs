@@ -148,6 +148,7 @@ fn copy_menu_puts_the_matrix_on_the_clipboard_in_each_format() {
         h.run();
         h.get_by_label(&format!("Copied M as {name}"));
     }
+    h.snapshot("copied_flash");
     // The LaTeX is the rotation's: row 0 is cos, −sin, 0, 0.
     h.get_by_label("Copy M").click();
     h.run();
