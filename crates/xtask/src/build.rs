@@ -132,6 +132,8 @@ pub fn build_into(dist: &Path) -> anyhow::Result<Vec<FileSize>> {
     copy_dir(&root.join("web"), &dist)?;
     std::fs::copy(root.join("index.html"), dist.join("index.html"))
         .context("copying index.html")?;
+    // The loader is what every page fetches first; web/ keeps the readable source.
+    minify_js(&dist.join("mat4lab.js"))?;
 
     let sizes = sizes(&dist)?;
     print_sizes(&sizes);
@@ -163,6 +165,9 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
             variant.backend,
             started.elapsed().as_secs_f64()
         );
+        let name = format!("{}_{}", app.stem, variant.backend);
+        optimize_wasm(&out_dir.join(format!("{name}_bg.wasm")))?;
+        minify_js(&out_dir.join(format!("{name}.js")))?;
     }
     if let Some(web) = app.web_dir {
         copy_dir(&workspace_root().join(web), &out_dir)?;
@@ -227,6 +232,80 @@ fn compile(app: &WasmApp, variant: Variant) -> anyhow::Result<PathBuf> {
     std::fs::copy(out.join(&lib), &kept)
         .with_context(|| format!("copying {lib} to {}", kept.display()))?;
     Ok(kept)
+}
+
+/// The build tools' npm folder (binaryen's wasm-opt, terser), installed on first use.
+fn npm_tools() -> anyhow::Result<PathBuf> {
+    let dir = workspace_root().join("crates/xtask/npm");
+    let bin = dir.join("node_modules/.bin");
+    if !(bin.join("wasm-opt").exists() && bin.join("terser").exists()) {
+        println!(
+            "xtask build: npm ci in {} (wasm-opt, terser)",
+            dir.display()
+        );
+        crate::test::npm_install(&dir)
+            .context("installing the build tools (needs node and npm, and the npm registry)")?;
+    }
+    Ok(bin)
+}
+
+/// `wasm-opt -O1` (binaryen 132) in place. -O1 is the level that pays here:
+/// -Os and -Oz take minutes on two cores and come out larger once gzipped
+/// (measured: BENCHMARKS.md, size levers).
+fn optimize_wasm(wasm: &Path) -> anyhow::Result<()> {
+    let started = Instant::now();
+    let before = std::fs::metadata(wasm)?.len();
+    let optimized = wasm.with_extension("opt.wasm");
+    let status = Command::new(npm_tools()?.join("wasm-opt"))
+        .arg("-O1")
+        // The features rustc's wasm32 target emits (and SIMD for the WebGPU build).
+        .args([
+            "--enable-bulk-memory",
+            "--enable-nontrapping-float-to-int",
+            "--enable-sign-ext",
+            "--enable-mutable-globals",
+            "--enable-reference-types",
+            "--enable-multivalue",
+            "--enable-simd",
+        ])
+        .arg(wasm)
+        .arg("-o")
+        .arg(&optimized)
+        .status()
+        .context("running wasm-opt")?;
+    if !status.success() {
+        bail!("wasm-opt -O1 failed on {} ({status})", wasm.display());
+    }
+    std::fs::rename(&optimized, wasm)?;
+    println!(
+        "xtask build: wasm-opt -O1 {}: {before} -> {} B in {:.1} s",
+        wasm.display(),
+        std::fs::metadata(wasm)?.len(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// Minifies an ES module in place with terser (compress + mangle).
+fn minify_js(js: &Path) -> anyhow::Result<()> {
+    let before = std::fs::metadata(js)
+        .with_context(|| format!("reading {}", js.display()))?
+        .len();
+    let status = Command::new(npm_tools()?.join("terser"))
+        .arg(js)
+        .args(["--module", "--compress", "--mangle", "--output"])
+        .arg(js)
+        .status()
+        .context("running terser")?;
+    if !status.success() {
+        bail!("terser failed on {} ({status})", js.display());
+    }
+    println!(
+        "xtask build: terser {}: {before} -> {} B",
+        js.display(),
+        std::fs::metadata(js)?.len()
+    );
+    Ok(())
 }
 
 /// Adds the wasm32 target through rustup when it is missing.
