@@ -11,6 +11,11 @@
 // a set() that changed them), it still answers set(), the notice is shown, the
 // page was not reloaded (a window variable survives), and the other widget of
 // the page was left alone.
+//
+// And the browser's WebGL context limit: with 17 widgets on a page, WebGL2
+// (16 contexts per page) pauses the one whose context the browser dropped,
+// with its state and API, instead of restarting widgets in a loop; a click
+// resumes it (and pauses the next oldest). WebGPU has no such limit: all 17 draw.
 
 import { describe, it, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -147,6 +152,69 @@ describe(`a lost GPU (${GPU})`, () => {
       `the console says why it restarted:\n${log.all.join("\n")}`,
     );
     if (process.env.MAT4LAB_DEBUG) console.log(log.all.join("\n"));
+    assert.deepEqual(log.errors, [], "no console errors");
+    await page.close();
+  });
+
+  it("more widgets than the browser's WebGL contexts: pauses, no restart loop, a click resumes", TIMEOUT, async () => {
+    const N = 17;
+    const page = await browser.context.newPage();
+    const log = watch(page);
+    await page.setViewportSize({ width: 1600, height: 1000 });
+    await page.goto(BASE + "sandbox.html");
+    await page.evaluate(async (n) => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      main.style.setProperty("display", "grid");
+      main.style.setProperty("grid-template-columns", "repeat(6, 250px)");
+      main.style.setProperty("max-width", "none");
+      for (let i = 0; i < n; i++) {
+        const el = document.createElement("div");
+        el.id = `w${i}`;
+        el.style.setProperty("height", "200px");
+        main.append(el);
+        // One after the other, so the oldest context is w0's.
+        await mount(el, { lesson: "axis-angle", angle: `${i + 1}deg`, animate: false, persist: false });
+      }
+    }, N);
+    const all = () =>
+      page.evaluate((n) => [...Array(n).keys()].map((i) => document.getElementById(`w${i}`).mat4lab.stats), N);
+    // Let the losses (if any) land, then check nothing keeps restarting.
+    await page.waitForTimeout(2000);
+    const first = await all();
+    await page.waitForTimeout(2000);
+    const second = await all();
+    const paused = second.map((s, i) => (s.paused ? i : -1)).filter((i) => i >= 0);
+    assert.deepEqual(second.map((s) => s.restarts), first.map((s) => s.restarts), "no restart loop");
+    assert.deepEqual(second.map((s) => s.restarts), Array(N).fill(0), "no widget restarted");
+    const angles = await page.evaluate(
+      (n) => [...Array(n).keys()].map((i) => document.getElementById(`w${i}`).mat4lab.state().angle),
+      N,
+    );
+    angles.forEach((a, i) => assert.ok(Math.abs(a - ((i + 1) * Math.PI) / 180) < 1e-15, `w${i} keeps its state`));
+    if (GPU === "webgpu") {
+      assert.deepEqual(paused, [], "WebGPU: no widget paused");
+    } else {
+      assert.deepEqual(paused, [0], "WebGL2: the oldest widget is paused");
+      assert.match(await page.locator("#w0 > .mat4lab-paused").textContent(), /Paused: .* Click to resume\./);
+      // Paused, it still answers.
+      assert.equal((await page.evaluate(() => document.getElementById("w0").mat4lab.matrix())).length, 4);
+      const t = await page.evaluate(() => performance.now());
+      await page.locator("#w0 > .mat4lab-paused").click();
+      await page.waitForFunction(
+        (t) => {
+          const w = document.getElementById("w0").mat4lab;
+          return w.stats.restarts === 1 && !w.stats.restarting && !w.stats.paused && w.firstFrameMs > t;
+        },
+        t,
+        { timeout: 60_000 },
+      );
+      await page.waitForTimeout(1500);
+      const after = await all();
+      assert.equal(after.filter((s) => s.paused).length, 1, "one widget is paused again (the next oldest)");
+      assert.equal(after.reduce((a, s) => a + s.restarts, 0), 1, "and only the clicked one restarted");
+      assert.ok(Math.abs((await page.evaluate(() => document.getElementById("w0").mat4lab.state().angle)) - Math.PI / 180) < 1e-15);
+    }
     assert.deepEqual(log.errors, [], "no console errors");
     await page.close();
   });
