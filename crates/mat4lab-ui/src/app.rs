@@ -36,13 +36,15 @@ enum Shot {
         pixels_per_point: f32,
         /// Filled by the screenshot callback (which must be `Send`).
         slot: Arc<egui::mutex::Mutex<Option<Arc<egui::ColorImage>>>>,
-        /// Frames waited so far (the integration may not support screenshots).
-        frames: u32,
+        /// `ctx.input().time` of the request (the integration may not
+        /// support screenshots, so the wait has a limit).
+        asked_s: f64,
     },
 }
 
-/// Frames to wait for a screenshot before saying it did not come.
-const SHOT_TIMEOUT_FRAMES: u32 = 60;
+/// Seconds to wait for a screenshot before saying it did not come (a software
+/// WebGL2 reads the frame back slowly on a loaded machine).
+const SHOT_TIMEOUT_S: f64 = 20.0;
 
 /// Seconds for one sweep 0 → α → 0 of the animation.
 const SWEEP_PERIOD_S: f64 = 4.0;
@@ -366,23 +368,24 @@ impl Mat4LabApp {
                     rect,
                     pixels_per_point: ctx.pixels_per_point(),
                     slot,
-                    frames: 0,
+                    asked_s: ctx.input(|i| i.time),
                 };
             }
             Shot::Waiting {
                 rect,
                 pixels_per_point,
                 slot,
-                frames,
+                asked_s,
             } => {
                 let image = slot.lock().take();
                 let Some(image) = image else {
-                    *frames += 1;
-                    if *frames > SHOT_TIMEOUT_FRAMES {
+                    if ctx.input(|i| i.time) - *asked_s > SHOT_TIMEOUT_S {
                         self.shot = Shot::Idle;
+                        log::warn!("Mat4 Lab: the screenshot for Save view as PNG did not come");
                         crate::flash::show(ctx, "⚠ The view could not be captured here".to_owned());
                     } else {
-                        ctx.request_repaint();
+                        // Frames keep the GPU readback going; the callback also asks for one.
+                        ctx.request_repaint_after(std::time::Duration::from_millis(30));
                     }
                     return;
                 };
