@@ -142,12 +142,12 @@ const LESSONS = {
 /** The keys of every lesson, in both forms (alternating values across lessons). */
 function commonKeys(k) {
   return k % 2 === 0
-    ? { text: { theme: "dark", animate: "false", editable: "false", panels: "matrix checks" },
-        json: { theme: "dark", animate: false, editable: false, panels: ["matrix", "checks"] },
-        state: { theme: "dark", animate: false, editable: false, panels: ["matrix", "checks"] } }
-    : { text: { theme: "light", animate: "true", editable: "true", panels: "view,text" },
-        json: { theme: "light", animate: true, editable: true, panels: ["view", "text"] },
-        state: { theme: "light", animate: true, editable: true, panels: ["view", "text"] } };
+    ? { text: { theme: "dark", angle_unit: "rad", animate: "false", editable: "false", panels: "matrix checks" },
+        json: { theme: "dark", angle_unit: "rad", animate: false, editable: false, panels: ["matrix", "checks"] },
+        state: { theme: "dark", angle_unit: "rad", animate: false, editable: false, panels: ["matrix", "checks"] } }
+    : { text: { theme: "light", angle_unit: "deg", animate: "true", editable: "true", panels: "view,text" },
+        json: { theme: "light", angle_unit: "deg", animate: true, editable: true, panels: ["view", "text"] },
+        state: { theme: "light", angle_unit: "deg", animate: true, editable: true, panels: ["view", "text"] } };
 }
 
 /** Starts one widget of `lesson` through each way in, on `page`; returns their state() and matrix(). */
