@@ -199,4 +199,39 @@ describe(`a panic (${GPU})`, () => {
     assert.ok(await page.evaluate(() => document.getElementById("widget-z").mat4lab.matrix().length === 4));
     await page.close();
   });
+
+  it("on the strict-CSP course page: one widget down, the five others restart, on screen or not", TIMEOUT, async () => {
+    const page = await browser.context.newPage();
+    const log = watch(page);
+    await page.goto(BASE + "course.html");
+    const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
+    assert.equal(ids.length, 6, "the course page has six inline widgets");
+    for (const id of ids) await waitForWidget(page, `#${id}`);
+    const states = await page.evaluate((ids) => ids.map((id) => document.getElementById(id).mat4lab.state()), ids);
+    const culprit = "w-axis-angle";
+    await page.evaluate((id) => document.getElementById(id).scrollIntoView({ block: "center" }), culprit);
+    const t = await page.evaluate((id) => {
+      const t = performance.now();
+      document.getElementById(id).mat4lab.__testPanic();
+      return t;
+    }, culprit);
+    await page.waitForSelector(`#${culprit} > .mat4lab-error > button.mat4lab-reload`, { timeout: 30_000 });
+    assert.match(await page.locator(`#${culprit} > .mat4lab-error`).textContent(), PANIC);
+    const others = ids.filter((id) => id !== culprit);
+    // Each restarts (off-screen ones too), and draws once scrolled into view.
+    await page.waitForFunction(
+      (others) => others.every((id) => document.getElementById(id).mat4lab.stats.restarts === 1 && !document.getElementById(id).mat4lab.stats.restarting),
+      others,
+      { timeout: 60_000 },
+    );
+    for (const id of others) {
+      await page.evaluate((id) => document.getElementById(id).scrollIntoView({ block: "center" }), id);
+      await waitForRestart(page, [id], t);
+    }
+    const after = await page.evaluate((ids) => ids.map((id) => document.getElementById(id).mat4lab.state()), others);
+    assert.deepEqual(after, states.filter((_, i) => ids[i] !== culprit), "every other widget kept its state");
+    assert.deepEqual(log.errors.filter((e) => /Content Security Policy|Refused to/.test(e)), [], "nothing refused by the CSP");
+    assert.deepEqual(log.foreign, [], "requests that left the origin");
+    await page.close();
+  });
 });
