@@ -221,15 +221,37 @@ pub fn export_rounded(
     format: ExportFormat,
     decimals: usize,
 ) -> Result<String, ExportError> {
-    let decimals = decimals.min(17) as i32;
-    let scale = 10f64.powi(decimals);
-    let rounded = DMat4::from_cols_array(&m.to_cols_array().map(|x| {
-        let r = (x * scale).round() / scale;
-        // Keep huge values (where scaling overflows) and avoid printing −0.
-        let r = if r.is_finite() { r } else { x };
-        if r == 0.0 { 0.0 } else { r }
-    }));
+    let rounded = DMat4::from_cols_array(&m.to_cols_array().map(|x| round_to(x, decimals)));
     export(&rounded, format)
+}
+
+/// `x` rounded to `decimals` places (at most 17), without −0; huge values,
+/// where the scaling overflows, stay as they are.
+fn round_to(x: f64, decimals: usize) -> f64 {
+    let scale = 10f64.powi(decimals.min(17) as i32);
+    let r = (x * scale).round() / scale;
+    let r = if r.is_finite() { r } else { x };
+    if r == 0.0 { 0.0 } else { r }
+}
+
+/// Like [`export_rows`], with every entry rounded to `decimals` places (as
+/// [`export_rounded`] does for a 4 × 4 matrix).
+///
+/// ```
+/// use mat4lab_core::export::{export_rows_rounded, ExportFormat};
+/// let u = [vec![0.8660254037844387, -0.5], vec![-1e-17, 1.0]];
+/// assert_eq!(export_rows_rounded(&u, ExportFormat::Rows, 3).unwrap(), "0.866 -0.5; 0.0 1.0");
+/// ```
+pub fn export_rows_rounded(
+    rows: &[Vec<f64>],
+    format: ExportFormat,
+    decimals: usize,
+) -> Result<String, ExportRowsError> {
+    let rounded: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|r| r.iter().map(|x| round_to(*x, decimals)).collect())
+        .collect();
+    export_rows(&rounded, format)
 }
 
 /// True when `format` writes a grid of any shape (row by row: LaTeX, NumPy,

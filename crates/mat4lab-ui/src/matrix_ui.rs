@@ -1,9 +1,14 @@
 //! Matrices drawn as grids of entries, row by row as in the tutorial.
 
 use egui::{Color32, RichText, Sense, Ui};
-use mat4lab_core::export::{ExportFormat, any_shape, export, export_rows};
+use mat4lab_core::export::{
+    ExportFormat, any_shape, export, export_rounded, export_rows, export_rows_rounded,
+};
 
 use crate::fields::ParsedField;
+
+/// The decimals an entry is shown with (and a rounded copy keeps).
+pub const SHOWN_DECIMALS: usize = 3;
 
 /// Formats one entry for display: 3 decimals, no negative zero.
 ///
@@ -13,7 +18,7 @@ use crate::fields::ParsedField;
 /// assert_eq!(mat4lab_ui::format_entry(-1.0), "-1.000");
 /// ```
 pub fn format_entry(v: f64) -> String {
-    let s = format!("{v:.3}");
+    let s = format!("{v:.SHOWN_DECIMALS$}");
     if s == "-0.000" { "0.000".to_owned() } else { s }
 }
 
@@ -289,13 +294,36 @@ fn copy_menu_ui<const R: usize, const C: usize>(ui: &mut Ui, name: &str, rows: &
     let m = matrix4(rows);
     let response = ui
         .menu_button(RichText::new("Copy ▾").small(), |ui| {
+            // One choice for every grid, kept while the app runs.
+            let rounded_id = egui::Id::unique("mat4lab_copy_rounded");
+            let mut rounded = ui
+                .ctx()
+                .data(|d| d.get_temp::<bool>(rounded_id))
+                .unwrap_or(false);
+            if ui
+                .checkbox(
+                    &mut rounded,
+                    format!("Rounded to {SHOWN_DECIMALS} decimals, as shown"),
+                )
+                .changed()
+            {
+                ui.ctx().data_mut(|d| d.insert_temp(rounded_id, rounded));
+            }
             ui.label(RichText::new(format!("Copy {name} as")).weak());
             for format in ExportFormat::ALL {
                 let text = match m {
+                    Some(m) if rounded => {
+                        export_rounded(&m, format, SHOWN_DECIMALS).map_err(|e| e.to_string())
+                    }
                     Some(m) => export(&m, format).map_err(|e| e.to_string()),
                     None if any_shape(format) => {
                         let rows: Vec<Vec<f64>> = rows.iter().map(|r| r.to_vec()).collect();
-                        export_rows(&rows, format).map_err(|e| e.to_string())
+                        if rounded {
+                            export_rows_rounded(&rows, format, SHOWN_DECIMALS)
+                        } else {
+                            export_rows(&rows, format)
+                        }
+                        .map_err(|e| e.to_string())
                     }
                     None => continue,
                 };

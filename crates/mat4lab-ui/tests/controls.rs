@@ -160,6 +160,44 @@ fn copy_menu_puts_the_matrix_on_the_clipboard_in_each_format() {
 }
 
 #[test]
+fn copy_menu_can_round_to_the_shown_decimals() {
+    let mut h = harness(common::still([0.0, 0.0, 1.0], "30deg"), BIG);
+    h.run();
+    h.get_by_label("Copy M").click();
+    h.run();
+    h.get_by_label(ExportFormat::Rows.label()).click();
+    h.step();
+    // Every bit by default: cos 30° in full.
+    let full = copied(&h).concat();
+    assert!(
+        full.starts_with("0.8660254037844387 -0.49999999999999994 "),
+        "{full}"
+    );
+    h.run();
+    h.get_by_label("Copy M").click();
+    h.run();
+    h.get_by_label("Rounded to 3 decimals, as shown").click();
+    h.run();
+    if h.query_by_label(ExportFormat::Rows.label()).is_none() {
+        h.get_by_label("Copy M").click();
+        h.run();
+    }
+    h.get_by_label(ExportFormat::Rows.label()).click();
+    h.step();
+    assert_eq!(
+        copied(&h),
+        ["0.866 -0.5 0.0 0.0; 0.5 0.866 0.0 0.0; 0.0 0.0 1.0 0.0; 0.0 0.0 0.0 1.0"]
+    );
+    // The choice holds for every grid: U, 3 × 3, rounded too.
+    h.run();
+    h.get_by_label("Copy sin α U").click();
+    h.run();
+    h.get_by_label(ExportFormat::Csv.label()).click();
+    h.step();
+    assert_eq!(copied(&h), ["0.0,-0.5,0.0\n0.5,0.0,0.0\n0.0,0.0,0.0"]);
+}
+
+#[test]
 fn copy_menu_of_a_3x3_grid_offers_the_formats_of_any_shape() {
     let mut h = harness(common::still([0.0, 0.0, 1.0], "90deg"), BIG);
     h.run();
