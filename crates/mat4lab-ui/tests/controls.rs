@@ -443,3 +443,33 @@ fn explore_replay_moves_the_model_smoothly_through_each_step() {
     assert!(h.query_by_label_contains("Model now row").is_none());
     h.get_by_label("▶ Replay step by step");
 }
+
+#[test]
+fn explore_undo_step_edits_the_step_it_undoes() {
+    let steps = json!({ "steps": [
+        { "kind": "axis-angle", "axis": "0 0 1", "angle": "90deg" },
+        { "kind": "inverse", "of": { "kind": "axis-angle", "axis": "0 0 1", "angle": "90deg" } },
+    ]});
+    let mut h = harness(lesson("explore", steps), BIG);
+    h.run();
+    h.get_by_label_contains("S₂: undo (turn by 90° about an axis)");
+    assert_approx_eq!(shown_entry(&h, "Composite", 0, 0), 1.0, SHOWN_TOL);
+    // Undo only half of the turn: 45° are left.
+    assert_eq!(field_text(&h, "Step 2 angle"), "90°");
+    h.get_by_label("Step 2 angle")
+        .set_text_value_accesskit("45deg");
+    h.run();
+    let step = &h.state().options().steps[1];
+    assert_eq!(step.kind(), "inverse");
+    let half = std::f64::consts::FRAC_PI_4;
+    assert_approx_eq!(shown_entry(&h, "Composite", 0, 0), half.cos(), SHOWN_TOL);
+    assert_approx_eq!(shown_entry(&h, "Composite", 1, 0), half.sin(), SHOWN_TOL);
+    h.get_by_label_contains("S₂: undo (turn by 45° about an axis)");
+    // A zero axis is rejected by the core, marked, and nothing changes.
+    let before = h.state().options().clone();
+    h.get_by_label("Step 2 axis")
+        .set_text_value_accesskit("0 0 0");
+    h.run();
+    h.get_by_label_contains("⚠ Step 2 axis:");
+    assert_eq!(h.state().options(), &before);
+}

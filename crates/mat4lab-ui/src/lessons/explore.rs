@@ -45,7 +45,8 @@ impl StepFields {
             Step::Basis { u, v, a, b } => {
                 f.basis = [u, v, a, b].map(|x| ParsedField::new(format_vector(x.to_array())));
             }
-            Step::Inverse { .. } => {}
+            // The fields of the step it undoes (an edit there is undone too).
+            Step::Inverse { of } => f = Self::of(of, unit),
         }
         f
     }
@@ -201,7 +202,14 @@ impl ExploreLesson {
         for (k, step) in steps.iter().enumerate() {
             ui.separator();
             ui.horizontal_wrapped(|ui| {
-                ui.label(RichText::new(format!("S{}: {}", sub(k + 1), describe(step))).strong());
+                ui.label(
+                    RichText::new(format!(
+                        "S{}: {}",
+                        sub(k + 1),
+                        describe(step, cx.options.angle_unit)
+                    ))
+                    .strong(),
+                );
                 if editable {
                     if k > 0 && small_labelled(ui, "↑", &format!("Move step {} up", k + 1)) {
                         edit = Some(Edit::SwapDown(k - 1));
@@ -419,13 +427,19 @@ fn small_labelled(ui: &mut Ui, text: &str, label: &str) -> bool {
     response.clicked()
 }
 
-fn describe(step: &Step) -> String {
+fn describe(step: &Step, unit: AngleUnit) -> String {
     match step {
-        Step::AxisAngle { .. } => "turn about an axis".to_owned(),
+        Step::AxisAngle { angle_rad, .. } => {
+            let angle = match unit {
+                AngleUnit::Deg => format_angle(*angle_rad, unit),
+                AngleUnit::Rad => format!("{} rad", format_angle(*angle_rad, unit)),
+            };
+            format!("turn by {angle} about an axis")
+        }
         Step::Translate { .. } => "translate".to_owned(),
         Step::Basis { .. } => "basis rotation u, v → a, b".to_owned(),
         Step::Matrix { .. } => "a matrix".to_owned(),
-        Step::Inverse { of } => format!("undo ({})", describe(of)),
+        Step::Inverse { of } => format!("undo ({})", describe(of, unit)),
     }
 }
 
@@ -525,7 +539,16 @@ fn step_fields_ui(ui: &mut Ui, k: usize, step: &Step, f: &mut StepFields) -> Opt
                 }
             }
         }
-        Step::Inverse { .. } => {}
+        Step::Inverse { of } => {
+            // Edit the step this one undoes; the edit is wrapped back in the undo.
+            if let Some(Edit::Replace(k, inner, field)) = step_fields_ui(ui, k, of, f) {
+                out = Some(Edit::Replace(
+                    k,
+                    json!({"kind": "inverse", "of": inner}),
+                    field,
+                ));
+            }
+        }
     }
     out
 }
