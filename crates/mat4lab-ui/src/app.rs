@@ -100,9 +100,10 @@ impl Mat4LabApp {
     }
 
     /// Starts over from `options` as a newly created app would (every lesson's
-    /// fields, the camera, the animation), keeping the renderer and the change
-    /// listener (and the PNG sink). The desktop shell's recovery after a panic inside a frame: the
-    /// half-updated state of that frame is dropped, the last good options stay.
+    /// fields, the camera, the animation), keeping the renderer, the change
+    /// listener and the PNG sink. The desktop shell's recovery after a panic
+    /// inside a frame: the half-updated state of that frame is dropped, the
+    /// last good options stay.
     pub fn restart(&mut self, options: Options) {
         let on_change = self.on_change.take();
         let png_sink = self.png_sink.take();
@@ -262,9 +263,9 @@ impl Mat4LabApp {
             if ui.button("⟲ Reset view").clicked() {
                 self.camera = OrbitCamera::default();
             }
-            ui.menu_button("Settings ▾", |ui| self.settings_ui(ui))
-                .response
-                .on_hover_text("Light or dark, degrees or radians, save the view");
+            // No hover text: after "Save view as PNG" the pointer rests here,
+            // and a tooltip could reach into the saved view.
+            ui.menu_button("Settings ▾", |ui| self.settings_ui(ui));
         });
         let mut dismiss = false;
         for n in &self.notes {
