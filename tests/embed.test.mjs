@@ -576,11 +576,15 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.addInitScript(countFrames);
     const log = watch(page);
     const downloads = [];
+    // Requests the loader cancelled: on the WebGL2 path, the WebGPU wasm it
+    // starts fetching while the browser looks for a WebGPU adapter.
+    const cancelled = [];
+    page.on("requestfailed", (r) => cancelled.push({ request: r, url: r.url(), why: r.failure()?.errorText }));
     page.on("response", async (r) => {
       // Content-Length (the server sends it): a streamed body is not always kept by the browser.
       const length = Number(r.headers()["content-length"]);
       const bytes = Number.isFinite(length) ? length : (await r.body().catch(() => Buffer.alloc(0))).length;
-      downloads.push({ url: r.url(), main: r.frame() === page.mainFrame(), bytes, csp: r.headers()["content-security-policy"] });
+      downloads.push({ request: r.request(), url: r.url(), main: r.frame() === page.mainFrame(), bytes, csp: r.headers()["content-security-policy"] });
     });
     const started = Date.now();
     await page.goto(BASE + "course.html");
@@ -605,11 +609,19 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     const frames1 = [await page.evaluate(() => window.__raf), await iframe.evaluate(() => window.__raf)];
     measurements.course_idle_frames_per_s = (frames1[0] - frames0[0] + frames1[1] - frames0[1]) / 2;
     assert.deepEqual([frames1[0] - frames0[0], frames1[1] - frames0[1]], [0, 0], "idle course page: requestAnimationFrame calls in 2 s (page, iframe)");
-    const wasm = downloads.filter((d) => d.main && d.url.endsWith(".wasm"));
+    // Only a cancelled speculative WebGPU download may fail, and only without a WebGPU adapter.
+    assert.deepEqual(
+      cancelled.map((c) => [new URL(c.url).pathname, c.why]),
+      GPU === "webgl2" ? cancelled.map(() => ["/mat4lab_web_webgpu_bg.wasm", "net::ERR_ABORTED"]) : [],
+      "failed requests",
+    );
+    const completed = downloads.filter((d) => !cancelled.some((c) => c.request === d.request));
+    const wasm = completed.filter((d) => d.main && d.url.endsWith(".wasm"));
     assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);
+    assert.ok(wasm[0].url.endsWith(`mat4lab_web_${GPU}_bg.wasm`), `the ${GPU} build: ${wasm[0].url}`);
     assert.match(downloads.find((d) => d.url.endsWith("course.html"))?.csp ?? "", /script-src 'self' 'wasm-unsafe-eval'/, "the server's CSP header");
-    measurements.course_bytes_main_frame = downloads.filter((d) => d.main).reduce((s, d) => s + d.bytes, 0);
-    measurements.course_bytes_with_iframe = downloads.reduce((s, d) => s + d.bytes, 0);
+    measurements.course_bytes_main_frame = completed.filter((d) => d.main).reduce((s, d) => s + d.bytes, 0);
+    measurements.course_bytes_with_iframe = completed.reduce((s, d) => s + d.bytes, 0);
     assert.deepEqual(log.foreign, [], "requests that left the origin");
     assert.deepEqual(log.errors, [], "console errors");
     await page.close();
