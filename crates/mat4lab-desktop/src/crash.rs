@@ -21,6 +21,9 @@ use eframe::egui_wgpu;
 
 /// Test hook: the UI pass of this frame number panics (`MAT4LAB_TEST_PANIC_AT_FRAME`).
 pub const PANIC_AT_FRAME_VAR: &str = "MAT4LAB_TEST_PANIC_AT_FRAME";
+/// Test hook: a panic outside the guarded UI pass (in eframe's `logic` pass) at
+/// this frame number (`MAT4LAB_TEST_PANIC_OUTSIDE_AT_FRAME`).
+pub const PANIC_OUTSIDE_AT_FRAME_VAR: &str = "MAT4LAB_TEST_PANIC_OUTSIDE_AT_FRAME";
 /// Test hook: the graphics device is destroyed at this frame number
 /// (`MAT4LAB_TEST_LOSE_DEVICE_AT_FRAME`), as a driver reset would lose it.
 pub const LOSE_DEVICE_AT_FRAME_VAR: &str = "MAT4LAB_TEST_LOSE_DEVICE_AT_FRAME";
@@ -45,6 +48,16 @@ pub fn install_hook() {
         *LAST_PANIC.lock().unwrap_or_else(PoisonError::into_inner) = Some(text);
         previous(info);
     }));
+}
+
+/// The last panic's report (with its location) without taking it: for the
+/// settings written while a panic unwinds.
+pub fn peek_report() -> String {
+    LAST_PANIC
+        .lock()
+        .unwrap_or_else(PoisonError::into_inner)
+        .clone()
+        .unwrap_or_else(|| "a panic (no report)".to_owned())
 }
 
 /// The report of a caught panic: the hook's text with its location if the hook

@@ -96,7 +96,7 @@ fn run_window(args: RunArgs, command_line: &[String]) -> anyhow::Result<()> {
             "The graphics device was lost and the window restarted; your state was kept".to_owned(),
         );
     }
-    let settings = match (&settings_path, args.no_restore) {
+    let mut settings = match (&settings_path, args.no_restore) {
         (Some(path), false) => {
             let (settings, problem) = Settings::load(path);
             if let Some(problem) = problem {
@@ -107,6 +107,13 @@ fn run_window(args: RunArgs, command_line: &[String]) -> anyhow::Result<()> {
         }
         _ => Settings::default(),
     };
+    // Said once: the settings written on exit no longer carry it.
+    if let Some(report) = settings.last_crash.take() {
+        let note =
+            format!("Mat4 Lab closed after a bug last time ({report}); your last state was kept");
+        eprintln!("mat4lab-desktop: {note}");
+        notes.push(note);
+    }
     let mut options = args.options;
     if !args.options_given
         && let Some(last) = &settings.last_state
@@ -145,6 +152,7 @@ fn run_window(args: RunArgs, command_line: &[String]) -> anyhow::Result<()> {
         args: command_line.to_vec(),
         panic_at_frame: crash::frame_from_env(crash::PANIC_AT_FRAME_VAR),
         lose_device_at_frame: crash::frame_from_env(crash::LOSE_DEVICE_AT_FRAME_VAR),
+        panic_outside_at_frame: crash::frame_from_env(crash::PANIC_OUTSIDE_AT_FRAME_VAR),
     };
     // A panic the shell does not catch (outside the UI pass) ends the run with
     // its report; the shell has written the last state to the settings by then.

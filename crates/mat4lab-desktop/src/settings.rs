@@ -25,6 +25,8 @@ pub struct Settings {
     pub last_state_file: Option<PathBuf>,
     /// The last PNG exported (offered again by the export dialogs).
     pub last_png_file: Option<PathBuf>,
+    /// The report of a bug that closed the app last time (shown once on the next start).
+    pub last_crash: Option<String>,
 }
 
 /// The settings file's path, or `None` when neither `XDG_CONFIG_HOME` nor `HOME` is set.
@@ -77,6 +79,11 @@ impl Settings {
         };
         settings.last_state_file = path("last_state_file")?;
         settings.last_png_file = path("last_png_file")?;
+        match map.get("last_crash") {
+            None | Some(Value::Null) => {}
+            Some(Value::String(s)) => settings.last_crash = Some(s.clone()),
+            Some(_) => return Err("\"last_crash\" must be a text".to_owned()),
+        }
         Ok(settings)
     }
 
@@ -97,6 +104,10 @@ impl Settings {
         };
         map.insert("last_state_file".into(), path(&self.last_state_file));
         map.insert("last_png_file".into(), path(&self.last_png_file));
+        map.insert(
+            "last_crash".into(),
+            self.last_crash.as_ref().map_or(Value::Null, |s| json!(s)),
+        );
         Value::Object(map)
     }
 
@@ -160,6 +171,7 @@ mod tests {
             last_state: Some(options),
             last_state_file: Some(PathBuf::from("/tmp/a.json")),
             last_png_file: None,
+            last_crash: Some("a bug (at src/x.rs:1)".to_owned()),
         };
         let back = Settings::from_json(&settings.to_json().to_string());
         assert_eq!(back, Ok(settings));
@@ -177,6 +189,7 @@ mod tests {
                 "last state",
             ),
             (r#"{"version": 1, "last_state_file": 7}"#, "file name"),
+            (r#"{"version": 1, "last_crash": 7}"#, "last_crash"),
         ] {
             let e = Settings::from_json(text).expect_err(text);
             assert!(e.contains(needle), "{text}: {e}");

@@ -11,7 +11,10 @@ use mat4lab_render::Headless;
 use mat4lab_ui::Mat4LabApp;
 
 use crate::cli::{parse_size, printable, read_state};
-use crate::crash::{DeviceLoss, LOSE_DEVICE_AT_FRAME_VAR, PANIC_AT_FRAME_VAR, RESTARTED_VAR};
+use crate::crash::{
+    DeviceLoss, LOSE_DEVICE_AT_FRAME_VAR, PANIC_AT_FRAME_VAR, PANIC_OUTSIDE_AT_FRAME_VAR,
+    RESTARTED_VAR,
+};
 use crate::offscreen;
 use crate::settings::Settings;
 
@@ -53,6 +56,8 @@ pub struct ShellConfig {
     pub panic_at_frame: Option<u64>,
     /// Test hook: the graphics device is destroyed in this frame.
     pub lose_device_at_frame: Option<u64>,
+    /// Test hook: eframe's `logic` pass (outside the guarded UI pass) panics in this frame.
+    pub panic_outside_at_frame: Option<u64>,
 }
 
 /// A panic caught in a frame: shown in the window until the user restarts.
@@ -139,6 +144,7 @@ pub struct DesktopApp {
     crash: Option<Crash>,
     panic_at_frame: Option<u64>,
     lose_device_at_frame: Option<u64>,
+    panic_outside_at_frame: Option<u64>,
     device_loss: DeviceLoss,
     args: Vec<String>,
 }
@@ -176,6 +182,7 @@ impl DesktopApp {
             crash: None,
             panic_at_frame: config.panic_at_frame,
             lose_device_at_frame: config.lose_device_at_frame,
+            panic_outside_at_frame: config.panic_outside_at_frame,
             device_loss: DeviceLoss::default(),
             args: config.args,
         }
@@ -543,7 +550,8 @@ impl DesktopApp {
                     .args(crate::crash::restart_args(&self.args, &file))
                     .env(RESTARTED_VAR, (restarts + 1).to_string())
                     .env_remove(LOSE_DEVICE_AT_FRAME_VAR)
-                    .env_remove(PANIC_AT_FRAME_VAR);
+                    .env_remove(PANIC_AT_FRAME_VAR)
+                    .env_remove(PANIC_OUTSIDE_AT_FRAME_VAR);
                 exec(command)
             });
         if let Err(e) = outcome {
@@ -774,6 +782,13 @@ fn exec(mut command: std::process::Command) -> Result<(), String> {
 }
 
 impl eframe::App for DesktopApp {
+    fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
+        if self.panic_outside_at_frame == Some(self.frames) {
+            panic!("a test panic outside the UI pass, requested with {PANIC_OUTSIDE_AT_FRAME_VAR}");
+        }
+        eframe::App::logic(&mut self.inner, ctx, frame);
+    }
+
     fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         if !self.started {
@@ -826,6 +841,8 @@ impl Drop for DesktopApp {
                 None => self.inner.options().clone(),
             };
             self.settings.last_state = Some(last);
+            // The next start says what happened (a window that vanished explains nothing).
+            self.settings.last_crash = Some(crate::crash::peek_report());
             if let Some(path) = &self.settings_path
                 && let Err(e) = self.settings.save(path)
             {

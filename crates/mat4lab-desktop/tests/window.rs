@@ -343,3 +343,40 @@ fn a_lost_graphics_device_restarts_the_window_with_the_state_kept() {
         "the angle survived the restart: {angle} rad"
     );
 }
+
+#[test]
+fn a_panic_outside_the_ui_pass_keeps_the_state_and_is_reported_on_the_next_start() {
+    let xvfb = Xvfb::start();
+    let config = scratch_dir("panic-outside");
+    let output = run_window_with(
+        &xvfb,
+        &config,
+        &["--lesson", "basis", "--quit-after-frames", "20"],
+        &[("MAT4LAB_TEST_PANIC_OUTSIDE_AT_FRAME", "3")],
+    );
+    let stderr = text(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("Mat4 Lab hit a bug and closed")
+            && stderr.contains("a test panic outside the UI pass"),
+        "{stderr}"
+    );
+    assert_eq!(
+        saved_lesson(&config),
+        Lesson::Basis,
+        "the state was written"
+    );
+
+    // The next start restores it and says what happened, once.
+    let output = run_window(&xvfb, &config, &["--quit-after-frames", "2"]);
+    assert_quit_cleanly(&output, 2);
+    let stderr = text(&output.stderr);
+    assert!(
+        stderr.contains("closed after a bug last time (a test panic outside the UI pass")
+            && stderr.contains("restored the last state (lesson basis)"),
+        "{stderr}"
+    );
+    let output = run_window(&xvfb, &config, &["--quit-after-frames", "2"]);
+    assert_quit_cleanly(&output, 2);
+    assert!(!text(&output.stderr).contains("closed after a bug"));
+}
