@@ -10,7 +10,7 @@
 // passes, non-blank pixels), matrix() and state() are those it had before (after
 // a set() that changed them), it still answers set(), the notice is shown, the
 // page was not reloaded (a window variable survives), and the other widget of
-// the page was left alone.
+// the page was left alone (and its destroy() then frees its device or context).
 //
 // And the browser's WebGL context limit: with 17 widgets on a page, WebGL2
 // (16 contexts per page) pauses the one whose context the browser dropped,
@@ -147,6 +147,16 @@ describe(`a lost GPU (${GPU})`, () => {
     assert.ok(Math.abs(later.angle - (10 * Math.PI) / 180) < 1e-15, `set() after the restart: angle ${later.angle}`);
     assert.deepEqual(later.other, before.other, "the other widget's state");
     assert.deepEqual(later.otherMatrix, before.otherMatrix, "the other widget's matrix");
+    // destroy() gives the GPU back at once: the WebGPU device is destroyed, the WebGL context lost.
+    const freed = await page.evaluate(async (gpu) => {
+      const el = document.getElementById("other");
+      const canvas = el.querySelector("canvas.mat4lab-canvas");
+      el.mat4lab.destroy();
+      if (gpu !== "webgpu") return canvas.getContext("webgl2")?.isContextLost() ? "destroyed" : "still live";
+      const timeout = new Promise((r) => setTimeout(() => r({ reason: "still live after 5 s" }), 5000));
+      return (await Promise.race([window.__devices[1].lost, timeout])).reason;
+    }, GPU);
+    assert.equal(freed, "destroyed", "destroy() frees the widget's GPU device or context");
     assert.ok(
       log.all.some((l) => /Mat4 Lab: its (WebGPU device|WebGL2 context) was lost/.test(l)),
       `the console says why it restarted:\n${log.all.join("\n")}`,

@@ -133,6 +133,9 @@ struct Shared {
     dark: Cell<bool>,
     /// Test only: set by [`Widget::test_panic`]; the next UI pass panics.
     panic_requested: Cell<bool>,
+    /// The WebGPU device, destroyed with the widget (wgpu's web device is only
+    /// freed by the garbage collector otherwise). `None` on WebGL2.
+    device: RefCell<Option<eframe::wgpu::Device>>,
 }
 
 impl Shared {
@@ -323,6 +326,9 @@ async fn start_with(
             };
             log::info!("Mat4 Lab: rendering with {name} (adapter \"{adapter}\")");
             if let Some(rs) = cc.wgpu_render_state.as_ref() {
+                if name == "webgpu" {
+                    *shared.device.borrow_mut() = Some(rs.device.clone());
+                }
                 // A lost device (driver reset, GPU process crash, `destroy()`)
                 // draws nothing more: the loader restarts the widget on a new one.
                 rs.device.set_device_lost_callback(move |reason, message| {
@@ -605,6 +611,12 @@ impl Widget {
         self.runner.destroy();
         if let Ok(mut ctx) = self.shared.ctx.try_borrow_mut() {
             *ctx = None;
+        }
+        // Frees its GPU memory now (its lost callback finds no listener: removed above).
+        if let Ok(mut device) = self.shared.device.try_borrow_mut()
+            && let Some(device) = device.take()
+        {
+            device.destroy();
         }
         self.canvas.remove();
     }
