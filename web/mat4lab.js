@@ -928,7 +928,7 @@ class Mat4LabWidget {
     this.#requestsBefore += this.#frames.requests;
     this.#frames.requests = 0;
     // Give the WebGL context back now rather than at garbage collection: a page
-    // gets only about 16 live WebGL contexts. (A WebGPU device goes with its runner.)
+    // gets only about 16 live WebGL contexts. (Rust destroy() destroys a WebGPU device.)
     if (this.#backend === "webgl2") canvas.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
     // A context is free now: a paused widget on screen may have it (not while this one restarts).
     if (heldGl && !this.#restarting) queueMicrotask(resumePaused);
