@@ -150,6 +150,26 @@ describe(`a panic (${GPU})`, () => {
     // One download of the wasm; the glue imported again for the fresh instance.
     assert.equal(wasmRequests.length, 1, `the wasm is downloaded once: ${wasmRequests.join(", ")}`);
     assert.ok(glueRequests.some((u) => /\?instance=1$/.test(u)), `the glue is imported again: ${glueRequests.join(", ")}`);
+    // A second panic, on the fresh instance: the same again, on a third one.
+    const t2 = await page.evaluate(() => {
+      const t = performance.now();
+      document.getElementById("a").mat4lab.__testPanic();
+      return t;
+    });
+    await page.waitForSelector("#a > .mat4lab-error > button.mat4lab-reload", { timeout: 30_000 });
+    await page.waitForFunction(
+      (t) => {
+        const w = document.getElementById("c").mat4lab;
+        return w.stats.restarts === 2 && !w.stats.restarting && w.firstFrameMs > t;
+      },
+      t2,
+      { timeout: 60_000 },
+    );
+    const c = await page.evaluate(() => document.getElementById("c").mat4lab.matrix());
+    assert.deepEqual(c, answered.c, "c keeps its state through a second restart");
+    assert.ok(glueRequests.some((u) => /\?instance=2$/.test(u)), `a third instance: ${glueRequests.join(", ")}`);
+    assert.equal(wasmRequests.length, 1, "still one wasm download");
+
     assert.deepEqual(log.errors.filter((e) => /Content Security Policy|Refused to/.test(e)), [], "nothing refused by the CSP");
     assert.deepEqual(log.foreign, [], "requests that left the origin");
     await page.close();
