@@ -172,7 +172,8 @@ async function threeWays(page, lesson, k) {
       viaData.dataset.mat4lab = "";
       viaData.dataset.lazy = "false";
       viaData.dataset.persist = "false";
-      for (const [key, value] of Object.entries(text)) viaData.dataset[key] = value;
+      // As an author writes them: data-angle-unit for the key angle_unit.
+      for (const [key, value] of Object.entries(text)) viaData.setAttribute(`data-${key.replaceAll("_", "-")}`, value);
       // 2. mount() with JSON values.
       const viaMount = make(`mount-${k}`);
       // 3. the query string of embed.html.

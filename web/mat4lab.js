@@ -1324,11 +1324,16 @@ export function mountFromQuery(element, query = location.search) {
   return mountWith(element, { query: split.query }, split.persist, (glue, canvas) => glue.startFromQuery(canvas, split.query));
 }
 
-/** The options of an auto-mounted element: its data-* attributes, as text. */
+/**
+ * The options of an auto-mounted element: its data-* attributes, as text.
+ * HTML spells a two-word key with a hyphen (`data-angle-unit`, which the
+ * dataset calls `angleUnit`); the option is `angle_unit`, so capitals become
+ * `_` + lower case (`data-angle_unit` works too).
+ */
 function datasetOptions(element) {
   const options = {};
   for (const [key, value] of Object.entries(element.dataset)) {
-    if (key !== "mat4lab") options[key] = value;
+    if (key !== "mat4lab") options[key.replace(/[A-Z]/g, (c) => `_${c.toLowerCase()}`)] = value;
   }
   return options;
 }
