@@ -139,16 +139,20 @@ fn assert_quit_cleanly(output: &Output, frames: u64) {
     );
 }
 
+/// The settings file the app wrote under `config`, as JSON.
+fn saved_settings(config: &Path) -> serde_json::Value {
+    let path = config.join("mat4lab").join("desktop.json");
+    serde_json::from_str(&std::fs::read_to_string(&path).expect("the settings file"))
+        .expect("valid JSON")
+}
+
 /// The lesson of the last state in the settings file.
 fn saved_lesson(config: &Path) -> Lesson {
-    let path = config.join("mat4lab").join("desktop.json");
-    let settings: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&path).expect("the settings file"))
-            .expect("valid JSON");
-    let id = settings["last_state"]["lesson"]
+    let id = saved_settings(config)["last_state"]["lesson"]
         .as_str()
+        .map(str::to_owned)
         .expect("a last state with a lesson");
-    Lesson::from_id(id).expect("a known lesson")
+    Lesson::from_id(&id).expect("a known lesson")
 }
 
 #[test]
@@ -327,11 +331,7 @@ fn a_lost_graphics_device_restarts_the_window_with_the_state_kept() {
     );
     // The restarted window had the state: its last state on exit is the lesson and angle.
     assert_eq!(saved_lesson(&config), Lesson::Inverse);
-    let path = config.join("mat4lab").join("desktop.json");
-    let settings: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&path).expect("the settings file"))
-            .expect("valid JSON");
-    let angle = settings["last_state"]["angle"]
+    let angle = saved_settings(&config)["last_state"]["angle"]
         .as_f64()
         .expect("an angle in radians");
     assert!(
