@@ -577,10 +577,9 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.addInitScript(countFrames);
     const log = watch(page);
     const downloads = [];
-    // Requests the loader cancelled: on the WebGL2 path, the WebGPU wasm it
-    // starts fetching while the browser looks for a WebGPU adapter.
+    // Requests that did not complete (a frame navigating away aborts its own).
     const cancelled = [];
-    page.on("requestfailed", (r) => cancelled.push({ request: r, url: r.url(), why: r.failure()?.errorText }));
+    page.on("requestfailed", (r) => cancelled.push({ request: r, url: r.url(), main: r.frame() === page.mainFrame(), why: r.failure()?.errorText }));
     page.on("response", async (r) => {
       // Content-Length (the server sends it): a streamed body is not always kept by the browser.
       const length = Number(r.headers()["content-length"]);
@@ -610,12 +609,9 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     const frames1 = [await page.evaluate(() => window.__raf), await iframe.evaluate(() => window.__raf)];
     measurements.course_idle_frames_per_s = (frames1[0] - frames0[0] + frames1[1] - frames0[1]) / 2;
     assert.deepEqual([frames1[0] - frames0[0], frames1[1] - frames0[1]], [0, 0], "idle course page: requestAnimationFrame calls in 2 s (page, iframe)");
-    // Only a cancelled speculative WebGPU download may fail, and only without a WebGPU adapter.
-    assert.deepEqual(
-      cancelled.map((c) => [new URL(c.url).pathname, c.why]),
-      GPU === "webgl2" ? cancelled.map(() => ["/mat4lab_web_webgpu_bg.wasm", "net::ERR_ABORTED"]) : [],
-      "failed requests",
-    );
+    // The page's own requests all complete; the iframe may abort its own files (never others').
+    assert.deepEqual(cancelled.filter((c) => c.main).map((c) => [c.url, c.why]), [], "failed requests of the page");
+    for (const c of cancelled) assert.equal(new URL(c.url).origin, new URL(BASE).origin, `an aborted request elsewhere: ${c.url}`);
     const completed = downloads.filter((d) => !cancelled.some((c) => c.request === d.request));
     const wasm = completed.filter((d) => d.main && d.url.endsWith(".wasm"));
     assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);

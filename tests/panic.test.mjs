@@ -42,12 +42,8 @@ describe(`a panic (${GPU})`, () => {
     const glueRequests = [];
     page.on("request", (r) => {
       const path = new URL(r.url()).pathname;
-      if (/mat4lab_web_\w+\.js$/.test(path)) glueRequests.push(r.url());
-    });
-    // Completed downloads only: without a WebGPU adapter the loader cancels the
-    // WebGPU wasm it started fetching while the browser looked for one.
-    page.on("requestfinished", (r) => {
-      if (new URL(r.url()).pathname.endsWith("_bg.wasm")) wasmRequests.push(r.url());
+      if (path.endsWith("_bg.wasm")) wasmRequests.push(r.url());
+      else if (/mat4lab_web_\w+\.js$/.test(path)) glueRequests.push(r.url());
     });
     await page.goto(BASE + "sandbox.html");
     const ids = ["a", "b", "c"];

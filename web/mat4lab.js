@@ -107,54 +107,21 @@ async function pickBuild() {
   return "webgl2";
 }
 
-/**
- * Downloads and compiles the page's wasm, once (while it streams in). Where
- * `navigator.gpu` exists, the WebGPU wasm starts downloading at once, while the
- * browser looks for an adapter (a few hundred ms on some machines); if it finds
- * none, that download is cancelled and the WebGL2 wasm fetched instead.
- */
+/** Downloads and compiles the page's wasm, once (while it streams in). */
 function compileWasm() {
   compiling ??= (async () => {
-    const likely = navigator.gpu ? startCompile("webgpu") : null;
     const build = await pickBuild();
-    if (likely && build === "webgpu") {
-      compiled = await likely.done;
-      return;
-    }
-    likely?.cancel();
-    compiled = await startCompile(build).done;
-  })();
-  compiling.catch(() => (compiling = null));
-  return compiling;
-}
-
-/** Starts downloading and compiling one build; `cancel()` stops it quietly. */
-function startCompile(build) {
-  const abort = new AbortController();
-  const url = new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url);
-  // The first instance's glue, fetched alongside (the same URL loadWasm imports).
-  const glue = import(`./mat4lab_web_${build}.js`);
-  const done = (async () => {
-    const response = await fetchWithProgress(url, abort.signal);
+    const url = new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url);
+    const response = await fetchWithProgress(url);
     if (!response.ok) throw new Error(`Mat4 Lab could not download ${url.pathname}: HTTP ${response.status} ${response.statusText}`);
     // Streaming compilation needs the wasm MIME type; a server without it still works, slower.
     const module = (response.headers.get("Content-Type") ?? "").startsWith("application/wasm")
       ? await WebAssembly.compileStreaming(response)
       : await WebAssembly.compile(await response.arrayBuffer());
-    await glue;
-    return { build, module };
+    compiled = { build, module };
   })();
-  return {
-    done,
-    cancel() {
-      done.catch(() => {});
-      glue.catch(() => {});
-      abort.abort();
-      download.loaded = 0;
-      download.total = 0;
-      download.done = false;
-    },
-  };
+  compiling.catch(() => (compiling = null));
+  return compiling;
 }
 
 /** The instance new widgets start on: the current one, or a fresh one after a panic. */
@@ -284,8 +251,8 @@ function downloadChanged() {
  * Fetches `url` as a Response whose body counts its bytes into `download` as
  * it streams (wasm-bindgen's init still compiles it while it downloads).
  */
-async function fetchWithProgress(url, signal) {
-  const response = await fetch(url, { signal });
+async function fetchWithProgress(url) {
+  const response = await fetch(url);
   if (!response.ok || !response.body) return response;
   download.total = Number(response.headers.get("Content-Length")) || 0;
   const reader = response.body.getReader();
