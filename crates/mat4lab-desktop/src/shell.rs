@@ -215,6 +215,16 @@ impl DesktopApp {
         }
     }
 
+    /// Writes the settings with `state` as the last state, if the settings persist
+    /// and have a file; the fault paths below, which cannot use the status line.
+    fn write_last_state(&mut self, state: Options) -> anyhow::Result<()> {
+        self.settings.last_state = Some(state);
+        match (&self.settings_path, self.persist) {
+            (Some(path), true) => self.settings.save(path),
+            _ => Ok(()),
+        }
+    }
+
     fn set_presentation(&mut self, ctx: &egui::Context, on: bool) {
         ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
         ctx.send_viewport_cmd(ViewportCommand::Fullscreen(on));
@@ -431,14 +441,9 @@ impl DesktopApp {
         if let Err(payload) = outcome {
             let report = crate::crash::report(payload.as_ref());
             log::error!("Mat4 Lab hit a bug: {report}");
-            if self.persist {
-                // If the process dies after this, the next start still has the state.
-                self.settings.last_state = Some(last_good.clone());
-                if let Some(path) = &self.settings_path
-                    && let Err(e) = self.settings.save(path)
-                {
-                    log::warn!("could not save the last state: {e:#}");
-                }
+            // If the process dies after this, the next start still has the state.
+            if let Err(e) = self.write_last_state(last_good.clone()) {
+                log::warn!("could not save the last state: {e:#}");
             }
             self.crash = Some(Crash { report, last_good });
             ui.ctx().request_repaint();
@@ -516,13 +521,8 @@ impl DesktopApp {
     /// fails (the reason is then reported and the run ends with an error).
     fn restart_after_device_loss(&mut self, why: &str) {
         let state = self.inner.options().clone();
-        if self.persist {
-            self.settings.last_state = Some(state.clone());
-            if let Some(path) = &self.settings_path
-                && let Err(e) = self.settings.save(path)
-            {
-                log::warn!("could not save the last state: {e:#}");
-            }
+        if let Err(e) = self.write_last_state(state.clone()) {
+            log::warn!("could not save the last state: {e:#}");
         }
         let file = crate::crash::restart_state_path();
         let outcome = serde_json::to_string_pretty(&state.to_json())
@@ -840,12 +840,9 @@ impl Drop for DesktopApp {
                 Some(crash) => crash.last_good.clone(),
                 None => self.inner.options().clone(),
             };
-            self.settings.last_state = Some(last);
             // The next start says what happened (a window that vanished explains nothing).
             self.settings.last_crash = Some(crate::crash::peek_report());
-            if let Some(path) = &self.settings_path
-                && let Err(e) = self.settings.save(path)
-            {
+            if let Err(e) = self.write_last_state(last) {
                 eprintln!("mat4lab-desktop: could not save the last state: {e:#}");
             }
         }
