@@ -86,39 +86,73 @@ async function rafPerSecond(page) {
   return (f1 - f0) / ((Date.now() - w0) / 1000);
 }
 
-const settle = (page) => page.waitForTimeout(1500);
+// Long enough for V8 to move the hot wasm functions from its baseline compiler
+// to the optimizing one (at the ~12 frames per second of SwiftShader that took
+// 3-5 s: the first 2 s of the widget ran at twice the steady time per frame).
+const settle = (page) => page.waitForTimeout(5000);
 
 const results = { backend: GPU, runs: RUNS, errors: [] };
 function push(key, value) {
   (results[key] ??= []).push(value);
 }
 
+/** Opens `path` alone in a fresh browser and returns what `measure(page)` returns. */
+async function inFreshBrowser(path, measure) {
+  const browser = await launch(GPU);
+  try {
+    const { page, errors } = await open(browser.context, path);
+    const value = await measure(page, browser.context);
+    results.errors.push(...errors);
+    return value;
+  } finally {
+    await browser.close();
+  }
+}
+
 for (let run = 0; run < RUNS; run++) {
+  // First frame: each page is the first and only page of a fresh browser, so
+  // none inherits another's warm GPU process, compiled code or garbage (taken
+  // one after another in one browser, the later pages were 1.5-2.5 x faster
+  // than the first and the order decided the ratio). The order alternates.
+  const firstFramePages = [
+    async () =>
+      inFreshBrowser("index.html", async (page) => {
+        push("demo_first_frame_ms", Math.min(...(await firstFrames(page, "#widget-z, #widget-tilted, #widget-api"))));
+        push("backend_demo", await backendOf(page, "#widget-z"));
+      }),
+    async () => push("one_first_frame_ms", (await inFreshBrowser("bench/one.html", (page) => firstFrames(page, "[data-mat4lab]")))[0]),
+    async () =>
+      inFreshBrowser("bare/index.html", async (page) => {
+        push("bare_first_frame_ms", (await firstFrames(page, "#app", true))[0]);
+        push("backend_bare", await backendOf(page, "#app", true));
+      }),
+  ];
+  if (run % 2 === 1) firstFramePages.reverse();
+  for (const measure of firstFramePages) await measure();
+  // Ten widgets on one page, also first in a fresh browser (it is compared with
+  // the one-widget page): all drawn, memory.
+  await inFreshBrowser("bench/ten.html", async (page, context) => {
+    const times = await firstFrames(page, "[data-mat4lab]");
+    push("ten_all_drawn_ms", Math.max(...times));
+    push("ten_widgets", times.length);
+    await settle(page);
+    const cdp = await context.newCDPSession(page);
+    await cdp.send("HeapProfiler.collectGarbage");
+    const heap = await cdp.send("Runtime.getHeapUsage");
+    await cdp.detach();
+    push("ten_js_heap_bytes", heap.usedSize);
+    const wasm = await page.evaluate(async () => {
+      const backend = document.querySelector("[data-mat4lab]").mat4lab.backend;
+      // The glue module is already loaded and initialized: init() returns its exports.
+      const glue = await import(`../mat4lab_web_${backend}.js`);
+      return (await glue.default()).memory.buffer.byteLength;
+    });
+    push("ten_wasm_memory_bytes", wasm);
+  });
+
   const browser = await launch(GPU);
   const { context } = browser;
   try {
-    // First frame: the demo page (its first widget), a one-widget page, the bare app.
-    {
-      const { page, errors } = await open(context, "index.html");
-      const times = await firstFrames(page, "#widget-z, #widget-tilted, #widget-api");
-      push("demo_first_frame_ms", Math.min(...times));
-      push("backend_demo", await backendOf(page, "#widget-z"));
-      results.errors.push(...errors);
-      await page.close();
-    }
-    {
-      const { page, errors } = await open(context, "bench/one.html");
-      push("one_first_frame_ms", (await firstFrames(page, "[data-mat4lab]"))[0]);
-      results.errors.push(...errors);
-      await page.close();
-    }
-    {
-      const { page, errors } = await open(context, "bare/index.html");
-      push("bare_first_frame_ms", (await firstFrames(page, "#app", true))[0]);
-      push("backend_bare", await backendOf(page, "#app", true));
-      results.errors.push(...errors);
-      await page.close();
-    }
     // Per frame, animating: the axis-angle lesson (the one that animates) against the animating bare app.
     {
       const { page, errors } = await open(context, "bench/heavy.html");
@@ -155,28 +189,6 @@ for (let run = 0; run < RUNS; run++) {
       await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
       await settle(page);
       push("offscreen_raf_per_s", await rafPerSecond(page));
-      results.errors.push(...errors);
-      await page.close();
-    }
-    // Ten widgets on one page: all drawn, memory.
-    {
-      const { page, errors } = await open(context, "bench/ten.html");
-      const times = await firstFrames(page, "[data-mat4lab]");
-      push("ten_all_drawn_ms", Math.max(...times));
-      push("ten_widgets", times.length);
-      await settle(page);
-      const cdp = await context.newCDPSession(page);
-      await cdp.send("HeapProfiler.collectGarbage");
-      const heap = await cdp.send("Runtime.getHeapUsage");
-      await cdp.detach();
-      push("ten_js_heap_bytes", heap.usedSize);
-      const wasm = await page.evaluate(async () => {
-        const backend = document.querySelector("[data-mat4lab]").mat4lab.backend;
-        // The glue module is already loaded and initialized: init() returns its exports.
-        const glue = await import(`../mat4lab_web_${backend}.js`);
-        return (await glue.default()).memory.buffer.byteLength;
-      });
-      push("ten_wasm_memory_bytes", wasm);
       results.errors.push(...errors);
       await page.close();
     }

@@ -503,9 +503,12 @@ fn report(
     writeln!(
         s,
         "Written by `cargo xtask bench` (issue #7); rerun it to refresh. Browser figures are \
-         min / median / max over {runs} runs, each in a fresh headless Chromium (no cache), with \
-         the browser tests' flags: SwiftShader WebGPU, and no WebGPU (so WebGL2, on SwiftShader \
-         GL). \"bare\" is `crates/bare-egui`, a heading, a label and a slider on the same eframe, \
+         min / median / max over {runs} runs in headless Chromium with the browser tests' flags: \
+         SwiftShader WebGPU, and no WebGPU (so WebGL2, on SwiftShader GL). Each first-frame page \
+         (demo, one widget, bare, ten widgets) is the only page of a fresh browser (empty \
+         profile, no cache), in alternating order; the per-frame and frame-request figures share \
+         one fresh browser per run and are taken after 5 s of warm-up (V8's optimizing tier). \
+         \"bare\" is `crates/bare-egui`, a heading, a label and a slider on the same eframe, \
          wgpu, profile and wasm-bindgen steps: the floor of any egui app here.\n"
     )?;
     writeln!(s, "- Machine: {}", machine())?;

@@ -145,6 +145,9 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
     ensure_wasm_target()?;
     let out_dir = dist.join(app.subdir);
     std::fs::create_dir_all(&out_dir)?;
+    // Profiling only: `MAT4LAB_WASM_NAMES=1` keeps the function names (so a
+    // browser profile names Rust functions) and skips wasm-opt, which drops them.
+    let keep_names = std::env::var_os("MAT4LAB_WASM_NAMES").is_some();
     for variant in VARIANTS {
         let wasm = compile(app, variant)?;
         let started = Instant::now();
@@ -155,7 +158,7 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
             .typescript(true)
             // Function names (~1.9 MB) only serve stack traces; the panic message
             // names the problem, and they would be a fifth of the download.
-            .remove_name_section(true)
+            .remove_name_section(!keep_names)
             .remove_producers_section(true)
             .generate(&out_dir)
             .with_context(|| format!("running wasm-bindgen on {}", wasm.display()))?;
@@ -166,7 +169,11 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
             started.elapsed().as_secs_f64()
         );
         let name = format!("{}_{}", app.stem, variant.backend);
-        optimize_wasm(&out_dir.join(format!("{name}_bg.wasm")))?;
+        if keep_names {
+            println!("xtask build: MAT4LAB_WASM_NAMES is set: names kept, no wasm-opt");
+        } else {
+            optimize_wasm(&out_dir.join(format!("{name}_bg.wasm")))?;
+        }
         minify_js(&out_dir.join(format!("{name}.js")))?;
     }
     if let Some(web) = app.web_dir {
