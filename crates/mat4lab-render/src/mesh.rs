@@ -445,7 +445,8 @@ pub(crate) struct WorldKey {
 }
 
 /// The world-space geometry: the grid on the y = 0 plane, the world axes, and the
-/// rotation axis with its right-hand-rule arc.
+/// rotation axis (its right-hand-rule arc is [`arc_mesh`]; `key.arc_angle_rad`
+/// is not used here).
 pub(crate) fn world_mesh(key: &WorldKey) -> Mesh {
     let mut mesh = Mesh::default();
     let background = background_color(key.dark_background);
@@ -521,9 +522,25 @@ pub(crate) fn world_mesh(key: &WorldKey) -> Mesh {
             color,
             ARROW_SHADING,
         );
-        if let Some(angle_rad) = key.arc_angle_rad {
-            right_hand_arc(&mut mesh, axis, angle_rad, background);
-        }
+    }
+    mesh
+}
+
+/// The right-hand-rule arc of `key` alone: empty without a rotation axis or an
+/// angle. It is a mesh of its own because it changes in every frame of a
+/// turning animation, while the rest of [`world_mesh`] stays as it is.
+pub(crate) fn arc_mesh(key: &WorldKey) -> Mesh {
+    let mut mesh = Mesh::default();
+    if let (Some(axis), Some(angle_rad)) = (
+        key.rotation_axis.and_then(DVec3::try_normalize),
+        key.arc_angle_rad,
+    ) {
+        right_hand_arc(
+            &mut mesh,
+            axis,
+            angle_rad,
+            background_color(key.dark_background),
+        );
     }
     mesh
 }
@@ -615,26 +632,39 @@ mod tests {
     }
 
     #[test]
-    fn world_mesh_has_arc_only_with_axis() {
+    fn the_arc_is_drawn_only_with_an_axis_and_the_world_does_not_depend_on_the_angle() {
         let base = WorldKey {
             rotation_axis: None,
             arc_angle_rad: Some(1.0),
             dark_background: true,
         };
-        let without = world_mesh(&base).indices.len();
-        let with_axis = world_mesh(&WorldKey {
-            rotation_axis: Some(DVec3::Z),
-            arc_angle_rad: None,
-            ..base
-        })
-        .indices
-        .len();
-        let with_arc = world_mesh(&WorldKey {
+        let with_axis = WorldKey {
             rotation_axis: Some(DVec3::Z),
             ..base
-        })
-        .indices
-        .len();
-        assert!(without < with_axis && with_axis < with_arc);
+        };
+        assert!(world_mesh(&base).indices.len() < world_mesh(&with_axis).indices.len());
+        let other_angle = WorldKey {
+            arc_angle_rad: Some(2.0),
+            ..with_axis
+        };
+        assert_eq!(
+            world_mesh(&with_axis).indices,
+            world_mesh(&other_angle).indices
+        );
+        assert!(arc_mesh(&base).indices.is_empty());
+        assert!(
+            arc_mesh(&WorldKey {
+                arc_angle_rad: None,
+                ..with_axis
+            })
+            .indices
+            .is_empty()
+        );
+        assert!(!arc_mesh(&with_axis).indices.is_empty());
+        assert_ne!(
+            arc_mesh(&with_axis).vertices.len(),
+            0,
+            "the arc has vertices of its own"
+        );
     }
 }

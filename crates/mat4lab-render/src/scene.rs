@@ -220,7 +220,10 @@ pub struct SceneRenderer {
     model_body_index_count: u32,
     model_highlight: Option<usize>,
     world_mesh: GpuMesh,
+    /// What `world_mesh` shows (its `arc_angle_rad` is always `None`).
     world_key: WorldKey,
+    arc_mesh: GpuMesh,
+    arc_key: WorldKey,
     targets: Option<Targets>,
 }
 
@@ -416,7 +419,9 @@ impl SceneRenderer {
             model_body_index_count: model.body_index_count,
             model_highlight: None,
             world_mesh: GpuMesh::new(device, "mat4lab world mesh", &mesh::world_mesh(&world_key)),
+            arc_mesh: GpuMesh::new(device, "mat4lab arc mesh", &mesh::arc_mesh(&world_key)),
             world_key,
+            arc_key: world_key,
             blit_layout,
             opaque_pipeline,
             ghost_pipeline,
@@ -499,6 +504,7 @@ impl SceneRenderer {
         pass.set_bind_group(0, &self.world_binding.bind_group, &[]);
         self.world_mesh
             .draw(&mut pass, 0..self.world_mesh.index_count);
+        self.arc_mesh.draw(&mut pass, 0..self.arc_mesh.index_count);
         pass.set_bind_group(0, &self.model_binding.bind_group, &[]);
         self.model_mesh
             .draw(&mut pass, 0..self.model_mesh.index_count);
@@ -547,13 +553,23 @@ impl SceneRenderer {
         }
         let world_key = WorldKey {
             rotation_axis: params.rotation_axis,
-            arc_angle_rad: params.arc_angle_rad,
+            arc_angle_rad: None,
             dark_background: params.dark_background,
         };
         if world_key != self.world_key {
             self.world_mesh
                 .upload(device, queue, &mesh::world_mesh(&world_key));
             self.world_key = world_key;
+        }
+        // The arc alone follows the angle: a turning animation rebuilds only it.
+        let arc_key = WorldKey {
+            arc_angle_rad: params.arc_angle_rad,
+            ..world_key
+        };
+        if arc_key != self.arc_key {
+            self.arc_mesh
+                .upload(device, queue, &mesh::arc_mesh(&arc_key));
+            self.arc_key = arc_key;
         }
     }
 

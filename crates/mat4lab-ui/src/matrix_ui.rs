@@ -122,34 +122,28 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
                     for (i, row) in rows.iter().enumerate() {
                         for (j, v) in row.iter().enumerate() {
                             let text = format_entry(*v);
-                            let label = format!("{}: {text}", entry_label(name, i, j));
                             // Reserve the background's place before the text, so it is painted below.
                             let background = ui.painter().add(egui::Shape::Noop);
-                            let response = ui.with_layout(
-                                egui::Layout::right_to_left(egui::Align::Center),
-                                |ui| {
-                                    ui.add(
-                                        egui::Label::new(RichText::new(&text).monospace())
-                                            .selectable(false)
-                                            .sense(Sense::hover()),
-                                    )
-                                },
-                            );
+                            let (response, text_rect) = number_cell(ui, &text);
                             if marks.marks(i, j) {
                                 ui.painter().set(
                                     background,
                                     egui::Shape::rect_filled(
-                                        response.response.rect.expand2(egui::vec2(4.0, 1.0)),
+                                        text_rect.expand2(egui::vec2(4.0, 1.0)),
                                         2.0,
                                         fill,
                                     ),
                                 );
                             }
-                            if response.inner.hovered() || response.response.contains_pointer() {
+                            if response.hovered() || response.contains_pointer() {
                                 hovered = Some((i, j));
                             }
-                            response.inner.widget_info(|| {
-                                egui::WidgetInfo::labeled(egui::Role::Label, true, &label)
+                            response.widget_info(|| {
+                                egui::WidgetInfo::labeled(
+                                    egui::Role::Label,
+                                    true,
+                                    format!("{}: {text}", entry_label(name, i, j)),
+                                )
                             });
                         }
                         ui.end_row();
@@ -158,6 +152,50 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
         });
     });
     hovered
+}
+
+/// One grid cell holding a number, right-aligned in the column, in the
+/// monospace font; returns the cell's response (sensing hover) and where the
+/// text is.
+///
+/// The text is painted one character at a time, from one galley per character.
+/// A whole-number galley would be laid out (shaped) again whenever the number
+/// changes, which is every frame while a lesson animates: with a dozen grids
+/// that was the largest part of a frame's UI time in the browser. The font is
+/// monospace, so placing the characters side by side is what shaping would do.
+fn number_cell(ui: &mut Ui, text: &str) -> (egui::Response, egui::Rect) {
+    let font_id = egui::TextStyle::Monospace.resolve(ui.style());
+    let color = ui.visuals().text_color();
+    let mut buf = [0_u8; 4];
+    let glyphs: Vec<std::sync::Arc<egui::Galley>> = ui.ctx().fonts_mut(|fonts| {
+        text.chars()
+            .map(|c| {
+                fonts.layout_no_wrap(c.encode_utf8(&mut buf).to_owned(), font_id.clone(), color)
+            })
+            .collect()
+    });
+    let text_size = glyphs.iter().fold(egui::Vec2::ZERO, |size, g| {
+        egui::vec2(size.x + g.size().x, size.y.max(g.size().y))
+    });
+    let cell = egui::vec2(ui.available_width().max(text_size.x), text_size.y);
+    let (rect, response) = ui.allocate_exact_size(cell, Sense::hover());
+    let text_rect = egui::Rect::from_min_size(
+        egui::pos2(
+            rect.right() - text_size.x,
+            rect.center().y - text_size.y / 2.0,
+        ),
+        text_size,
+    );
+    if ui.is_rect_visible(rect) {
+        let mut x = text_rect.left();
+        for glyph in glyphs {
+            let width = glyph.size().x;
+            ui.painter()
+                .galley(egui::pos2(x, text_rect.top()), glyph, color);
+            x += width;
+        }
+    }
+    (response, text_rect)
 }
 
 /// Shows an editable matrix: one [`ParsedField`] per entry, each with the
