@@ -65,11 +65,17 @@ pub fn spawn(dist: PathBuf) -> anyhow::Result<String> {
 
 /// Answers requests until the process ends.
 pub fn serve_forever(server: &tiny_http::Server, dist: &Path) {
+    // One thread per request: answering one at a time, a large body that the
+    // browser reads slowly (a wasm its streaming compiler consumes) held every
+    // other request of the page behind it, and a page load could stall for 30 s.
     for request in server.incoming_requests() {
-        let response = respond(dist, request.url());
-        if let Err(e) = request.respond(response) {
-            eprintln!("serve: could not answer: {e}");
-        }
+        let dist = dist.to_path_buf();
+        std::thread::spawn(move || {
+            let response = respond(&dist, request.url());
+            if let Err(e) = request.respond(response) {
+                eprintln!("serve: could not answer: {e}");
+            }
+        });
     }
 }
 
