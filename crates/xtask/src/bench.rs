@@ -174,13 +174,21 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
         serde_json::json!({ "error": "skipped (--no-native)" })
     };
     let mut report = report(runs, &paths, &browser, &native)?;
-    report.push_str(&soak_section(&browser, None)?);
     let file = root.join("BENCHMARKS.md");
+    let old = std::fs::read_to_string(&file).unwrap_or_default();
+    // Without a soak this run (`--soak-seconds 0`), the last measured one stays.
+    match old.find(SOAK_SECTION) {
+        Some(at) if soak_seconds == 0 => {
+            let section = &old[at..];
+            let end = section.find(KEPT_SECTION).unwrap_or(section.len());
+            report.push_str(section[..end].trim_end());
+            report.push('\n');
+        }
+        _ => report.push_str(&soak_section(&browser, None)?),
+    }
     // The lever table is measured by hand (each lever is a build of its own);
     // keep it across reruns.
-    if let Ok(old) = std::fs::read_to_string(&file)
-        && let Some(at) = old.find(KEPT_SECTION)
-    {
+    if let Some(at) = old.find(KEPT_SECTION) {
         report.push('\n');
         report.push_str(&old[at..]);
     }
