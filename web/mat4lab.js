@@ -71,9 +71,9 @@ function resumePaused() {
   }
 }
 
-/** Runs `start` counted in glStarting when the page uses the WebGL2 build. */
+/** Runs `start` counted in glStarting when the page uses a WebGL2 build. */
 async function countedStart(start) {
-  const gl = compiled?.build === "webgl2";
+  const gl = compiled?.build.startsWith("webgl2") ?? false;
   if (gl) glStarting++;
   try {
     return await start();
@@ -97,8 +97,22 @@ class Instance {
   }
 }
 
-/** "webgpu" when the browser's WebGPU gives an adapter, else "webgl2". */
+/**
+ * A function returning a v128 (i8x16.popcnt of a splat): valid only where the
+ * browser has wasm SIMD (as in the wasm-feature-detect package).
+ */
+const SIMD_PROBE = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0, 65, 0, 253, 15, 253, 98, 11]);
+
+/**
+ * The build this browser runs: "webgpu" when its WebGPU gives an adapter, else
+ * "webgl2"; both use wasm SIMD, so a browser without it (Safari before 16.4)
+ * gets "webgl2_nosimd".
+ */
 async function pickBuild() {
+  if (!WebAssembly.validate(SIMD_PROBE)) {
+    console.info("Mat4 Lab: no WebAssembly SIMD here, using the WebGL2 build without it");
+    return "webgl2_nosimd";
+  }
   try {
     if (navigator.gpu && (await navigator.gpu.requestAdapter())) return "webgpu";
   } catch (e) {

@@ -17,7 +17,7 @@ use std::process::Command;
 use anyhow::{Context as _, anyhow, bail};
 use serde_json::Value;
 
-use crate::build::{self, BARE, PathBytes, VARIANTS};
+use crate::build::{self, BACKENDS, BARE, PathBytes, VARIANTS};
 use crate::workspace_root;
 
 /// The heading of the hand-measured section of BENCHMARKS.md that reruns keep.
@@ -154,10 +154,10 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     for v in &VARIANTS {
         let mut p = build::path_bytes(
             &sizes,
-            build::path_files(&BARE, "bare/bare.js", v.backend),
+            build::path_files(&BARE, "bare/bare.js", v.name),
             v,
         )?;
-        p.backend = format!("bare {}", v.backend);
+        p.backend = format!("bare {}", v.name);
         paths.push(p);
     }
 
@@ -202,23 +202,23 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
 fn run_bench_mjs(url: &str, runs: u32, soak_seconds: u32) -> anyhow::Result<Vec<Value>> {
     let root = workspace_root();
     let mut out_values = Vec::new();
-    for v in &VARIANTS {
+    for backend in BACKENDS {
         println!(
             "\n==> bench in Chromium ({}), {runs} runs, soak {soak_seconds} s",
-            v.backend
+            backend
         );
         let out = Command::new("node")
             .current_dir(root.join("tests"))
             .arg("bench.mjs")
             .env("MAT4LAB_URL", url)
-            .env("MAT4LAB_GPU", v.backend)
+            .env("MAT4LAB_GPU", backend)
             .env("BENCH_RUNS", runs.to_string())
             .env("BENCH_SOAK_S", soak_seconds.to_string())
             .output()
             .context("running node tests/bench.mjs")?;
         eprint!("{}", String::from_utf8_lossy(&out.stderr));
         if !out.status.success() {
-            bail!("tests/bench.mjs ({}) failed ({})", v.backend, out.status);
+            bail!("tests/bench.mjs ({}) failed ({})", backend, out.status);
         }
         let text = String::from_utf8_lossy(&out.stdout);
         let last = text.lines().last().unwrap_or_default();

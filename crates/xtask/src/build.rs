@@ -1,10 +1,12 @@
 //! `cargo xtask build`: two wasm builds (one per browser graphics API), their
 //! bindings, and the static site in `dist/`.
 //!
-//! The widget ships as two wasm files with the same features: a lean one with
-//! only wgpu's WebGPU backend, and one with only its WebGL2 backend (wgpu-core,
-//! naga and glow: about twice the bytes). `web/mat4lab.js` asks the browser for a
-//! WebGPU adapter once per page and fetches only the file it needs.
+//! The widget ships as wasm files with the same features: a lean one with only
+//! wgpu's WebGPU backend, and one with only its WebGL2 backend (wgpu-core, naga
+//! and glow: about twice the bytes), both with wasm SIMD, and that WebGL2 one
+//! again without SIMD (see [`VARIANTS`]). `web/mat4lab.js` checks wasm SIMD and
+//! asks the browser for a WebGPU adapter once per page, and fetches only the
+//! file it needs.
 //!
 //! A page downloads the loader, one glue module and one wasm: [`page_bytes`]
 //! adds them up per path and [`check_budgets`] holds them to [`BUDGETS`].
@@ -21,10 +23,13 @@ use crate::{cargo, target_dir, workspace_root};
 const WASM_TARGET: &str = "wasm32-unknown-unknown";
 const PROFILE: &str = "wasm-release";
 
-/// One of the two wasm builds.
+/// One of the wasm builds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Variant {
-    /// The backend's name as the loader and `Widget::backend` spell it.
+    /// The build's name in its files (`mat4lab_web_<name>.js`) and in the
+    /// loader's choice: `webgpu`, `webgl2` or `webgl2_nosimd`.
+    pub name: &'static str,
+    /// The graphics backend it draws with, as `Widget::backend` spells it.
     pub backend: &'static str,
     /// The Cargo feature of the web crate that selects it.
     pub feature: &'static str,
@@ -36,25 +41,39 @@ pub struct Variant {
 /// replaces them, so a variant with flags of its own repeats them.
 const CONFIG_RUSTFLAGS: [&str; 1] = ["--cfg=web_sys_unstable_apis"];
 
-/// The WebGPU-only build, then the WebGL2-only build.
-pub const VARIANTS: [Variant; 2] = [
+/// Wasm SIMD. egui's font rasterizer (vello_cpu on fearless_simd) then compiles
+/// its SIMD128 code path alone instead of the scalar fallback, which is about
+/// 2 MB of wasm, and rasterizes faster.
+const SIMD: &[&str] = &["-Ctarget-feature=+simd128"];
+
+/// The WebGPU-only build, then the WebGL2-only build, both with wasm SIMD, then
+/// the WebGL2 build without it. The loader takes the first the browser can run:
+/// every browser with WebGPU has wasm SIMD (Chrome 113+, Firefox 141+, Safari
+/// 26), and so do most without it (Chrome 91+, Firefox 89+, Safari 16.4+); the
+/// last build is for the rest, such as the iPads that stay on Safari 15.
+pub const VARIANTS: [Variant; 3] = [
     Variant {
+        name: "webgpu",
         backend: "webgpu",
         feature: "webgpu",
-        // Wasm SIMD: every browser with WebGPU has it (Chrome 113+, Firefox
-        // 141+, Safari 26). egui's font rasterizer (vello_cpu on fearless_simd)
-        // then compiles its SIMD128 code path alone instead of the scalar
-        // fallback, which is about 2 MB of wasm.
-        rustflags: &["-Ctarget-feature=+simd128"],
+        rustflags: SIMD,
     },
     Variant {
+        name: "webgl2",
         backend: "webgl2",
         feature: "webgl",
-        // No SIMD: this is the build for older browsers too (Safari before 16.4
-        // has WebGL2 but no wasm SIMD). It fits its budget without it.
+        rustflags: SIMD,
+    },
+    Variant {
+        name: "webgl2_nosimd",
+        backend: "webgl2",
+        feature: "webgl",
         rustflags: &[],
     },
 ];
+
+/// The graphics backends, once each (the browser tests and the bench run per backend).
+pub const BACKENDS: [&str; 2] = ["webgpu", "webgl2"];
 
 /// A wasm crate built the way the site's wasm is.
 #[derive(Debug, Clone, Copy)]
@@ -88,7 +107,12 @@ pub const BARE: WasmApp = WasmApp {
 
 /// Gzip byte budgets per path (wasm + JS a page downloads), from issue #7: what
 /// a class on school Wi-Fi can fetch for ten widgets without waiting.
-pub const BUDGETS: [(&str, u64); 2] = [("webgpu", 1_200_000), ("webgl2", 2_200_000)];
+/// Both WebGL2 builds are held to the WebGL2 budget.
+pub const BUDGETS: [(&str, u64); 3] = [
+    ("webgpu", 1_200_000),
+    ("webgl2", 2_200_000),
+    ("webgl2_nosimd", 2_200_000),
+];
 
 /// One file of the built site and its sizes.
 #[derive(Debug, Clone)]
@@ -104,7 +128,7 @@ pub struct FileSize {
 /// What a page downloads on one backend's path.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PathBytes {
-    /// `"webgpu"` or `"webgl2"`.
+    /// The variant's name (`"webgpu"`, `"webgl2"`, `"webgl2_nosimd"`), or another label.
     pub backend: String,
     /// The files counted (relative to `dist/`).
     pub files: Vec<String>,
@@ -153,7 +177,7 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
         let started = Instant::now();
         wasm_bindgen_cli_support::Bindgen::new()
             .input_path(&wasm)
-            .out_name(&format!("{}_{}", app.stem, variant.backend))
+            .out_name(&format!("{}_{}", app.stem, variant.name))
             .web(true)?
             .typescript(true)
             // Function names (~1.9 MB) only serve stack traces; the panic message
@@ -165,10 +189,10 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
         println!(
             "xtask build: wasm-bindgen ({}, {}) in {:.1} s",
             app.package,
-            variant.backend,
+            variant.name,
             started.elapsed().as_secs_f64()
         );
-        let name = format!("{}_{}", app.stem, variant.backend);
+        let name = format!("{}_{}", app.stem, variant.name);
         if keep_names {
             println!("xtask build: MAT4LAB_WASM_NAMES is set: names kept, no wasm-opt");
         } else {
@@ -226,16 +250,16 @@ fn compile(app: &WasmApp, variant: Variant) -> anyhow::Result<PathBuf> {
         bail!(
             "cargo build of {} ({}) for {WASM_TARGET} failed ({status})",
             app.package,
-            variant.backend
+            variant.name
         );
     }
     println!(
         "xtask build: {} ({}) compiled in {:.1} s",
         app.package,
-        variant.backend,
+        variant.name,
         started.elapsed().as_secs_f64()
     );
-    let kept = out.join(format!("{}_{}.wasm", app.stem, variant.backend));
+    let kept = out.join(format!("{}_{}.wasm", app.stem, variant.name));
     std::fs::copy(out.join(&lib), &kept)
         .with_context(|| format!("copying {lib} to {}", kept.display()))?;
     Ok(kept)
@@ -409,8 +433,9 @@ pub fn sizes(dist: &Path) -> anyhow::Result<Vec<FileSize>> {
     Ok(out)
 }
 
-/// The files a page downloads on `backend`'s path for `app`: the loader (`loader`,
-/// relative to `dist/`), then the glue module and the wasm of that variant.
+/// The files a page downloads on variant `backend`'s path for `app` (the
+/// variant's name): the loader (`loader`, relative to `dist/`), then the glue
+/// module and the wasm of that variant.
 pub fn path_files(app: &WasmApp, loader: &str, backend: &str) -> Vec<String> {
     let prefix = if app.subdir.is_empty() {
         String::new()
@@ -428,7 +453,7 @@ pub fn path_files(app: &WasmApp, loader: &str, backend: &str) -> Vec<String> {
 pub fn page_bytes(sizes: &[FileSize]) -> anyhow::Result<Vec<PathBytes>> {
     VARIANTS
         .iter()
-        .map(|v| path_bytes(sizes, path_files(&MAT4LAB, "mat4lab.js", v.backend), v))
+        .map(|v| path_bytes(sizes, path_files(&MAT4LAB, "mat4lab.js", v.name), v))
         .collect()
 }
 
@@ -447,7 +472,7 @@ pub fn path_bytes(
         gzip += s.gzip;
     }
     Ok(PathBytes {
-        backend: variant.backend.to_owned(),
+        backend: variant.name.to_owned(),
         files,
         raw,
         gzip,
@@ -517,11 +542,14 @@ mod tests {
             size("mat4lab_web_webgpu_bg.wasm", 1_000_000),
             size("mat4lab_web_webgl2.js", 25_000),
             size("mat4lab_web_webgl2_bg.wasm", 2_000_000),
+            size("mat4lab_web_webgl2_nosimd.js", 25_000),
+            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_100_000),
             size("demo.js", 500),
         ];
         let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(paths[0].gzip, 1_023_000);
         assert_eq!(paths[1].gzip, 2_028_000);
+        assert_eq!(paths[2].gzip, 2_128_000);
         assert!(check_budgets(&paths).is_ok());
     }
 
@@ -533,12 +561,16 @@ mod tests {
             size("mat4lab_web_webgpu_bg.wasm", 1_200_000),
             size("mat4lab_web_webgl2.js", 25_000),
             size("mat4lab_web_webgl2_bg.wasm", 2_000_000),
+            size("mat4lab_web_webgl2_nosimd.js", 25_000),
+            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_200_000),
         ];
         let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
         let err = check_budgets(&paths).err().map(|e| e.to_string());
         assert!(
-            err.as_deref()
-                .is_some_and(|e| e.contains("webgpu") && e.contains("over by 23000 B")),
+            err.as_deref().is_some_and(|e| e.contains("webgpu")
+                && e.contains("over by 23000 B")
+                && e.contains("webgl2_nosimd")
+                && e.contains("over by 28000 B")),
             "{err:?}"
         );
     }

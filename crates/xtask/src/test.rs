@@ -121,7 +121,7 @@ pub fn test() -> anyhow::Result<ExitCode> {
             url = crate::serve::spawn(root.join("dist"))?;
             Ok(url.clone())
         });
-    for gpu in ["webgpu", "webgl2"] {
+    for gpu in crate::build::BACKENDS {
         let name = format!("browser tests ({gpu})");
         run(&name, &mut || {
             if !served {
@@ -145,7 +145,7 @@ pub fn test() -> anyhow::Result<ExitCode> {
     if !sizes.is_empty() {
         crate::build::print_sizes(&sizes);
     }
-    for gpu in ["webgpu", "webgl2"] {
+    for gpu in crate::build::BACKENDS {
         if let Ok(text) = std::fs::read_to_string(output.join(format!("timings-{gpu}.json"))) {
             println!("first frame ({gpu}): {}", text.trim());
         }
