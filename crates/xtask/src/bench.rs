@@ -152,11 +152,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let sizes = build::sizes(&dist)?;
     let mut paths = build::page_bytes(&sizes)?;
     for v in &VARIANTS {
-        let mut p = build::path_bytes(
-            &sizes,
-            build::path_files(&BARE, "bare/bare.js", v.name),
-            v,
-        )?;
+        let mut p = build::path_bytes(&sizes, build::path_files(&BARE, "bare/bare.js", v.name), v)?;
         p.backend = format!("bare {}", v.name);
         paths.push(p);
     }
