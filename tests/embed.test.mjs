@@ -616,6 +616,9 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     const wasm = completed.filter((d) => d.main && d.url.endsWith(".wasm"));
     assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);
     assert.ok(wasm[0].url.endsWith(`mat4lab_web_${GPU}_bg.wasm`), `the ${GPU} build: ${wasm[0].url}`);
+    // The iframe (embed.html, same origin) takes the page's compiled wasm.
+    const allWasm = downloads.filter((d) => d.url.endsWith(".wasm"));
+    assert.equal(allWasm.length, 1, `one wasm request on the page, iframe included: ${allWasm.map((d) => d.url)}`);
     assert.match(downloads.find((d) => d.url.endsWith("course.html"))?.csp ?? "", /script-src 'self' 'wasm-unsafe-eval'/, "the server's CSP header");
     measurements.course_bytes_main_frame = completed.filter((d) => d.main).reduce((s, d) => s + d.bytes, 0);
     measurements.course_bytes_with_iframe = completed.reduce((s, d) => s + d.bytes, 0);

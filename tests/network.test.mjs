@@ -65,9 +65,12 @@ describe(`network requests (${GPU})`, () => {
     it(`${path} asks only the server's origin`, TIMEOUT, async () => {
       const origin = new URL(BASE).origin;
       const { urls, mainFrame } = await requestsOf(path);
-      // The page's inline widgets share one download; the iframe has its own.
+      // The page's inline widgets share one download, and the same-origin
+      // iframe takes the module the page compiled: one wasm for the whole page.
       const wasm = mainFrame.filter((u) => u.endsWith(`mat4lab_web_${GPU}_bg.wasm`));
       assert.equal(wasm.length, 1, `the recorder sees the page's own wasm, once: ${mainFrame.join("\n")}`);
+      const allWasm = urls.filter((u) => u.endsWith(".wasm"));
+      assert.deepEqual(allWasm, wasm, "the iframe downloads no wasm of its own");
       assert.ok(urls.some((u) => u.endsWith("/embed.html") || u.includes("/embed.html?")), "and the iframe's page");
       const foreign = urls.filter((u) => {
         try {

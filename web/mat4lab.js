@@ -18,10 +18,11 @@
 // `on("change") -> other.set()` cannot loop. Listeners run in a microtask, so a
 // listener may call `set()` on any widget.
 
-// Two builds of the same widget sit beside this file: mat4lab_web_webgpu.* (only
-// wgpu's WebGPU backend, the smaller download) and mat4lab_web_webgl2.* (only
-// WebGL2). compileWasm() picks one, once per page, and downloads and compiles
-// only that one.
+// Three builds of the same widget sit beside this file: mat4lab_web_webgpu.*
+// (only wgpu's WebGPU backend, the smaller download), mat4lab_web_webgl2.* (only
+// WebGL2), both with wasm SIMD, and mat4lab_web_webgl2_nosimd.* for browsers
+// without SIMD. compileWasm() picks one, once per page, and downloads and
+// compiles only that one.
 //
 // Instances: the inline widgets of a page share one wasm instance (one
 // download, one compile, one memory). The wasm is built with panic = abort, so
@@ -32,6 +33,11 @@
 // instantiated from the already compiled WebAssembly.Module: nothing is
 // downloaded or compiled twice but the glue JS). The same restart, on the same
 // instance, follows a lost GPU device or WebGL context.
+//
+// A same-origin iframe that loads this loader from the same folder (embed.html
+// on the page's own site) takes the page's compiled module too, through
+// fromParent(): a page with inline widgets and such iframes downloads and
+// compiles the wasm once. A cross-origin iframe (an LMS) compiles its own.
 
 /** The page's build and its compiled wasm: { build, module } (set by compileWasm()). */
 let compiled = null;
@@ -121,9 +127,42 @@ async function pickBuild() {
   return "webgl2";
 }
 
+/**
+ * Where a page's loader offers its compiled wasm to the iframes of the same
+ * origin that load this same loader (embed.html): one key per folder of files.
+ */
+const SHARE_KEY = Symbol.for(`mat4lab.compiled ${new URL("./", import.meta.url).href}`);
+
+/**
+ * The compiled wasm of the parent page's loader, if the parent is of the same
+ * origin and loads the loader from this folder; else null. An iframe that gets
+ * it downloads and compiles nothing (its instances are still its own).
+ */
+async function fromParent() {
+  let share;
+  try {
+    // Reading a cross-origin parent throws: then the iframe compiles its own.
+    share = window.parent !== window ? window.parent[SHARE_KEY] : undefined;
+  } catch {
+    return null;
+  }
+  if (typeof share !== "function") return null;
+  try {
+    const got = await share();
+    return got && got.module && typeof got.build === "string" ? got : null;
+  } catch {
+    return null;
+  }
+}
+
 /** Downloads and compiles the page's wasm, once (while it streams in). */
 function compileWasm() {
   compiling ??= (async () => {
+    const shared = await fromParent();
+    if (shared) {
+      compiled = { build: shared.build, module: shared.module };
+      return;
+    }
     const build = await pickBuild();
     const url = new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url);
     const response = await fetchWithProgress(url);
@@ -137,6 +176,13 @@ function compileWasm() {
   compiling.catch(() => (compiling = null));
   return compiling;
 }
+
+// Same-origin iframes of this page (embed.html) take the wasm compiled here
+// instead of downloading and compiling it again (see fromParent()).
+Object.defineProperty(window, SHARE_KEY, {
+  value: () => compileWasm().then(() => compiled),
+  configurable: true,
+});
 
 /** The instance new widgets start on: the current one, or a fresh one after a panic. */
 function loadWasm() {
