@@ -96,17 +96,36 @@ function push(key, value) {
   (results[key] ??= []).push(value);
 }
 
-/** Opens `path` alone in a fresh browser and returns what `measure(page)` returns. */
+/** Opens `path` in a new page of `context`, returns what `measure(page)` returns, closes the page. */
+async function onPage(context, path, measure) {
+  const { page, errors } = await open(context, path);
+  try {
+    return await measure(page);
+  } finally {
+    results.errors.push(...errors);
+    await page.close();
+  }
+}
+
+/** Like onPage(), as the only page of a fresh browser. */
 async function inFreshBrowser(path, measure) {
   const browser = await launch(GPU);
   try {
-    const { page, errors } = await open(browser.context, path);
-    const value = await measure(page, browser.context);
-    results.errors.push(...errors);
-    return value;
+    return await onPage(browser.context, path, (page) => measure(page, browser.context));
   } finally {
     await browser.close();
   }
+}
+
+/** Per frame, animating, after the warm-up: pushes `<key>_main_thread_ms_per_frame` and `<key>_fps`. */
+async function animating(context, path, key, bare) {
+  await onPage(context, path, async (page) => {
+    await firstFrames(page, bare ? "#app" : "[data-mat4lab]", bare);
+    await settle(page);
+    const r = await perFrame(context, page);
+    push(`${key}_main_thread_ms_per_frame`, r.msPerFrame);
+    push(`${key}_fps`, r.fps);
+  });
 }
 
 for (let run = 0; run < RUNS; run++) {
@@ -115,13 +134,16 @@ for (let run = 0; run < RUNS; run++) {
   // one after another in one browser, the later pages were 1.5-2.5 x faster
   // than the first and the order decided the ratio). The order alternates.
   const firstFramePages = [
-    async () =>
+    () =>
       inFreshBrowser("index.html", async (page) => {
         push("demo_first_frame_ms", Math.min(...(await firstFrames(page, "#widget-z, #widget-tilted, #widget-api"))));
         push("backend_demo", await backendOf(page, "#widget-z"));
       }),
-    async () => push("one_first_frame_ms", (await inFreshBrowser("bench/one.html", (page) => firstFrames(page, "[data-mat4lab]")))[0]),
-    async () =>
+    () =>
+      inFreshBrowser("bench/one.html", async (page) => {
+        push("one_first_frame_ms", (await firstFrames(page, "[data-mat4lab]"))[0]);
+      }),
+    () =>
       inFreshBrowser("bare/index.html", async (page) => {
         push("bare_first_frame_ms", (await firstFrames(page, "#app", true))[0]);
         push("backend_bare", await backendOf(page, "#app", true));
@@ -154,44 +176,20 @@ for (let run = 0; run < RUNS; run++) {
   const { context } = browser;
   try {
     // Per frame, animating: the axis-angle lesson (the one that animates) against the animating bare app.
-    {
-      const { page, errors } = await open(context, "bench/heavy.html");
-      await firstFrames(page, "[data-mat4lab]");
-      await settle(page);
-      const r = await perFrame(context, page);
-      push("heavy_main_thread_ms_per_frame", r.msPerFrame);
-      push("heavy_fps", r.fps);
-      results.errors.push(...errors);
-      await page.close();
-    }
-    {
-      const { page, errors } = await open(context, "bare/index.html?animate");
-      await firstFrames(page, "#app", true);
-      await settle(page);
-      const r = await perFrame(context, page);
-      push("bare_main_thread_ms_per_frame", r.msPerFrame);
-      push("bare_fps", r.fps);
-      results.errors.push(...errors);
-      await page.close();
-    }
+    await animating(context, "bench/heavy.html", "heavy", false);
+    await animating(context, "bare/index.html?animate", "bare", true);
     // Frames requested by a still widget, and by an animating one scrolled out of view.
-    {
-      const { page, errors } = await open(context, "bench/idle.html");
+    await onPage(context, "bench/idle.html", async (page) => {
       await firstFrames(page, "[data-mat4lab]");
       await settle(page);
       push("idle_raf_per_s", await rafPerSecond(page));
-      results.errors.push(...errors);
-      await page.close();
-    }
-    {
-      const { page, errors } = await open(context, "bench/offscreen.html");
+    });
+    await onPage(context, "bench/offscreen.html", async (page) => {
       await firstFrames(page, "[data-mat4lab]");
       await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
       await settle(page);
       push("offscreen_raf_per_s", await rafPerSecond(page));
-      results.errors.push(...errors);
-      await page.close();
-    }
+    });
   } finally {
     await browser.close();
   }

@@ -17,19 +17,12 @@
 // with its state and API, instead of restarting widgets in a loop; a click
 // resumes it (and pauses the next oldest). WebGPU has no such limit: all 17 draw.
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { launch, watch, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
+import { browserForTests, watch, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
-let browser;
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = browserForTests();
 
 /** Init script: keeps every GPUDevice the page creates in window.__devices. */
 const CAPTURE_DEVICES = () => {

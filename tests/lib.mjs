@@ -6,6 +6,7 @@ import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
 import { inflateSync } from "node:zlib";
+import { before, after } from "node:test";
 import { chromium } from "playwright-core";
 
 /** "webgpu" (Chromium with SwiftShader WebGPU) or "webgl2" (no WebGPU flags). */
@@ -47,6 +48,25 @@ export async function launch(gpu = GPU) {
     async close() {
       await context.close();
       await rm(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * One browser for the tests of a file: launched before them and closed after
+ * them (node:test hooks). Its `context` is there once the tests run.
+ */
+export function browserForTests(gpu = GPU) {
+  const holder = { browser: null };
+  before(async () => {
+    holder.browser = await launch(gpu);
+  });
+  after(async () => {
+    await holder.browser?.close();
+  });
+  return {
+    get context() {
+      return holder.browser.context;
     },
   };
 }

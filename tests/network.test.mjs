@@ -5,19 +5,12 @@
 // dev server's origin fails the test (data: and blob: URLs too: the widget
 // needs none).
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { launch, BASE, GPU } from "./lib.mjs";
+import { browserForTests, BASE, GPU } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
-let browser;
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = browserForTests();
 
 /** Opens `path`, starts every widget of the page and of its iframes, and returns every URL requested. */
 async function requestsOf(path) {

@@ -5,19 +5,12 @@
 // loader's SIMD probe is its only call). Run for both backends: with WebGPU
 // available the no-SIMD browser still gets the WebGL2 build.
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { launch, watch, waitForWidget, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
+import { browserForTests, watch, waitForWidget, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
-let browser;
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = browserForTests();
 
 describe(`a browser without wasm SIMD (${GPU})`, () => {
   it("gets the WebGL2 build without SIMD, and only that wasm, and it draws", TIMEOUT, async () => {

@@ -6,20 +6,13 @@
 // (its own instance) keeps running, and Reload brings the page back. The panic
 // comes from the test-only `__testPanic()` of the handle (not part of the API).
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { launch, watch, waitForWidget, BASE, GPU } from "./lib.mjs";
+import { browserForTests, watch, waitForWidget, BASE, GPU } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const PANIC = /Mat4 Lab stopped after an internal error \(.*a test panic, requested with __testPanic\(\).*\)/s;
-let browser;
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = browserForTests();
 
 /** Waits until the widget in `#id` has restarted once and drawn after `t` (performance.now()). */
 async function waitForRestart(page, ids, t) {

@@ -3,22 +3,15 @@
 // mat4lab-view.png, encoded by the canvas (no encoder in the wasm): a real PNG
 // of the 3D view's size, not blank. Run by `cargo xtask test` per backend.
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
 import { mkdir, readFile, writeFile } from "node:fs/promises";
 import { join } from "node:path";
-import { launch, watch, waitForWidget, decodePng, pixelStats, BASE, GPU, OUTPUT } from "./lib.mjs";
+import { browserForTests, watch, waitForWidget, decodePng, pixelStats, BASE, GPU, OUTPUT } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 300_000 };
 
-let browser;
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = browserForTests();
 
 describe(`Save view as PNG in Chromium (${GPU})`, () => {
   it("the Settings menu's Save view as PNG downloads the 3D view as mat4lab-view.png", TIMEOUT, async () => {

@@ -11,23 +11,16 @@
 // more than 20 − 16 (the browser's WebGL context limit), no widget restarted
 // (no loop of lost contexts), no console errors.
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { launch, BASE, GPU } from "./lib.mjs";
+import { browserForTests, BASE, GPU } from "./lib.mjs";
 import { soak, SOAK_WIDGETS } from "./soak.mjs";
 
 const SECONDS = 20;
 const FIRST_AT = 5;
 const BOUND_PCT = 20;
 const GL_CONTEXT_LIMIT = 16;
-let browser;
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = browserForTests();
 
 describe(`soak, short (${GPU})`, () => {
   it(`${SOAK_WIDGETS} animating widgets for ${SECONDS} s: memory within ${BOUND_PCT}%, every widget answers`, { timeout: 300_000 }, async () => {

@@ -158,11 +158,8 @@ async function fromParent() {
 /** Downloads and compiles the page's wasm, once (while it streams in). */
 function compileWasm() {
   compiling ??= (async () => {
-    const shared = await fromParent();
-    if (shared) {
-      compiled = { build: shared.build, module: shared.module };
-      return;
-    }
+    compiled = await fromParent();
+    if (compiled) return;
     const build = await pickBuild();
     const url = new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url);
     const response = await fetchWithProgress(url);

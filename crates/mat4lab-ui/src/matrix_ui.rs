@@ -166,12 +166,9 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
 fn number_cell(ui: &mut Ui, text: &str) -> (egui::Response, egui::Rect) {
     let font_id = egui::TextStyle::Monospace.resolve(ui.style());
     let color = ui.visuals().text_color();
-    let mut buf = [0_u8; 4];
     let glyphs: Vec<std::sync::Arc<egui::Galley>> = ui.ctx().fonts_mut(|fonts| {
         text.chars()
-            .map(|c| {
-                fonts.layout_no_wrap(c.encode_utf8(&mut buf).to_owned(), font_id.clone(), color)
-            })
+            .map(|c| fonts.layout_no_wrap(c.to_string(), font_id.clone(), color))
             .collect()
     });
     let text_size = glyphs.iter().fold(egui::Vec2::ZERO, |size, g| {

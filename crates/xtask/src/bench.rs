@@ -153,7 +153,8 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let mut paths = build::page_bytes(&sizes)?;
     for v in &VARIANTS {
         let mut p = build::path_bytes(&sizes, build::path_files(&BARE, "bare/bare.js", v.name), v)?;
-        p.backend = format!("bare {}", v.name);
+        p.name = format!("bare {}", v.name);
+        p.budget = None;
         paths.push(p);
     }
 
@@ -173,11 +174,9 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
     // Without a soak this run (`--soak-seconds 0`), the last measured one stays.
-    match old.find(SOAK_SECTION) {
-        Some(at) if soak_seconds == 0 => {
-            let section = &old[at..];
-            let end = section.find(KEPT_SECTION).unwrap_or(section.len());
-            report.push_str(section[..end].trim_end());
+    match section_range(&old, SOAK_SECTION) {
+        Some(range) if soak_seconds == 0 => {
+            report.push_str(old[range].trim_end());
             report.push('\n');
         }
         _ => report.push_str(&soak_section(&browser, None)?),
@@ -246,15 +245,22 @@ fn soak_only_command(soak_seconds: u32) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `text` with the section that starts at `heading` (up to the next `## ` heading)
+/// Where the section that starts at `heading` is in `text`: up to the next `## `
+/// heading, or the end.
+fn section_range(text: &str, heading: &str) -> Option<std::ops::Range<usize>> {
+    let at = text.find(heading)?;
+    let rest = &text[at + heading.len()..];
+    let end = rest
+        .find("\n## ")
+        .map_or(text.len(), |i| at + heading.len() + i + 1);
+    Some(at..end)
+}
+
+/// `text` with the section that starts at `heading` (see [`section_range`])
 /// replaced by `section`; without one, `section` goes before `before` (or at the end).
 fn splice_section(text: &str, heading: &str, section: &str, before: &str) -> String {
-    if let Some(at) = text.find(heading) {
-        let rest = &text[at + heading.len()..];
-        let end = rest
-            .find("\n## ")
-            .map_or(text.len(), |i| at + heading.len() + i + 1);
-        return format!("{}{section}{}", &text[..at], &text[end..]);
+    if let Some(range) = section_range(text, heading) {
+        return format!("{}{section}{}", &text[..range.start], &text[range.end..]);
     }
     match text.find(before) {
         Some(at) => format!("{}{section}\n{}", &text[..at], &text[at..]),
@@ -531,11 +537,8 @@ fn report(
     writeln!(s, "| path | raw | gzip | budget (gzip) |")?;
     writeln!(s, "|---|---:|---:|---:|")?;
     for p in paths {
-        let budget = build::BUDGETS
-            .iter()
-            .find(|(b, _)| *b == p.backend)
-            .map_or_else(|| "".to_owned(), |(_, b)| format!("{b}"));
-        writeln!(s, "| {} | {} | {} | {budget} |", p.backend, p.raw, p.gzip)?;
+        let budget = p.budget.map_or_else(String::new, |b| b.to_string());
+        writeln!(s, "| {} | {} | {} | {budget} |", p.name, p.raw, p.gzip)?;
     }
     writeln!(s)?;
 

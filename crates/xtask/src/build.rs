@@ -105,14 +105,15 @@ pub const BARE: WasmApp = WasmApp {
     web_dir: Some("crates/bare-egui/web"),
 };
 
-/// Gzip byte budgets per path (wasm + JS a page downloads), from issue #7: what
-/// a class on school Wi-Fi can fetch for ten widgets without waiting.
-/// Both WebGL2 builds are held to the WebGL2 budget.
-pub const BUDGETS: [(&str, u64); 3] = [
-    ("webgpu", 1_200_000),
-    ("webgl2", 2_200_000),
-    ("webgl2_nosimd", 2_200_000),
-];
+/// Gzip byte budgets per graphics backend (wasm + JS a page downloads), from
+/// issue #7: what a class on school Wi-Fi can fetch for ten widgets without
+/// waiting. Every build of a backend is held to it (both WebGL2 builds).
+pub const BUDGETS: [(&str, u64); 2] = [("webgpu", 1_200_000), ("webgl2", 2_200_000)];
+
+/// The budget of `backend`'s builds, if it has one.
+fn budget_of(backend: &str) -> Option<u64> {
+    BUDGETS.iter().find(|(b, _)| *b == backend).map(|&(_, b)| b)
+}
 
 /// One file of the built site and its sizes.
 #[derive(Debug, Clone)]
@@ -125,11 +126,15 @@ pub struct FileSize {
     pub gzip: u64,
 }
 
-/// What a page downloads on one backend's path.
+/// What a page downloads on one build's path.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PathBytes {
-    /// The variant's name (`"webgpu"`, `"webgl2"`, `"webgl2_nosimd"`), or another label.
-    pub backend: String,
+    /// The build's name (`"webgpu"`, `"webgl2"`, `"webgl2_nosimd"`), or another label.
+    pub name: String,
+    /// Its graphics backend (`"webgpu"` or `"webgl2"`).
+    pub backend: &'static str,
+    /// The gzip budget it is held to (its backend's, see [`BUDGETS`]); `None`: none.
+    pub budget: Option<u64>,
     /// The files counted (relative to `dist/`).
     pub files: Vec<String>,
     /// Their bytes on disk.
@@ -472,23 +477,33 @@ pub fn path_bytes(
         gzip += s.gzip;
     }
     Ok(PathBytes {
-        backend: variant.name.to_owned(),
+        name: variant.name.to_owned(),
+        backend: variant.backend,
+        budget: budget_of(variant.backend),
         files,
         raw,
         gzip,
     })
 }
 
-/// Checks every path against [`BUDGETS`]; the error lists each one over budget.
+/// Checks every path against its budget; the error lists each one over budget.
+/// Every backend of [`BUDGETS`] must have a path.
 pub fn check_budgets(paths: &[PathBytes]) -> anyhow::Result<String> {
+    for (backend, _) in BUDGETS {
+        if !paths
+            .iter()
+            .any(|p| p.backend == backend && p.budget.is_some())
+        {
+            bail!("no {backend} path was measured");
+        }
+    }
     let mut notes = Vec::new();
     let mut over = Vec::new();
-    for (backend, budget) in BUDGETS {
-        let Some(p) = paths.iter().find(|p| p.backend == backend) else {
-            bail!("no {backend} path was measured");
-        };
+    for p in paths {
+        let Some(budget) = p.budget else { continue };
         let line = format!(
-            "{backend}: {} B gzip of {budget} B ({:.0} %)",
+            "{}: {} B gzip of {budget} B ({:.0} %)",
+            p.name,
             p.gzip,
             100.0 * p.gzip as f64 / budget as f64
         );
@@ -516,7 +531,7 @@ pub fn print_sizes(sizes: &[FileSize]) {
     }
     if let Ok(paths) = page_bytes(sizes) {
         for p in paths {
-            let label = format!("{} path (loader+glue+wasm)", p.backend);
+            let label = format!("{} path (loader+glue+wasm)", p.name);
             println!("  {label:<34} {:>10} {:>10}", p.raw, p.gzip);
         }
     }
@@ -573,6 +588,15 @@ mod tests {
                 && e.contains("over by 28000 B")),
             "{err:?}"
         );
+    }
+
+    #[test]
+    fn every_build_has_its_backends_budget() {
+        let budgeted: Vec<&str> = BUDGETS.iter().map(|(b, _)| *b).collect();
+        assert_eq!(budgeted, BACKENDS);
+        for v in VARIANTS {
+            assert!(budget_of(v.backend).is_some(), "{} has no budget", v.name);
+        }
     }
 
     #[test]
