@@ -88,6 +88,7 @@ impl Mat4LabApp {
         rejected: Vec<OptionError>,
     ) -> Self {
         crate::fonts::install(&cc.egui_ctx);
+        cc.egui_ctx.add_plugin(crate::batch::MergeClips);
         let has_gpu = crate::view3d::install_renderer(cc.wgpu_render_state.as_ref());
         for e in &rejected {
             log::warn!("Mat4 Lab: {e}; using the default instead");

@@ -9,6 +9,7 @@
 //! hands it. Depends on core (all numbers), render (the scene), egui/eframe (UI).
 
 mod app;
+mod batch;
 mod fields;
 mod flash;
 pub mod fonts;

@@ -133,3 +133,33 @@ fn small_layout_still_shows_view_and_matrix() {
     h.get_by_label_contains("3D view");
     h.snapshot("axis_angle_600x400");
 }
+
+/// Meshes (each costs five GPU calls in egui-wgpu) in one frame of the lesson at `size`.
+fn meshes_per_frame(h: &egui_kittest::Harness<'_, mat4lab_ui::Mat4LabApp>) -> (usize, usize) {
+    let output = h.output();
+    let primitives = h
+        .ctx
+        .tessellate(output.shapes.clone(), output.pixels_per_point);
+    let meshes = primitives
+        .iter()
+        .filter(|p| matches!(p.primitive, egui::epaint::Primitive::Mesh(_)))
+        .count();
+    (meshes, primitives.len() - meshes)
+}
+
+#[test]
+fn the_animating_lesson_paints_in_few_meshes() {
+    // The lesson the bench animates, at the bench's widget size: the text
+    // fields' clip rects no longer split the panel into a mesh per field
+    // (15 meshes without the clip merging of src/batch.rs, 6 with it: the top
+    // bar, the panels' backgrounds and separators, the controls, the view).
+    let mut options = still([1.0, 1.0, 1.0], "120deg");
+    options
+        .set_all([("animate", &serde_json::json!(true))])
+        .unwrap_or_else(|e| panic!("bad test options: {e}"));
+    let mut h = harness(options, [960.0, 540.0]);
+    h.run_steps(5);
+    let (meshes, callbacks) = meshes_per_frame(&h);
+    assert_eq!(callbacks, 1, "the 3D view is one paint callback");
+    assert!(meshes <= 7, "{meshes} meshes in one frame (6 expected)");
+}
