@@ -127,6 +127,15 @@ async function pickBuild() {
   return "webgl2";
 }
 
+/** The build this page runs (a promise of pickBuild()'s answer), asked once. */
+let buildChoice = null;
+
+/** The page's build, picked on the first call. */
+function chosenBuild() {
+  buildChoice ??= pickBuild();
+  return buildChoice;
+}
+
 /**
  * Where a page's loader offers its compiled wasm to the iframes of the same
  * origin that load this same loader (embed.html): one key per folder of files.
@@ -160,7 +169,7 @@ function compileWasm() {
   compiling ??= (async () => {
     compiled = await fromParent();
     if (compiled) return;
-    const build = await pickBuild();
+    const build = await chosenBuild();
     const url = new URL(`./mat4lab_web_${build}_bg.wasm`, import.meta.url);
     const response = await fetchWithProgress(url);
     if (!response.ok) throw new Error(`Mat4 Lab could not download ${url.pathname}: HTTP ${response.status} ${response.statusText}`);
@@ -180,6 +189,23 @@ Object.defineProperty(window, SHARE_KEY, {
   value: () => compileWasm().then(() => compiled),
   configurable: true,
 });
+
+// The build is picked as soon as the loader runs, not at the first mount: the
+// WebGPU adapter request takes 100-400 ms here (it starts the browser's GPU
+// process), and so runs while the page still loads (on the demo page the wasm
+// request started ~400 ms after the loader had loaded). Nothing is downloaded
+// before a widget mounts. A same-origin iframe whose page shares its module
+// (see fromParent()) asks nothing.
+if (!parentShares()) chosenBuild();
+
+/** Whether this is a same-origin iframe whose page's loader offers its module. */
+function parentShares() {
+  try {
+    return window.parent !== window && typeof window.parent[SHARE_KEY] === "function";
+  } catch {
+    return false;
+  }
+}
 
 /** The instance new widgets start on: the current one, or a fresh one after a panic. */
 function loadWasm() {
