@@ -586,6 +586,24 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       const bytes = Number.isFinite(length) ? length : (await r.body().catch(() => Buffer.alloc(0))).length;
       downloads.push({ request: r.request(), url: r.url(), main: r.frame() === page.mainFrame(), bytes, csp: r.headers()["content-security-policy"] });
     });
+    // Bytes received per response (CDP): Chromium now and then reports a
+    // request whose body was read through a JS stream (the loader's progress
+    // bar) as aborted after its last byte had arrived. Seen with this test
+    // server (tiny_http, keep-alive) in about 1 load of 10, never with a server
+    // that closes the connection, nor without the stream; the widgets run.
+    const cdp = await browser.context.newCDPSession(page);
+    await cdp.send("Network.enable");
+    const bodies = new Map();
+    cdp.on("Network.responseReceived", (e) => {
+      const length = Number(e.response.headers["Content-Length"] ?? e.response.headers["content-length"]);
+      bodies.set(e.requestId, { url: e.response.url, length, bytes: 0 });
+    });
+    cdp.on("Network.dataReceived", (e) => {
+      const body = bodies.get(e.requestId);
+      if (body) body.bytes += e.dataLength;
+    });
+    /** Whether every byte of the response to `url` arrived. */
+    const whole = (url) => [...bodies.values()].some((b) => b.url === url && Number.isFinite(b.length) && b.bytes >= b.length);
     const started = Date.now();
     await page.goto(BASE + "course.html");
     const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
@@ -610,9 +628,12 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     measurements.course_idle_frames_per_s = (frames1[0] - frames0[0] + frames1[1] - frames0[1]) / 2;
     assert.deepEqual([frames1[0] - frames0[0], frames1[1] - frames0[1]], [0, 0], "idle course page: requestAnimationFrame calls in 2 s (page, iframe)");
     // The page's own requests all complete; the iframe may abort its own files (never others').
-    assert.deepEqual(cancelled.filter((c) => c.main).map((c) => [c.url, c.why]), [], "failed requests of the page");
-    for (const c of cancelled) assert.equal(new URL(c.url).origin, new URL(BASE).origin, `an aborted request elsewhere: ${c.url}`);
-    const completed = downloads.filter((d) => !cancelled.some((c) => c.request === d.request));
+    // A request reported aborted after its whole body arrived (see `whole`) completed.
+    const failed = cancelled.filter((c) => !whole(c.url));
+    measurements.course_aborted_after_whole_body = cancelled.filter((c) => c.main).length - failed.filter((c) => c.main).length;
+    assert.deepEqual(failed.filter((c) => c.main).map((c) => [c.url, c.why]), [], "failed requests of the page");
+    for (const c of failed) assert.equal(new URL(c.url).origin, new URL(BASE).origin, `an aborted request elsewhere: ${c.url}`);
+    const completed = downloads.filter((d) => !failed.some((c) => c.request === d.request));
     const wasm = completed.filter((d) => d.main && d.url.endsWith(".wasm"));
     assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);
     assert.ok(wasm[0].url.endsWith(`mat4lab_web_${GPU}_bg.wasm`), `the ${GPU} build: ${wasm[0].url}`);
@@ -624,6 +645,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     measurements.course_bytes_with_iframe = completed.reduce((s, d) => s + d.bytes, 0);
     assert.deepEqual(log.foreign, [], "requests that left the origin");
     assert.deepEqual(log.errors, [], "console errors");
+    await cdp.detach();
     await page.close();
   });
 });
