@@ -115,55 +115,90 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
             None => frame,
         };
         frame.show(ui, |ui| {
-            egui::Grid::new(("matrix", name))
-                .spacing([10.0, 2.0])
-                .min_col_width(44.0)
-                .show(ui, |ui| {
-                    for (i, row) in rows.iter().enumerate() {
-                        for (j, v) in row.iter().enumerate() {
-                            let text = format_entry(*v);
-                            // Reserve the background's place before the text, so it is painted below.
-                            let background = ui.painter().add(egui::Shape::Noop);
-                            let (response, text_rect) = number_cell(ui, &text);
-                            if marks.marks(i, j) {
-                                ui.painter().set(
-                                    background,
-                                    egui::Shape::rect_filled(
-                                        text_rect.expand2(egui::vec2(4.0, 1.0)),
-                                        2.0,
-                                        fill,
-                                    ),
-                                );
-                            }
-                            if response.hovered() || response.contains_pointer() {
-                                hovered = Some((i, j));
-                            }
-                            response.widget_info(|| {
-                                egui::WidgetInfo::labeled(
-                                    egui::Role::Label,
-                                    true,
-                                    format!("{}: {text}", entry_label(name, i, j)),
-                                )
-                            });
-                        }
-                        ui.end_row();
+            let numbers: Vec<Vec<NumberText>> = rows
+                .iter()
+                .map(|row| {
+                    row.iter()
+                        .map(|v| number_text(ui, format_entry(*v)))
+                        .collect()
+                })
+                .collect();
+            // Every column as wide as its widest number, at least 44 points.
+            let widths: Vec<f32> = (0..C)
+                .map(|j| numbers.iter().fold(44.0_f32, |w, row| w.max(row[j].size.x)))
+                .collect();
+            fixed_rows(ui, egui::vec2(10.0, 2.0), numbers, |ui, i, row| {
+                for (j, number) in row.into_iter().enumerate() {
+                    // Reserve the background's place before the text, so it is painted below.
+                    let background = ui.painter().add(egui::Shape::Noop);
+                    let text = number.text.clone();
+                    let (response, text_rect) = number_cell(ui, number, widths[j]);
+                    if marks.marks(i, j) {
+                        ui.painter().set(
+                            background,
+                            egui::Shape::rect_filled(
+                                text_rect.expand2(egui::vec2(4.0, 1.0)),
+                                2.0,
+                                fill,
+                            ),
+                        );
                     }
-                });
+                    if response.hovered() || response.contains_pointer() {
+                        hovered = Some((i, j));
+                    }
+                    response.widget_info(|| {
+                        egui::WidgetInfo::labeled(
+                            egui::Role::Label,
+                            true,
+                            format!("{}: {text}", entry_label(name, i, j)),
+                        )
+                    });
+                }
+            });
         });
     });
     hovered
 }
 
-/// One grid cell holding a number, right-aligned in the column, in the
-/// monospace font; returns the cell's response (sensing hover) and where the
-/// text is.
+/// Lays out `rows`, each left to right, with `spacing` between cells and
+/// between rows, calling `row_ui` with each row's index and items. Rows are as
+/// tall as a button at least, and cells are centred in them, as in an
+/// [`egui::Grid`]; the callers know their cells' widths beforehand, so no
+/// `Grid` is needed: a new `Grid` sizes itself in an invisible pass and asks
+/// egui to run the frame's whole UI again, which doubled the first frame of
+/// every lesson.
+fn fixed_rows<T>(
+    ui: &mut Ui,
+    spacing: egui::Vec2,
+    rows: impl IntoIterator<Item = T>,
+    mut row_ui: impl FnMut(&mut Ui, usize, T),
+) {
+    ui.vertical(|ui| {
+        ui.spacing_mut().item_spacing.y = spacing.y;
+        for (i, row) in rows.into_iter().enumerate() {
+            ui.horizontal(|ui| {
+                ui.spacing_mut().item_spacing.x = spacing.x;
+                row_ui(ui, i, row);
+            });
+        }
+    });
+}
+
+/// A number ready to paint: its text, one galley per character, and its size.
+struct NumberText {
+    text: String,
+    glyphs: Vec<std::sync::Arc<egui::Galley>>,
+    size: egui::Vec2,
+}
+
+/// Lays out `text` in the monospace font, one character at a time.
 ///
-/// The text is painted one character at a time, from one galley per character.
-/// A whole-number galley would be laid out (shaped) again whenever the number
-/// changes, which is every frame while a lesson animates: with a dozen grids
-/// that was the largest part of a frame's UI time in the browser. The font is
-/// monospace, so placing the characters side by side is what shaping would do.
-fn number_cell(ui: &mut Ui, text: &str) -> (egui::Response, egui::Rect) {
+/// The text is painted from one galley per character. A whole-number galley
+/// would be laid out (shaped) again whenever the number changes, which is every
+/// frame while a lesson animates: with a dozen grids that was the largest part
+/// of a frame's UI time in the browser. The font is monospace, so placing the
+/// characters side by side is what shaping would do.
+fn number_text(ui: &Ui, text: String) -> NumberText {
     let font_id = egui::TextStyle::Monospace.resolve(ui.style());
     let color = ui.visuals().text_color();
     let glyphs: Vec<std::sync::Arc<egui::Galley>> = ui.ctx().fonts_mut(|fonts| {
@@ -171,10 +206,18 @@ fn number_cell(ui: &mut Ui, text: &str) -> (egui::Response, egui::Rect) {
             .map(|c| fonts.layout_no_wrap(c.to_string(), font_id.clone(), color))
             .collect()
     });
-    let text_size = glyphs.iter().fold(egui::Vec2::ZERO, |size, g| {
+    let size = glyphs.iter().fold(egui::Vec2::ZERO, |size, g| {
         egui::vec2(size.x + g.size().x, size.y.max(g.size().y))
     });
-    let cell = egui::vec2(ui.available_width().max(text_size.x), text_size.y);
+    NumberText { text, glyphs, size }
+}
+
+/// One cell `width` wide holding `number`, right-aligned; returns the cell's
+/// response (sensing hover) and where the text is.
+fn number_cell(ui: &mut Ui, number: NumberText, width: f32) -> (egui::Response, egui::Rect) {
+    let color = ui.visuals().text_color();
+    let text_size = number.size;
+    let cell = egui::vec2(width.max(text_size.x), text_size.y);
     let (rect, response) = ui.allocate_exact_size(cell, Sense::hover());
     let text_rect = egui::Rect::from_min_size(
         egui::pos2(
@@ -185,7 +228,7 @@ fn number_cell(ui: &mut Ui, text: &str) -> (egui::Response, egui::Rect) {
     );
     if ui.is_rect_visible(rect) {
         let mut x = text_rect.left();
-        for glyph in glyphs {
+        for glyph in number.glyphs {
             let width = glyph.size().x;
             ui.painter()
                 .galley(egui::pos2(x, text_rect.top()), glyph, color);
@@ -219,34 +262,29 @@ pub fn editable_grid<const R: usize, const C: usize>(
         caption_ui(ui, name, caption, values);
         let frame = egui::Frame::group(ui.style()).inner_margin(egui::Margin::symmetric(6, 4));
         frame.show(ui, |ui| {
-            egui::Grid::new(("editable matrix", name))
-                .spacing([4.0, 2.0])
-                .show(ui, |ui| {
-                    for (i, row) in fields.iter_mut().enumerate() {
-                        for (j, field) in row.iter_mut().enumerate() {
-                            let label = entry_label(name, i, j);
-                            let response = field.cell_ui(ui, &label, 48.0, enabled);
-                            if marks.marks(i, j) {
-                                ui.painter().rect_stroke(
-                                    response.rect.expand(1.0),
-                                    2.0,
-                                    stroke,
-                                    egui::StrokeKind::Outside,
-                                );
-                            }
-                            if response.changed() {
-                                match parse(&field.text) {
-                                    Ok(v) => {
-                                        field.error = None;
-                                        out = Some((i, j, v));
-                                    }
-                                    Err(e) => field.error = Some(e),
-                                }
-                            }
-                        }
-                        ui.end_row();
+            fixed_rows(ui, egui::vec2(4.0, 2.0), fields.iter_mut(), |ui, i, row| {
+                for (j, field) in row.iter_mut().enumerate() {
+                    let label = entry_label(name, i, j);
+                    let response = field.cell_ui(ui, &label, 40.0, enabled);
+                    if marks.marks(i, j) {
+                        ui.painter().rect_stroke(
+                            response.rect.expand(1.0),
+                            2.0,
+                            stroke,
+                            egui::StrokeKind::Outside,
+                        );
                     }
-                });
+                    if response.changed() {
+                        match parse(&field.text) {
+                            Ok(v) => {
+                                field.error = None;
+                                out = Some((i, j, v));
+                            }
+                            Err(e) => field.error = Some(e),
+                        }
+                    }
+                }
+            });
         });
         for (i, row) in fields.iter().enumerate() {
             for (j, field) in row.iter().enumerate() {

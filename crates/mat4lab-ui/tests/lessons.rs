@@ -488,3 +488,34 @@ fn explore_replay_starts_at_the_identity_and_ends_at_the_composite() {
     h.run();
     h.get_by_label("▶ Replay step by step");
 }
+
+#[test]
+fn a_lesson_with_new_matrices_draws_in_one_pass() {
+    // egui::Grid sizes itself in an invisible pass and asks egui to run the
+    // frame's UI again; the matrices are laid out without it, so the first
+    // frame of a lesson (and of the widget) costs one UI pass, not two.
+    for lesson in [
+        "multiply",
+        "homogeneous",
+        "inverse",
+        "basis",
+        "explore",
+        "axis-angle",
+    ] {
+        let mut h = harness(mat4lab_core::options::Options::default(), [1100.0, 720.0]);
+        h.run_steps(2);
+        let other = if lesson == "explore" {
+            "multiply"
+        } else {
+            "explore"
+        };
+        for step in [other, lesson] {
+            h.state_mut()
+                .set(&serde_json::json!({ "lesson": step }))
+                .unwrap_or_else(|e| panic!("lesson {step}: {e}"));
+            h.step();
+            let passes = h.output().platform_output.num_completed_passes;
+            assert_eq!(passes, 1, "lesson {step}: UI passes in its first frame");
+        }
+    }
+}
