@@ -143,19 +143,28 @@ function chosenBuild() {
 const SHARE_KEY = Symbol.for(`mat4lab.compiled ${new URL("./", import.meta.url).href}`);
 
 /**
- * The compiled wasm of the parent page's loader, if the parent is of the same
- * origin and loads the loader from this folder; else null. An iframe that gets
- * it downloads and compiles nothing (its instances are still its own).
+ * The parent page's offer of its compiled wasm (the function under SHARE_KEY),
+ * if the parent is of the same origin and loads the loader from this folder;
+ * else null.
  */
-async function fromParent() {
-  let share;
+function parentShare() {
   try {
     // Reading a cross-origin parent throws: then the iframe compiles its own.
-    share = window.parent !== window ? window.parent[SHARE_KEY] : undefined;
+    const share = window.parent !== window ? window.parent[SHARE_KEY] : undefined;
+    return typeof share === "function" ? share : null;
   } catch {
     return null;
   }
-  if (typeof share !== "function") return null;
+}
+
+/**
+ * The compiled wasm of the parent page's loader (see parentShare()), or null.
+ * An iframe that gets it downloads and compiles nothing (its instances are
+ * still its own).
+ */
+async function fromParent() {
+  const share = parentShare();
+  if (!share) return null;
   try {
     const got = await share();
     return got && got.module && typeof got.build === "string" ? got : null;
@@ -196,16 +205,7 @@ Object.defineProperty(window, SHARE_KEY, {
 // request started ~400 ms after the loader had loaded). Nothing is downloaded
 // before a widget mounts. A same-origin iframe whose page shares its module
 // (see fromParent()) asks nothing.
-if (!parentShares()) chosenBuild();
-
-/** Whether this is a same-origin iframe whose page's loader offers its module. */
-function parentShares() {
-  try {
-    return window.parent !== window && typeof window.parent[SHARE_KEY] === "function";
-  } catch {
-    return false;
-  }
-}
+if (!parentShare()) chosenBuild();
 
 /** The instance new widgets start on: the current one, or a fresh one after a panic. */
 function loadWasm() {

@@ -128,10 +128,9 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
                 .map(|j| numbers.iter().fold(44.0_f32, |w, row| w.max(row[j].size.x)))
                 .collect();
             fixed_rows(ui, egui::vec2(10.0, 2.0), numbers, |ui, i, row| {
-                for (j, number) in row.into_iter().enumerate() {
+                for (j, number) in row.iter().enumerate() {
                     // Reserve the background's place before the text, so it is painted below.
                     let background = ui.painter().add(egui::Shape::Noop);
-                    let text = number.text.clone();
                     let (response, text_rect) = number_cell(ui, number, widths[j]);
                     if marks.marks(i, j) {
                         ui.painter().set(
@@ -150,7 +149,7 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
                         egui::WidgetInfo::labeled(
                             egui::Role::Label,
                             true,
-                            format!("{}: {text}", entry_label(name, i, j)),
+                            format!("{}: {}", entry_label(name, i, j), number.text),
                         )
                     });
                 }
@@ -214,7 +213,7 @@ fn number_text(ui: &Ui, text: String) -> NumberText {
 
 /// One cell `width` wide holding `number`, right-aligned; returns the cell's
 /// response (sensing hover) and where the text is.
-fn number_cell(ui: &mut Ui, number: NumberText, width: f32) -> (egui::Response, egui::Rect) {
+fn number_cell(ui: &mut Ui, number: &NumberText, width: f32) -> (egui::Response, egui::Rect) {
     let color = ui.visuals().text_color();
     let text_size = number.size;
     let cell = egui::vec2(width.max(text_size.x), text_size.y);
@@ -228,10 +227,10 @@ fn number_cell(ui: &mut Ui, number: NumberText, width: f32) -> (egui::Response, 
     );
     if ui.is_rect_visible(rect) {
         let mut x = text_rect.left();
-        for glyph in number.glyphs {
+        for glyph in &number.glyphs {
             let width = glyph.size().x;
             ui.painter()
-                .galley(egui::pos2(x, text_rect.top()), glyph, color);
+                .galley(egui::pos2(x, text_rect.top()), glyph.clone(), color);
             x += width;
         }
     }

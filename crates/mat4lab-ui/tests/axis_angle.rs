@@ -134,7 +134,7 @@ fn small_layout_still_shows_view_and_matrix() {
     h.snapshot("axis_angle_600x400");
 }
 
-/// Meshes (each costs five GPU calls in egui-wgpu) in one frame of the lesson at `size`.
+/// Meshes (each costs five GPU calls in egui-wgpu) and paint callbacks in the harness's last frame.
 fn meshes_per_frame(h: &egui_kittest::Harness<'_, mat4lab_ui::Mat4LabApp>) -> (usize, usize) {
     let output = h.output();
     let primitives = h

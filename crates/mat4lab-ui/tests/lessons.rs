@@ -494,16 +494,10 @@ fn a_lesson_with_new_matrices_draws_in_one_pass() {
     // egui::Grid sizes itself in an invisible pass and asks egui to run the
     // frame's UI again; the matrices are laid out without it, so the first
     // frame of a lesson (and of the widget) costs one UI pass, not two.
-    for lesson in [
-        "multiply",
-        "homogeneous",
-        "inverse",
-        "basis",
-        "explore",
-        "axis-angle",
-    ] {
+    for lesson in Lesson::ALL.map(Lesson::id) {
         let mut h = harness(mat4lab_core::options::Options::default(), [1100.0, 720.0]);
         h.run_steps(2);
+        // Another lesson first, so `lesson`'s matrices are new when it shows.
         let other = if lesson == "explore" {
             "multiply"
         } else {
