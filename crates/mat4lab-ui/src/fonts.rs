@@ -19,15 +19,27 @@ const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
 
 /// The font definitions of Mat4 Lab: DejaVu first, egui's own fonts (when the
 /// `default_fonts` feature is on) as fallback for egui's built-in icons.
+///
+/// Glyphs sit on whole pixels (no subpixel binning): egui would otherwise
+/// rasterize a glyph up to four times, once per quarter-pixel offset, and each
+/// widget rasterizes its own (issue #7: glyph rasterization was about a fifth
+/// of the main-thread time of the ten-widget page; without the bins a fresh
+/// widget's first frame of the six lessons took 20 ms natively instead of 25).
+/// egui notes that the bins also make text blurrier; at 1× the letters are
+/// as crisp or crisper, and the spacing of these faces stays even.
 pub fn font_definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::default();
+    let tweak = egui::FontTweak {
+        subpixel_binning: Some(false),
+        ..Default::default()
+    };
     defs.font_data.insert(
         "dejavu-sans".to_owned(),
-        Arc::new(FontData::from_static(SANS)),
+        Arc::new(FontData::from_static(SANS).tweak(tweak.clone())),
     );
     defs.font_data.insert(
         "dejavu-mono".to_owned(),
-        Arc::new(FontData::from_static(MONO)),
+        Arc::new(FontData::from_static(MONO).tweak(tweak)),
     );
     let prop = defs.families.entry(FontFamily::Proportional).or_default();
     prop.insert(0, "dejavu-sans".to_owned());
