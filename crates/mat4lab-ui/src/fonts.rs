@@ -22,9 +22,10 @@ const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
 ///
 /// Glyphs sit on whole pixels (no subpixel binning): egui would otherwise
 /// rasterize a glyph up to four times, once per quarter-pixel offset, and each
-/// widget rasterizes its own (issue #7: glyph rasterization was about a fifth
-/// of the main-thread time of the ten-widget page; without the bins a fresh
-/// widget's first frame of the six lessons took 20 ms natively instead of 25).
+/// widget rasterizes its own (issue #7: in a CPU profile, glyph rasterization
+/// was about a fifth of the ten-widget page's main-thread time; without the
+/// bins, a fresh widget's first frame of the six lessons took 20.1 ms instead
+/// of 24.5 in a throwaway native loop; see BENCHMARKS.md).
 /// egui notes that the bins also make text blurrier; at 1× the letters are
 /// as crisp or crisper, and the spacing of these faces stays even.
 pub fn font_definitions() -> FontDefinitions {
