@@ -9,8 +9,11 @@
 // Asserted: the widget draws again (a new first frame after the loss, more UI
 // passes, non-blank pixels), matrix() and state() are those it had before (after
 // a set() that changed them), it still answers set(), the notice is shown, the
-// page was not reloaded (a window variable survives), and the other widget of
-// the page was left alone (and its destroy() then frees its device or context).
+// page was not reloaded (a window variable survives). On WebGL2 the other widget
+// of the page (a context of its own) is left alone; on WebGPU the two widgets
+// share one device, so both restart, each with its own state. destroy() frees
+// the GPU: the WebGL context at once, the shared WebGPU device with the last
+// widget on it (not before).
 //
 // And the browser's WebGL context limit: with 17 widgets on a page, WebGL2
 // (16 contexts per page) pauses the one whose context the browser dropped,
@@ -79,8 +82,8 @@ describe(`a lost GPU (${GPU})`, () => {
       window.__framesBefore = el.mat4lab.stats.frames;
       window.__oldCanvas = el.querySelector("canvas.mat4lab-canvas");
       if (gpu === "webgpu") {
-        // Widgets were mounted one after the other: the first device is #lost's.
-        if (window.__devices.length !== 2) throw new Error(`expected 2 GPU devices, captured ${window.__devices.length}`);
+        // The widgets of a page share one WebGPU device.
+        if (window.__devices.length !== 1) throw new Error(`expected 1 shared GPU device, captured ${window.__devices.length}`);
         window.__devices[0].destroy();
       } else {
         const ext = window.__oldCanvas.getContext("webgl2")?.getExtension("WEBGL_lose_context");
@@ -90,13 +93,15 @@ describe(`a lost GPU (${GPU})`, () => {
       return t;
     }, GPU);
 
-    // It starts again and draws.
+    // It starts again and draws (on WebGPU the other widget too: same device).
     await page.waitForFunction(
-      (t) => {
+      ([t, gpu]) => {
         const w = document.getElementById("lost").mat4lab;
-        return w.stats.restarts === 1 && !w.stats.restarting && w.firstFrameMs > t && w.stats.frames > window.__framesBefore;
+        const other = document.getElementById("other").mat4lab;
+        const otherBack = gpu !== "webgpu" || (other.stats.restarts === 1 && !other.stats.restarting && other.firstFrameMs > t);
+        return w.stats.restarts === 1 && !w.stats.restarting && w.firstFrameMs > t && w.stats.frames > window.__framesBefore && otherBack;
       },
-      lostAt,
+      [lostAt, GPU],
       { timeout: 60_000 },
     );
     const after = await page.evaluate(() => {
@@ -122,7 +127,8 @@ describe(`a lost GPU (${GPU})`, () => {
     assert.ok(after.newCanvas && after.oldCanvasGone, "the lost canvas was replaced");
     assert.equal(after.notReloaded, "still the same page", "no page reload");
     assert.equal(after.navigations, 1);
-    assert.equal(after.other, 0, "the other widget was not restarted");
+    if (GPU === "webgpu") assert.equal(after.other, 1, "the other widget, on the same device, restarted too");
+    else assert.equal(after.other, 0, "the other widget was not restarted");
 
     // Pixels: the restarted widget draws its lesson, not a blank canvas.
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 300)))));
@@ -140,16 +146,33 @@ describe(`a lost GPU (${GPU})`, () => {
     assert.ok(Math.abs(later.angle - (10 * Math.PI) / 180) < 1e-15, `set() after the restart: angle ${later.angle}`);
     assert.deepEqual(later.other, before.other, "the other widget's state");
     assert.deepEqual(later.otherMatrix, before.otherMatrix, "the other widget's matrix");
-    // destroy() gives the GPU back at once: the WebGPU device is destroyed, the WebGL context lost.
+    // destroy() gives the GPU back: the WebGL context at once; the shared WebGPU
+    // device (a new one since the loss) when its last widget is destroyed.
     const freed = await page.evaluate(async (gpu) => {
       const el = document.getElementById("other");
       const canvas = el.querySelector("canvas.mat4lab-canvas");
       el.mat4lab.destroy();
-      if (gpu !== "webgpu") return canvas.getContext("webgl2")?.isContextLost() ? "destroyed" : "still live";
-      const timeout = new Promise((r) => setTimeout(() => r({ reason: "still live after 5 s" }), 5000));
-      return (await Promise.race([window.__devices[1].lost, timeout])).reason;
+      if (gpu !== "webgpu") return { first: canvas.getContext("webgl2")?.isContextLost() ? "destroyed" : "still live" };
+      if (window.__devices.length !== 2) return { first: `${window.__devices.length} devices captured, expected 2` };
+      const device = window.__devices[1];
+      const wait = (ms) => new Promise((r) => setTimeout(() => r({ reason: `still live after ${ms} ms` }), ms));
+      const first = (await Promise.race([device.lost, wait(500)])).reason;
+      const lost = document.getElementById("lost").mat4lab;
+      const framesBefore = lost.stats.frames;
+      lost.set({ angle: "20deg" });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const stillDraws = lost.stats.frames > framesBefore;
+      lost.destroy();
+      const last = (await Promise.race([device.lost, wait(5000)])).reason;
+      return { first, stillDraws, last };
     }, GPU);
-    assert.equal(freed, "destroyed", "destroy() frees the widget's GPU device or context");
+    if (GPU === "webgpu") {
+      assert.equal(freed.first, "still live after 500 ms", "destroying one widget keeps the device the other draws with");
+      assert.ok(freed.stillDraws, "the other widget still draws after the first one was destroyed");
+      assert.equal(freed.last, "destroyed", "destroying the last widget destroys the shared device");
+    } else {
+      assert.equal(freed.first, "destroyed", "destroy() frees the widget's WebGL context");
+    }
     assert.ok(
       log.all.some((l) => /Mat4 Lab: its (WebGPU device|WebGL2 context) was lost/.test(l)),
       `the console says why it restarted:\n${log.all.join("\n")}`,

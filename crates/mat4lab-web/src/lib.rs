@@ -13,11 +13,13 @@
 //! Matrices cross into JS **by rows** (`matrix()[i][j]` is `M_ij`), even though
 //! glam stores them column-major.
 //!
-//! Graphics: wgpu with both the WebGPU and the WebGL2 backends compiled in
-//! (Cargo features `webgpu`, `webgl`). wgpu asks the browser for a WebGPU adapter
-//! first (`wgpu::util::new_instance_with_webgpu_detection`, called by egui-wgpu)
-//! and falls back to WebGL2 when there is none; [`Widget::backend`] reports the
-//! choice and it is logged to the console.
+//! Graphics: wgpu with the WebGPU and the WebGL2 backends (Cargo features
+//! `webgpu`, `webgl`; `cargo xtask build` makes one wasm of each). On WebGPU the
+//! widgets of a wasm instance draw with one shared device (`shared_gpu`: one
+//! adapter and device request, one copy of each pipeline for the browser's GPU
+//! process); otherwise egui-wgpu sets up each widget's graphics, WebGPU first
+//! (`wgpu::util::new_instance_with_webgpu_detection`) and WebGL2 when there is
+//! none. [`Widget::backend`] reports the choice and it is logged to the console.
 //!
 //! Depends on ui (the app), core (options), eframe (the web runner), wgpu
 //! (backend selection) and, on wasm32 only, wasm-bindgen/js-sys/web-sys.
@@ -27,6 +29,8 @@ use serde_json::Value;
 
 #[cfg(target_arch = "wasm32")]
 mod png_download;
+#[cfg(target_arch = "wasm32")]
+mod shared_gpu;
 #[cfg(target_arch = "wasm32")]
 mod web;
 

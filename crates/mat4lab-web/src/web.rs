@@ -9,6 +9,8 @@ use mat4lab_ui::Mat4LabApp;
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
+use crate::shared_gpu::{self, SharedGpu};
+
 thread_local! {
     /// The loader's panic listener (one per wasm instance; the inline widgets of
     /// a page share an instance until one of them panics).
@@ -41,7 +43,7 @@ impl Drop for Running {
 }
 
 /// Calls the loader's device-lost listener of widget `id`, if it is still registered.
-fn device_lost(id: u32, reason: eframe::wgpu::DeviceLostReason, message: &str) {
+pub(crate) fn device_lost(id: u32, reason: eframe::wgpu::DeviceLostReason, message: &str) {
     log::warn!("Mat4 Lab: the graphics device of widget {id} was lost ({reason:?}): {message}");
     let listener = LOST_LISTENERS.with(|l| {
         l.try_borrow()
@@ -133,8 +135,10 @@ struct Shared {
     dark: Cell<bool>,
     /// Test only: set by [`Widget::test_panic`]; the next UI pass panics.
     panic_requested: Cell<bool>,
-    /// The WebGPU device, destroyed with the widget (wgpu's web device is only
-    /// freed by the garbage collector otherwise). `None` on WebGL2.
+    /// The widget's own WebGPU device, destroyed with the widget (wgpu's web
+    /// device is only freed by the garbage collector otherwise). `None` on
+    /// WebGL2, and on the shared device (`shared_gpu` destroys that one with its
+    /// last widget).
     device: RefCell<Option<eframe::wgpu::Device>>,
 }
 
@@ -252,9 +256,13 @@ fn js_error_text(e: &JsValue) -> String {
     format!("{e:?}")
 }
 
-fn web_options() -> eframe::WebOptions {
+/// eframe's options for a widget: the page's shared WebGPU device when there is
+/// one (see `shared_gpu`), else a setup of its own.
+fn web_options(shared_gpu: Option<&SharedGpu>) -> eframe::WebOptions {
     let mut options = eframe::WebOptions::default();
-    if let eframe::egui_wgpu::WgpuSetup::CreateNew(create_new) =
+    if let Some(gpu) = shared_gpu {
+        options.wgpu_options.wgpu_setup = gpu.setup.clone().into();
+    } else if let eframe::egui_wgpu::WgpuSetup::CreateNew(create_new) =
         &mut options.wgpu_options.wgpu_setup
     {
         // WebGPU when the browser gives an adapter, else WebGL2; a backend whose
@@ -313,6 +321,14 @@ async fn start_with(
         id,
         ..Shared::default()
     });
+    // (Always `None` in the WebGL2-only build: no WebGPU backend to share.)
+    let gpu = shared_gpu::get().await;
+    let generation = gpu.as_ref().map(|g| g.generation);
+    // Counted from now: a widget destroyed while this one starts must not take
+    // the device with it.
+    if let Some(generation) = generation {
+        shared_gpu::add_user(id, generation);
+    }
     let runner = eframe::WebRunner::new();
     let creator: eframe::AppCreator<'static> = Box::new({
         let shared = Rc::clone(&shared);
@@ -325,7 +341,10 @@ async fn start_with(
                 None => ("none", String::new()),
             };
             log::info!("Mat4 Lab: rendering with {name} (adapter \"{adapter}\")");
-            if let Some(rs) = cc.wgpu_render_state.as_ref() {
+            // A shared device has its lost callback already (it tells every widget on it).
+            if let Some(rs) = cc.wgpu_render_state.as_ref()
+                && generation.is_none()
+            {
                 if name == "webgpu" {
                     *shared.device.borrow_mut() = Some(rs.device.clone());
                 }
@@ -345,8 +364,12 @@ async fn start_with(
             Ok(Box::new(WebApp { app, shared }))
         }
     });
-    if let Err(e) = runner.start(canvas.clone(), web_options(), creator).await {
+    if let Err(e) = runner
+        .start(canvas.clone(), web_options(gpu.as_ref()), creator)
+        .await
+    {
         runner.destroy();
+        shared_gpu::remove_user(id);
         let why = js_error_text(&e);
         let message = format!(
             "Mat4 Lab could not start its graphics: {why}. It needs a browser with WebGPU or WebGL2 \
@@ -612,12 +635,14 @@ impl Widget {
         if let Ok(mut ctx) = self.shared.ctx.try_borrow_mut() {
             *ctx = None;
         }
-        // Frees its GPU memory now (its lost callback finds no listener: removed above).
+        // Frees its GPU memory now (its lost callback finds no listener: removed
+        // above); a shared device only when this was the last widget on it.
         if let Ok(mut device) = self.shared.device.try_borrow_mut()
             && let Some(device) = device.take()
         {
             device.destroy();
         }
+        shared_gpu::remove_user(self.shared.id);
         self.canvas.remove();
     }
 }
