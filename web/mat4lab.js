@@ -326,8 +326,26 @@ const VISUALLY_HIDDEN = {
 /** Bytes of the wasm downloaded so far, and its Content-Length (0 when unknown). */
 const download = { loaded: 0, total: 0, done: false, listeners: new Set() };
 
-function downloadChanged() {
+// The placeholders show the progress at most this often (ms). Each update is a
+// style, layout and paint of every placeholder and a new frame of the page, and
+// the download arrives in dozens of chunks: on a software-rendered browser each
+// frame of a long page costs its GPU process tens of milliseconds, which the
+// widgets' own WebGPU requests then wait behind.
+const PROGRESS_INTERVAL_MS = 250;
+let progressTimer = 0;
+
+function showProgress() {
+  progressTimer = 0;
   for (const cb of download.listeners) cb();
+}
+
+function downloadChanged() {
+  if (download.done) {
+    clearTimeout(progressTimer);
+    showProgress();
+  } else if (!progressTimer) {
+    progressTimer = setTimeout(showProgress, PROGRESS_INTERVAL_MS);
+  }
 }
 
 /**
