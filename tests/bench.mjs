@@ -77,6 +77,24 @@ async function perFrame(context, page) {
   return { msPerFrame: frames > 0 ? ((t1 - t0) * 1000) / frames : null, fps: frames / seconds };
 }
 
+/**
+ * Milliseconds of tasks on the GPU process's main thread (CrGpuMain: WebGPU and
+ * WebGL commands, raster and the page's compositing all run there) in a trace
+ * of `toplevel` events.
+ */
+function gpuMainBusyMs(events) {
+  const gpuPids = new Set(events.filter((e) => e.ph === "M" && e.name === "process_name" && e.args?.name === "GPU Process").map((e) => e.pid));
+  const mainThreads = new Set(
+    events.filter((e) => e.ph === "M" && e.name === "thread_name" && gpuPids.has(e.pid) && e.args?.name === "CrGpuMain").map((e) => `${e.pid}:${e.tid}`),
+  );
+  if (mainThreads.size === 0) throw new Error("the trace has no GPU process main thread");
+  let us = 0;
+  for (const e of events) {
+    if (e.ph === "X" && e.name === "ThreadControllerImpl::RunTask" && mainThreads.has(`${e.pid}:${e.tid}`)) us += e.dur ?? 0;
+  }
+  return us / 1000;
+}
+
 /** requestAnimationFrame calls per second over a window. */
 async function rafPerSecond(page) {
   const f0 = await page.evaluate(() => window.__raf);
@@ -171,6 +189,31 @@ for (let run = 0; run < RUNS; run++) {
     });
     push("ten_wasm_memory_bytes", wasm);
   });
+
+  // The same page again in a fresh browser, traced this time (the tracing would
+  // slow the timed run above): the work of the browser's GPU process until 1 s
+  // after all ten have drawn.
+  {
+    const traced = await launch(GPU);
+    try {
+      const page = await traced.context.newPage();
+      await page.setViewportSize({ width: 1240, height: 2200 });
+      const cdp = await traced.context.newCDPSession(page);
+      const events = [];
+      cdp.on("Tracing.dataCollected", ({ value }) => events.push(...value));
+      const complete = new Promise((resolve) => cdp.once("Tracing.tracingComplete", resolve));
+      await cdp.send("Tracing.start", { traceConfig: { includedCategories: ["toplevel", "__metadata"] }, transferMode: "ReportEvents" });
+      await page.goto(BASE + "bench/ten.html");
+      await firstFrames(page, "[data-mat4lab]");
+      await page.waitForTimeout(1000);
+      await cdp.send("Tracing.end");
+      await complete;
+      await cdp.detach();
+      push("ten_gpu_main_busy_ms", gpuMainBusyMs(events));
+    } finally {
+      await traced.close();
+    }
+  }
 
   const browser = await launch(GPU);
   const { context } = browser;

@@ -551,7 +551,7 @@ fn report(
         rule.push_str("---|");
     }
     writeln!(s, "{header}\n{rule}")?;
-    let rows: [(&str, &str, f64, usize); 13] = [
+    let rows: [(&str, &str, f64, usize); 14] = [
         (
             "first frame, demo page (ms from navigation)",
             "demo_first_frame_ms",
@@ -615,6 +615,12 @@ fn report(
             1,
         ),
         ("widgets on the ten-widget page", "ten_widgets", 1.0, 0),
+        (
+            "ten-widget page: GPU process main thread busy, until 1 s after all drawn (ms; a traced load of its own)",
+            "ten_gpu_main_busy_ms",
+            1.0,
+            0,
+        ),
     ];
     for (label, key, scale, digits) in &rows {
         let mut line = format!("| {label} |");
