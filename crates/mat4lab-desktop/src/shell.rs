@@ -782,6 +782,10 @@ fn exec(mut command: std::process::Command) -> Result<(), String> {
 }
 
 impl eframe::App for DesktopApp {
+    fn raw_input_hook(&mut self, ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        eframe::App::raw_input_hook(&mut self.inner, ctx, raw_input);
+    }
+
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
         if self.panic_outside_at_frame == Some(self.frames) {
             panic!("a test panic outside the UI pass, requested with {PANIC_OUTSIDE_AT_FRAME_VAR}");

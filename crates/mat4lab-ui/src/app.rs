@@ -527,6 +527,10 @@ fn animation_applies(options: &Options) -> bool {
 }
 
 impl eframe::App for Mat4LabApp {
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        crate::fonts::cap_texture_side(raw_input);
+    }
+
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.apply_theme(&ctx);

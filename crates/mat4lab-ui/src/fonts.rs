@@ -50,6 +50,26 @@ pub fn font_definitions() -> FontDefinitions {
     defs
 }
 
+/// The widest font atlas egui may make, in texels.
+///
+/// egui makes its glyph atlas as wide as the GPU allows (8192 with egui-wgpu's
+/// device limits) and 32 rows tall at first: 1 MiB of RGBA per widget, kept in
+/// wasm memory and uploaded whole at the first frame, for glyphs that fill a
+/// few percent of it. 2048 wide, the glyphs of any lesson still fit in the first
+/// 32 rows (a UI test checks this), a quarter of the bytes; the atlas grows in
+/// height when a page zooms in.
+pub const MAX_ATLAS_SIDE: usize = 2048;
+
+/// Caps the texture side egui sees (and so its font atlas) at [`MAX_ATLAS_SIDE`].
+/// The shells call it on each frame's input (`eframe::App::raw_input_hook`).
+pub fn cap_texture_side(raw_input: &mut egui::RawInput) {
+    raw_input.max_texture_side = Some(
+        raw_input
+            .max_texture_side
+            .map_or(MAX_ATLAS_SIDE, |side| side.min(MAX_ATLAS_SIDE)),
+    );
+}
+
 /// Installs [`font_definitions`] into `ctx`.
 pub fn install(ctx: &egui::Context) {
     ctx.set_fonts(font_definitions());

@@ -513,3 +513,34 @@ fn a_lesson_with_new_matrices_draws_in_one_pass() {
         }
     }
 }
+
+/// The font atlas (issue #7): capped at 2048 texels wide by the app's input hook,
+/// the glyphs of all six lessons, picked in turn in one widget, fit in its
+/// first 32 rows (256 KiB of RGBA instead of egui's 8192-wide 1 MiB).
+#[test]
+fn the_glyphs_of_every_lesson_fit_a_2048_by_32_atlas() {
+    // What eframe reports on the web: egui-wgpu's device limit.
+    let gpu_side = 8192;
+    let mut uncapped = harness(lesson("axis-angle", json!({})), BIG);
+    uncapped.input_mut().max_texture_side = Some(gpu_side);
+    uncapped.run();
+    let size = uncapped.ctx.fonts(|f| f.font_image_size());
+    assert_eq!(size, [gpu_side, 32], "egui's own atlas");
+
+    let mut h = harness(lesson("axis-angle", json!({})), BIG);
+    h.input_mut().max_texture_side = Some(gpu_side);
+    // kittest does not call `eframe::App::raw_input_hook`; the shells do.
+    mat4lab_ui::fonts::cap_texture_side(h.input_mut());
+    h.run();
+    for l in Lesson::ALL {
+        pick(&mut h, l.title());
+        assert_eq!(h.state().options().lesson, l);
+        let size = h.ctx.fonts(|f| f.font_image_size());
+        assert_eq!(
+            size,
+            [mat4lab_ui::fonts::MAX_ATLAS_SIDE, 32],
+            "after {}",
+            l.id()
+        );
+    }
+}
