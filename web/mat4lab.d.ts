@@ -69,7 +69,9 @@ export interface Mat4LabFrameStats {
   /**
    * Times the widget's graphics were started again, with its state, in the same
    * element: after a lost WebGPU device or WebGL context, or after a panic in
-   * another widget of the page (which moves it to a fresh wasm instance).
+   * another widget of the page (which moves it to a fresh wasm instance). The
+   * widgets of a page share one WebGPU device, so a lost device restarts them
+   * all; a WebGL context is each widget's own.
    */
   restarts: number;
   /** Whether a restart is under way (the methods throw until it is done). */
