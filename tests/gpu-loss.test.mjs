@@ -170,6 +170,19 @@ describe(`a lost GPU (${GPU})`, () => {
       assert.equal(freed.first, "still live after 500 ms", "destroying one widget keeps the device the other draws with");
       assert.ok(freed.stillDraws, "the other widget still draws after the first one was destroyed");
       assert.equal(freed.last, "destroyed", "destroying the last widget destroys the shared device");
+      // A widget mounted after that gets a new device, and draws.
+      const again = await page.evaluate(async () => {
+        const { mount } = await import("./mat4lab.js");
+        const el = document.createElement("div");
+        el.id = "again";
+        el.style.setProperty("height", "380px");
+        document.getElementById("sandbox").append(el);
+        const w = await mount(el, { lesson: "homogeneous", animate: false, persist: false });
+        const t0 = performance.now();
+        while (w.firstFrameMs === undefined && performance.now() - t0 < 30_000) await new Promise((r) => setTimeout(r, 50));
+        return { devices: window.__devices.length, drew: w.firstFrameMs !== undefined, backend: w.backend };
+      });
+      assert.deepEqual(again, { devices: 3, drew: true, backend: "webgpu" }, "a new widget after the last was destroyed");
     } else {
       assert.equal(freed.first, "destroyed", "destroy() frees the widget's WebGL context");
     }
