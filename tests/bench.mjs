@@ -26,15 +26,17 @@ const COUNT_RAF = () => {
   };
 };
 
-async function open(context, path) {
+/** Opens `path` in a new page; `beforeGoto(page, context)` runs first and its value is returned as `before`. */
+async function open(context, path, beforeGoto) {
   const page = await context.newPage();
   await page.setViewportSize({ width: 1240, height: 2200 });
   await page.addInitScript(COUNT_RAF);
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));
   page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+  const before = await beforeGoto?.(page, context);
   await page.goto(BASE + path);
-  return { page, errors };
+  return { page, errors, before };
 }
 
 /** Waits until every `sel` element's handle has a first frame; returns their times (ms). */
@@ -78,6 +80,24 @@ async function perFrame(context, page) {
 }
 
 /**
+ * Starts a trace of `toplevel` events (every process); resolves with a function
+ * that ends it and resolves with its events.
+ */
+async function startTrace(page, context) {
+  const cdp = await context.newCDPSession(page);
+  const events = [];
+  cdp.on("Tracing.dataCollected", ({ value }) => events.push(...value));
+  const complete = new Promise((resolve) => cdp.once("Tracing.tracingComplete", resolve));
+  await cdp.send("Tracing.start", { traceConfig: { includedCategories: ["toplevel", "__metadata"] }, transferMode: "ReportEvents" });
+  return async () => {
+    await cdp.send("Tracing.end");
+    await complete;
+    await cdp.detach();
+    return events;
+  };
+}
+
+/**
  * Milliseconds of tasks on the GPU process's main thread (CrGpuMain: WebGPU and
  * WebGL commands, raster and the page's compositing all run there) in a trace
  * of `toplevel` events.
@@ -114,22 +134,22 @@ function push(key, value) {
   (results[key] ??= []).push(value);
 }
 
-/** Opens `path` in a new page of `context`, returns what `measure(page)` returns, closes the page. */
-async function onPage(context, path, measure) {
-  const { page, errors } = await open(context, path);
+/** Opens `path` in a new page of `context` (after `beforeGoto`, if given), returns what `measure(page, before)` returns, closes the page. */
+async function onPage(context, path, measure, beforeGoto) {
+  const { page, errors, before } = await open(context, path, beforeGoto);
   try {
-    return await measure(page);
+    return await measure(page, before);
   } finally {
     results.errors.push(...errors);
     await page.close();
   }
 }
 
-/** Like onPage(), as the only page of a fresh browser. */
-async function inFreshBrowser(path, measure) {
+/** Like onPage(), as the only page of a fresh browser (`measure(page, context, before)`). */
+async function inFreshBrowser(path, measure, beforeGoto) {
   const browser = await launch(GPU);
   try {
-    return await onPage(browser.context, path, (page) => measure(page, browser.context));
+    return await onPage(browser.context, path, (page, before) => measure(page, browser.context, before), beforeGoto);
   } finally {
     await browser.close();
   }
@@ -193,27 +213,15 @@ for (let run = 0; run < RUNS; run++) {
   // The same page again in a fresh browser, traced this time (the tracing would
   // slow the timed run above): the work of the browser's GPU process until 1 s
   // after all ten have drawn.
-  {
-    const traced = await launch(GPU);
-    try {
-      const page = await traced.context.newPage();
-      await page.setViewportSize({ width: 1240, height: 2200 });
-      const cdp = await traced.context.newCDPSession(page);
-      const events = [];
-      cdp.on("Tracing.dataCollected", ({ value }) => events.push(...value));
-      const complete = new Promise((resolve) => cdp.once("Tracing.tracingComplete", resolve));
-      await cdp.send("Tracing.start", { traceConfig: { includedCategories: ["toplevel", "__metadata"] }, transferMode: "ReportEvents" });
-      await page.goto(BASE + "bench/ten.html");
+  await inFreshBrowser(
+    "bench/ten.html",
+    async (page, _context, endTrace) => {
       await firstFrames(page, "[data-mat4lab]");
       await page.waitForTimeout(1000);
-      await cdp.send("Tracing.end");
-      await complete;
-      await cdp.detach();
-      push("ten_gpu_main_busy_ms", gpuMainBusyMs(events));
-    } finally {
-      await traced.close();
-    }
-  }
+      push("ten_gpu_main_busy_ms", gpuMainBusyMs(await endTrace()));
+    },
+    startTrace,
+  );
 
   const browser = await launch(GPU);
   const { context } = browser;

@@ -30,6 +30,7 @@ pub(crate) struct SharedGpu {
     pub(crate) generation: u32,
 }
 
+#[derive(Clone)]
 enum Slot {
     /// No device yet, or the last one was lost or destroyed.
     Empty,
@@ -84,13 +85,7 @@ pub(crate) async fn get() -> Option<SharedGpu> {
 /// A copy of what the slot holds (`None` only if it is being written, which
 /// cannot happen between two awaits).
 fn current() -> Option<Slot> {
-    SLOT.with(|s| {
-        s.try_borrow().ok().map(|s| match &*s {
-            Slot::Empty => Slot::Empty,
-            Slot::Pending(p) => Slot::Pending(p.clone()),
-            Slot::Ready(gpu) => Slot::Ready(gpu.clone()),
-        })
-    })
+    SLOT.with(|s| s.try_borrow().ok().map(|s| s.clone()))
 }
 
 /// A WebGPU instance, adapter and device as egui-wgpu would make them for a
@@ -180,13 +175,25 @@ pub(crate) fn remove_user(widget: u32) {
     }) else {
         return;
     };
-    let still_used = USERS.with(|u| {
-        u.try_borrow()
-            .map_or(true, |u| u.iter().any(|(_, g)| *g == generation))
-    });
-    if !still_used && let Some(gpu) = take_if(generation) {
+    if users_of(generation).is_empty()
+        && let Some(gpu) = take_if(generation)
+    {
         gpu.setup.device.destroy();
     }
+}
+
+/// The widgets counted on the device of `generation`.
+fn users_of(generation: u32) -> Vec<u32> {
+    USERS.with(|u| {
+        u.try_borrow()
+            .map(|u| {
+                u.iter()
+                    .filter(|(_, g)| *g == generation)
+                    .map(|(w, _)| *w)
+                    .collect()
+            })
+            .unwrap_or_default()
+    })
 }
 
 /// Empties the slot if it holds the device of `generation`, and returns that device.
@@ -207,17 +214,7 @@ fn take_if(generation: u32) -> Option<SharedGpu> {
 /// drawing with it is told (through its loader listener).
 fn lost(generation: u32, reason: wgpu::DeviceLostReason, message: &str) {
     drop(take_if(generation));
-    let widgets: Vec<u32> = USERS.with(|u| {
-        u.try_borrow()
-            .map(|u| {
-                u.iter()
-                    .filter(|(_, g)| *g == generation)
-                    .map(|(w, _)| *w)
-                    .collect()
-            })
-            .unwrap_or_default()
-    });
-    for widget in widgets {
+    for widget in users_of(generation) {
         crate::web::device_lost(widget, reason, message);
     }
 }
