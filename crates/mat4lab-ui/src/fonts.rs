@@ -54,10 +54,23 @@ const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
 /// of 24.5 in a throwaway native loop; see BENCHMARKS.md).
 /// egui notes that the bins also make text blurrier; at 1× the letters are
 /// as crisp or crisper, and the spacing of these faces stays even.
+///
+/// No hinting either. The subsets carry no TrueType instructions, so egui
+/// would run skrifa's autohinter on every glyph (and again for every size):
+/// half of each fresh widget's glyph work, and the largest single part of the
+/// nine later widgets' starts on the ten-widget page (59 of 125 ms of glyph
+/// rasterization in a CPU profile). Unhinted, a fresh set of fonts laid out
+/// 400 strings in 1.8 ms instead of 3.3 (native, release, a throwaway loop on
+/// epaint alone), and the ten-widget page was drawn about 60 ms sooner on
+/// WebGPU and 40–230 ms sooner on WebGL2 (alternating cold loads). Keeping
+/// DejaVu's own instructions instead was no faster (3.1 ms) and 27 kB gzip
+/// larger. The letters' stems are a little softer at 1×, as on macOS, which
+/// never hints; at 2× and on a projector's large text there is no difference.
 pub fn font_definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::default();
     let tweak = egui::FontTweak {
         subpixel_binning: Some(false),
+        hinting: Some(false),
         ..Default::default()
     };
     defs.font_data.insert(
