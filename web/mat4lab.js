@@ -577,6 +577,8 @@ const visibility =
       })
     : null;
 
+/** How near the viewport (px) a widget comes before it starts. */
+const NEAR_MARGIN_PX = 200;
 /** Elements waiting to start until they come near the viewport. */
 const lazyStarts = new WeakMap();
 const nearViewport =
@@ -591,9 +593,25 @@ const nearViewport =
             go?.();
           }
         },
-        { rootMargin: "200px" },
+        { rootMargin: `${NEAR_MARGIN_PX}px` },
       )
     : null;
+
+/**
+ * Whether `element` is shown and within NEAR_MARGIN_PX of the viewport right
+ * now (a layout read; reserve() has just made one). Such a widget starts at
+ * once instead of at the observer's first callback, which comes with the
+ * page's first rendering: on the demo page, on WebGL2, that held the wasm
+ * download back until 250-290 ms, against 130 ms on the one-widget page.
+ * Clipping by a scrolled ancestor is not seen here (the observer sees it):
+ * such a widget just starts a little early.
+ */
+function nearViewportNow(element) {
+  const r = element.getBoundingClientRect();
+  if (r.width === 0 && r.height === 0) return false;
+  const m = NEAR_MARGIN_PX;
+  return r.bottom >= -m && r.right >= -m && r.top <= window.innerHeight + m && r.left <= window.innerWidth + m;
+}
 
 // ---------------------------------------------------------------------------
 // The element: its reserved size, placeholder, errors, messages, mirror.
@@ -1451,9 +1469,9 @@ function markStart(element) {
   }
 }
 
-/** Waits until `element` comes near the viewport (at once without IntersectionObserver). */
+/** Waits until `element` comes near the viewport (at once if it is, or without IntersectionObserver). */
 function whenNearViewport(element) {
-  if (!nearViewport) return Promise.resolve();
+  if (!nearViewport || nearViewportNow(element)) return Promise.resolve();
   return new Promise((resolve) => {
     lazyStarts.set(element, resolve);
     nearViewport.observe(element);
