@@ -268,9 +268,11 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     // Reserved before it starts: the lazy element has its height and a placeholder with a progress bar.
     const lazy = await page.evaluate(() => {
       const el = document.getElementById("later");
-      return { started: !!el.mat4lab, canvas: !!el.querySelector("canvas"), height: el.clientHeight, progress: !!el.querySelector(".mat4lab-loading progress") };
+      const bar = el.querySelector(".mat4lab-loading progress");
+      // Hidden until a download gives it a size (an indeterminate bar would animate).
+      return { started: !!el.mat4lab, canvas: !!el.querySelector("canvas"), height: el.clientHeight, progress: bar ? getComputedStyle(bar).visibility : null };
     });
-    assert.deepEqual(lazy, { started: false, canvas: false, height: 540, progress: true }, "the widget below the fold waits");
+    assert.deepEqual(lazy, { started: false, canvas: false, height: 540, progress: "hidden" }, "the widget below the fold waits");
     // Let the first frames settle (fonts, the 3D pass), then count over 2 s.
     await page.waitForTimeout(1500);
     const idle0 = await frameCount();
@@ -555,10 +557,11 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     const progress = await label.textContent();
     const bar = await page.evaluate(() => {
       const p = document.querySelector("#slow progress");
-      return { value: p.value, max: p.max };
+      return { value: p.value, max: p.max, visibility: getComputedStyle(p).visibility };
     });
     assert.match(progress, /^Loading Mat4 Lab… \d+\.\d MB of \d+\.\d MB$/);
     assert.ok(bar.max > 1e6 && bar.value > 0 && bar.value <= bar.max, `the bar: ${JSON.stringify(bar)}`);
+    assert.equal(bar.visibility, "visible", "the bar shows once the download knows its size");
     await waitForWidget(page, "#slow");
     const after = await page.evaluate(() => {
       const el = document.getElementById("slow");

@@ -679,7 +679,12 @@ function reserve(element) {
   const bar = document.createElement("progress");
   bar.className = "mat4lab-progress";
   bar.setAttribute("aria-label", "Mat4 Lab download");
-  css(bar, { width: "min(60%, 20em)" });
+  // Hidden until the download knows its size: an indeterminate bar animates,
+  // and each one repainted the page at every frame while the page waited for
+  // the WebGPU adapter, in the same GPU process (demo page, 5 alternating
+  // cold loads: the wasm request went out at a median 612 instead of 716 ms on
+  // WebGPU, 189 instead of 255 on WebGL2). The label says "Mat4 Lab" meanwhile.
+  css(bar, { width: "min(60%, 20em)", visibility: "hidden" });
   box.append(label, bar);
   const update = () => {
     if (!box.isConnected) {
@@ -694,6 +699,7 @@ function reserve(element) {
         ? `Loading Mat4 Lab… ${megabytes(download.loaded)} of ${megabytes(download.total)}`
         : `Loading Mat4 Lab… ${megabytes(download.loaded)}`;
       if (download.total) {
+        css(bar, { visibility: "visible" });
         bar.max = download.total;
         bar.value = Math.min(download.loaded, download.total);
       }
