@@ -27,6 +27,8 @@
 use mat4lab_core::options::{OptionError, Options};
 use serde_json::Value;
 
+#[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+mod log_once;
 #[cfg(target_arch = "wasm32")]
 mod png_download;
 #[cfg(target_arch = "wasm32")]

@@ -70,11 +70,48 @@ fn set_lost_listener(id: u32, listener: Option<js_sys::Function>) {
 
 static INIT: std::sync::Once = std::sync::Once::new();
 
+/// eframe's console logger, showing each distinct warning once per page (see
+/// `log_once`): the widgets of a page share this instance, so a warning about
+/// the browser or the GPU would otherwise come once per widget.
+struct OncePerPage {
+    inner: eframe::WebLogger,
+    seen: std::sync::Mutex<crate::log_once::Seen>,
+}
+
+impl log::Log for OncePerPage {
+    fn enabled(&self, metadata: &log::Metadata<'_>) -> bool {
+        self.inner.enabled(metadata)
+    }
+
+    fn log(&self, record: &log::Record<'_>) {
+        if !self.inner.enabled(record.metadata()) {
+            return;
+        }
+        let line = format!("{}: {}", record.target(), record.args());
+        // A poisoned lock (a panic while logging) shows everything.
+        let show = self
+            .seen
+            .lock()
+            .map_or(true, |mut seen| seen.show(record.level(), &line));
+        if show {
+            self.inner.log(record);
+        }
+    }
+
+    fn flush(&self) {}
+}
+
 /// Routes `log` to the console and installs the panic hook, once per page.
 fn init_once() {
     INIT.call_once(|| {
         // A second logger can only come from another copy of this crate; keep theirs.
-        if eframe::WebLogger::init(log::LevelFilter::Info).is_err() {
+        let logger = OncePerPage {
+            inner: eframe::WebLogger::new(log::LevelFilter::Info),
+            seen: std::sync::Mutex::new(crate::log_once::Seen::default()),
+        };
+        let installed = log::set_boxed_logger(Box::new(logger))
+            .map(|()| log::set_max_level(log::LevelFilter::Info));
+        if installed.is_err() {
             web_sys::console::warn_1(&"Mat4 Lab: a logger was already installed".into());
         }
         let previous = std::panic::take_hook();
