@@ -62,9 +62,9 @@ const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
 /// rasterization in a CPU profile). Unhinted, a fresh set of fonts laid out
 /// 400 strings in 1.8 ms instead of 3.3 (native, release, a throwaway loop on
 /// epaint alone), and the ten-widget page was drawn about 60 ms sooner on
-/// WebGPU and 40–230 ms sooner on WebGL2 (alternating cold loads). Keeping
-/// DejaVu's own instructions instead was no faster (3.1 ms) and 27 kB gzip
-/// larger. The letters' stems are a little softer at 1×, as on macOS, which
+/// WebGPU and 30–230 ms sooner on WebGL2 (alternating cold loads). Keeping
+/// DejaVu's own instructions instead was barely faster (3.0–3.1 ms against
+/// 3.3) and 27 kB gzip larger. The letters' stems are a little softer at 1×, as on macOS, which
 /// never hints; at 2× and on a projector's large text there is no difference.
 pub fn font_definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::default();

@@ -21,8 +21,11 @@ impl Seen {
     /// Whether a line at `level` with this text (target and message) is shown:
     /// always for errors, else only the first time.
     pub(crate) fn show(&mut self, level: log::Level, line: &str) -> bool {
-        if level == log::Level::Error || self.lines.contains(line) {
-            return level == log::Level::Error;
+        if level == log::Level::Error {
+            return true;
+        }
+        if self.lines.contains(line) {
+            return false;
         }
         if self.lines.len() < MAX_REMEMBERED {
             self.lines.insert(line.to_owned());
