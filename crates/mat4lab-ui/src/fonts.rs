@@ -61,8 +61,10 @@ const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
 /// nine later widgets' starts on the ten-widget page (59 of 125 ms of glyph
 /// rasterization in a CPU profile). Unhinted, a fresh set of fonts laid out
 /// 400 strings in 1.8 ms instead of 3.3 (native, release, a throwaway loop on
-/// epaint alone), and the ten-widget page was drawn about 60 ms sooner on
-/// WebGPU and 30–230 ms sooner on WebGL2 (alternating cold loads). Keeping
+/// epaint alone). On the ten-widget page (alternating cold loads) the nine
+/// later widgets took about 60 ms less on WebGPU, from the first widget's
+/// frame to the last's (medians of 4 pairs: 321 → 265 ms), and the page was
+/// all drawn 30–230 ms sooner on WebGL2 (3 pairs). Keeping
 /// DejaVu's own instructions instead was barely faster (3.0–3.1 ms against
 /// 3.3) and 27 kB gzip larger. The letters' stems are a little softer at 1×, as on macOS, which
 /// never hints; at 2× and on a projector's large text there is no difference.
