@@ -96,10 +96,14 @@ function assertMatrixClose(actual, expected, tol, what) {
 describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   it("the demo page draws every widget and the iframe, with the expected backend and no console errors", TIMEOUT, async () => {
     const { page, log } = await openPage("index.html");
-    for (const id of ["widget-z", "widget-tilted", "widget-api"]) await waitForWidget(page, `#${id}`);
+    await waitForWidget(page, "#widget-z");
+    // The iframe, far below, starts only when it comes near the viewport.
+    const embedFrame = page.frame({ url: /embed\.html/ });
+    assert.equal(await embedFrame.evaluate(() => performance.getEntriesByName("mat4lab start").length), 0, "the iframe below the fold has not started");
+    for (const id of ["widget-tilted", "widget-api"]) await waitForWidget(page, `#${id}`);
+    await page.evaluate(() => document.getElementById("embed").scrollIntoView({ block: "center" }));
     const frame = page.frameLocator("#embed");
     await frame.locator("#mat4lab canvas").waitFor({ timeout: 60_000 });
-    const embedFrame = page.frame({ url: /embed\.html/ });
     await embedFrame.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
     await page.waitForTimeout(300);
 

@@ -348,6 +348,42 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.close();
   });
 
+  it("an iframe (embed.html) further down the page starts when scrolled near, like an inline widget; ?lazy=false starts at once", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    await page.evaluate(() => {
+      const main = document.getElementById("sandbox");
+      const spacer = document.createElement("div");
+      spacer.style.setProperty("height", "3000px");
+      const frame = (id, query) => {
+        const f = document.createElement("iframe");
+        f.id = id;
+        f.src = `embed.html?${query}`;
+        f.width = "640";
+        f.height = "420";
+        return f;
+      };
+      const spacer2 = spacer.cloneNode();
+      main.append(spacer, frame("lazy", "lesson=basis&persist=false"), spacer2, frame("eager", "lesson=multiply&persist=false&lazy=false"));
+    });
+    const inner = (lesson) => page.frames().find((f) => f.url().includes(`embed.html?lesson=${lesson}`));
+    await page.waitForFunction(() => [...document.querySelectorAll("iframe")].every((f) => f.contentDocument?.readyState === "complete"), null, { timeout: 30_000 });
+    const eager = inner("multiply");
+    await eager.waitForFunction(() => document.getElementById("mat4lab").mat4lab !== undefined, null, { timeout: 60_000 });
+    await page.waitForTimeout(1000);
+    const lazy = inner("basis");
+    const waiting = await lazy.evaluate(() => {
+      const el = document.getElementById("mat4lab");
+      return { started: !!el.mat4lab, canvas: !!el.querySelector("canvas"), marks: performance.getEntriesByName("mat4lab start").length };
+    });
+    assert.deepEqual(waiting, { started: false, canvas: false, marks: 0 }, "the iframe 3000 px below the viewport has not started");
+    assert.equal(await eager.evaluate(() => performance.getEntriesByName("mat4lab start").length), 1, "the lazy=false iframe, further down still, started at once");
+    await page.evaluate(() => document.getElementById("lazy").scrollIntoView({ block: "center" }));
+    await lazy.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    assert.equal(await lazy.evaluate(() => document.getElementById("mat4lab").mat4lab.state().lesson), "basis", "scrolled near, it starts and draws");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
   it("a hidden page (document.visibilityState) draws nothing and requests no frames; shown again, it animates", TIMEOUT, async () => {
     // Headless Chromium never hides a tab, so the test hides it: document.hidden
     // and visibilityState read a flag, and a visibilitychange event is sent.
@@ -612,6 +648,8 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
     assert.equal(ids.length, 6, "one widget per lesson");
     for (const id of ids) await waitForWidget(page, `#${id}`);
+    // The iframe starts, like the inline widgets, when it scrolls near the viewport.
+    await page.evaluate(() => document.querySelector("iframe").scrollIntoView({ block: "center" }));
     const iframe = page.frame({ url: /embed\.html/ });
     await iframe.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
     measurements.course_all_rendered_ms = Date.now() - started;

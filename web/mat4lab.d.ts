@@ -48,7 +48,9 @@ export interface Mat4LabOptions {
   persist?: boolean | "true" | "false";
   /**
    * Loader only: start when the element scrolls near the viewport. Default true
-   * for auto-mounted elements (`data-lazy="false"` starts at once), false for mount().
+   * for auto-mounted elements (`data-lazy="false"` starts at once) and for
+   * mountFromQuery() (so embed.html: `?lazy=false`), false for mount(). In an
+   * iframe, "near the viewport" means near the top page's viewport too.
    */
   lazy?: boolean | "true" | "false";
 }
@@ -147,6 +149,7 @@ export function mount(element: Element | string, options?: Mat4LabOptions): Prom
 /**
  * Like `mount()`, with options from a query string (`"?lesson=axis-angle&angle=30deg"`),
  * parsed as text; or a share link's `"?state=…"` (see `shareLink()`), read exactly.
+ * Lazy unless the query says `lazy=false`.
  */
 export function mountFromQuery(element: Element | string, query?: string): Promise<Mat4LabWidget>;
 

@@ -607,10 +607,21 @@ const nearViewport =
  * such a widget just starts a little early.
  */
 function nearViewportNow(element) {
-  const r = element.getBoundingClientRect();
-  if (r.width === 0 && r.height === 0) return false;
   const m = NEAR_MARGIN_PX;
-  return r.bottom >= -m && r.right >= -m && r.top <= window.innerHeight + m && r.left <= window.innerWidth + m;
+  let win = window;
+  for (let el = element; ; ) {
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) return false;
+    if (!(r.bottom >= -m && r.right >= -m && r.top <= win.innerHeight + m && r.left <= win.innerWidth + m)) return false;
+    if (win.parent === win) return true;
+    // In an iframe, the iframe must be near its page's viewport too: an iframe
+    // further down a course page waits like an inline widget would. A
+    // cross-origin page hides the iframe element (null): the observer decides,
+    // since it sees the top page's viewport.
+    el = win.frameElement;
+    if (!el) return false;
+    win = win.parent;
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -882,6 +893,7 @@ function splitOptions(options) {
 function splitQuery(query) {
   const kept = [];
   let persist = true;
+  let lazy = true;
   let animate = false;
   let state = false;
   for (const pair of String(query).replace(/^\?/, "").split("&")) {
@@ -897,13 +909,16 @@ function splitQuery(query) {
       persist = flag(decodeURIComponent(rest.join("=")), true);
       continue;
     }
-    if (key === "lazy") continue;
+    if (key === "lazy") {
+      lazy = flag(decodeURIComponent(rest.join("=")), true);
+      continue;
+    }
     animate ||= key === "animate";
     state ||= key === "state";
     kept.push(pair);
   }
   if (!animate && !state && prefersReducedMotion()) kept.push("animate=false");
-  return { query: kept.length ? `?${kept.join("&")}` : "", persist };
+  return { query: kept.length ? `?${kept.join("&")}` : "", persist, lazy };
 }
 
 function storageKey(element, extra = "") {
@@ -1502,10 +1517,18 @@ export async function mount(element, options = {}) {
 
 /**
  * Like mount(), with the options of a query string (`"?lesson=axis-angle&angle=30deg"`),
- * parsed by the same rules as data-* attributes. Used by embed.html.
+ * parsed by the same rules as data-* attributes: lazy unless `lazy=false`.
+ * Used by embed.html.
  */
-export function mountFromQuery(element, query = location.search) {
+export async function mountFromQuery(element, query = location.search) {
+  if (typeof element === "string") element = document.querySelector(element);
   const split = splitQuery(query);
+  // Lazy unless `lazy=false`: an iframe further down a course page starts when
+  // it comes near the page's viewport, like an inline widget (nearViewportNow()).
+  if (split.lazy && element instanceof Element) {
+    reserve(element);
+    await whenNearViewport(element);
+  }
   return mountWith(element, { query: split.query }, split.persist, (glue, canvas) => glue.startFromQuery(canvas, split.query));
 }
 
