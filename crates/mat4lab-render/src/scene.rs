@@ -120,6 +120,11 @@ struct GpuMesh {
     vertex_buffer: wgpu::Buffer,
     index_buffer: wgpu::Buffer,
     index_count: u32,
+    /// The indices in `index_buffer`. The turning arc is rebuilt every frame,
+    /// but its indices only change when its number of segments does (every few
+    /// frames), so they are written only then: one `writeBuffer` call less per
+    /// frame in the browser.
+    indices: Vec<u32>,
 }
 
 impl GpuMesh {
@@ -139,6 +144,7 @@ impl GpuMesh {
             vertex_buffer,
             index_buffer,
             index_count: mesh.index_count(),
+            indices: mesh.indices.clone(),
         }
     }
 
@@ -151,9 +157,22 @@ impl GpuMesh {
             *self = Self::new(device, self.label, mesh);
             return;
         }
-        queue.write_buffer(&self.vertex_buffer, 0, vertices);
-        queue.write_buffer(&self.index_buffer, 0, indices);
+        if !vertices.is_empty() {
+            queue.write_buffer(&self.vertex_buffer, 0, vertices);
+        }
+        if mesh.indices != self.indices {
+            if !indices.is_empty() {
+                queue.write_buffer(&self.index_buffer, 0, indices);
+            }
+            self.indices.clone_from(&mesh.indices);
+        }
         self.index_count = mesh.index_count();
+    }
+
+    /// Sets this mesh's buffers on `pass`, for draws of its index ranges.
+    fn bind<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>) {
+        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>, indices: std::ops::Range<u32>) {
@@ -510,14 +529,17 @@ impl SceneRenderer {
             .draw(&mut pass, 0..self.world_mesh.index_count);
         self.arc_mesh.draw(&mut pass, 0..self.arc_mesh.index_count);
         pass.set_bind_group(0, &self.model_binding.bind_group, &[]);
-        self.model_mesh
-            .draw(&mut pass, 0..self.model_mesh.index_count);
+        // The model and its ghost draw from the same buffers, bound once (they
+        // stay bound across the pipeline change).
+        self.model_mesh.bind(&mut pass);
+        if self.model_mesh.index_count > 0 {
+            pass.draw_indexed(0..self.model_mesh.index_count, 0, 0..1);
+        }
         // Then the translucent ghost: depth-tested against the opaque scene, not writing depth.
-        if params.show_ghost {
+        if params.show_ghost && self.model_body_index_count > 0 {
             pass.set_pipeline(&self.ghost_pipeline);
             pass.set_bind_group(0, &self.ghost_binding.bind_group, &[]);
-            self.model_mesh
-                .draw(&mut pass, 0..self.model_body_index_count);
+            pass.draw_indexed(0..self.model_body_index_count, 0, 0..1);
         }
     }
 

@@ -85,3 +85,28 @@ fn zero_size_is_an_error() {
         .expect_err("a zero width");
     assert!(error.to_string().contains("0x10"), "{error}");
 }
+
+#[test]
+fn a_turning_arc_renders_as_a_fresh_renderer_would_at_each_angle() {
+    // One renderer through a turn (the arc is rebuilt each frame; its indices
+    // are written only when its number of segments changes) against a fresh
+    // renderer for each angle: the same image, byte for byte.
+    let turning = mat4lab_render::Headless::lavapipe().expect("lavapipe");
+    for angle_deg in [30.0, 31.0, 33.5, 90.0, 200.0, 359.0, -60.0, -61.0, 30.0] {
+        let params = axis_angle_scene(DVec3::new(0.3, 1.0, 0.2), angle_deg);
+        let after_turn = turning.render_image(SIZE, &params).expect("render");
+        let fresh = mat4lab_render::Headless::lavapipe()
+            .expect("lavapipe")
+            .render_image(SIZE, &params)
+            .expect("render");
+        let differing = after_turn
+            .pixels()
+            .zip(fresh.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!(
+            differing, 0,
+            "{angle_deg}°: pixels that differ from a fresh render"
+        );
+    }
+}

@@ -115,14 +115,7 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
             None => frame,
         };
         frame.show(ui, |ui| {
-            let numbers: Vec<Vec<NumberText>> = rows
-                .iter()
-                .map(|row| {
-                    row.iter()
-                        .map(|v| number_text(ui, format_entry(*v)))
-                        .collect()
-                })
-                .collect();
+            let numbers = numbers_text(ui, rows);
             // Every column as wide as its widest number, at least 44 points.
             let widths: Vec<f32> = (0..C)
                 .map(|j| numbers.iter().fold(44.0_f32, |w, row| w.max(row[j].size.x)))
@@ -190,25 +183,47 @@ struct NumberText {
     size: egui::Vec2,
 }
 
-/// Lays out `text` in the monospace font, one character at a time.
+/// Lays out the entries of `rows` in the monospace font, one character at a time.
 ///
-/// The text is painted from one galley per character. A whole-number galley
+/// Each number is painted from one galley per character. A whole-number galley
 /// would be laid out (shaped) again whenever the number changes, which is every
 /// frame while a lesson animates: with a dozen grids that was the largest part
 /// of a frame's UI time in the browser. The font is monospace, so placing the
-/// characters side by side is what shaping would do.
-fn number_text(ui: &Ui, text: String) -> NumberText {
+/// characters side by side is what shaping would do. A grid asks egui's galley
+/// cache once per distinct character (a dozen: digits, sign, point), not once
+/// per character shown.
+fn numbers_text<const R: usize, const C: usize>(
+    ui: &Ui,
+    rows: &[[f64; C]; R],
+) -> Vec<Vec<NumberText>> {
     let font_id = egui::TextStyle::Monospace.resolve(ui.style());
     let color = ui.visuals().text_color();
-    let glyphs: Vec<std::sync::Arc<egui::Galley>> = ui.ctx().fonts_mut(|fonts| {
-        text.chars()
-            .map(|c| fonts.layout_no_wrap(c.to_string(), font_id.clone(), color))
+    let mut table: Vec<(char, std::sync::Arc<egui::Galley>)> = Vec::new();
+    ui.ctx().fonts_mut(|fonts| {
+        let mut glyph = |c: char| {
+            if let Some((_, g)) = table.iter().find(|(k, _)| *k == c) {
+                return g.clone();
+            }
+            let g = fonts.layout_no_wrap(c.to_string(), font_id.clone(), color);
+            table.push((c, g.clone()));
+            g
+        };
+        rows.iter()
+            .map(|row| {
+                row.iter()
+                    .map(|v| {
+                        let text = format_entry(*v);
+                        let glyphs: Vec<std::sync::Arc<egui::Galley>> =
+                            text.chars().map(&mut glyph).collect();
+                        let size = glyphs.iter().fold(egui::Vec2::ZERO, |size, g| {
+                            egui::vec2(size.x + g.size().x, size.y.max(g.size().y))
+                        });
+                        NumberText { text, glyphs, size }
+                    })
+                    .collect()
+            })
             .collect()
-    });
-    let size = glyphs.iter().fold(egui::Vec2::ZERO, |size, g| {
-        egui::vec2(size.x + g.size().x, size.y.max(g.size().y))
-    });
-    NumberText { text, glyphs, size }
+    })
 }
 
 /// One cell `width` wide holding `number`, right-aligned; returns the cell's
