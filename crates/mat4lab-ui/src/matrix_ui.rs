@@ -240,16 +240,56 @@ fn number_cell(ui: &mut Ui, number: &NumberText, width: f32) -> (egui::Response,
         ),
         text_size,
     );
-    if ui.is_rect_visible(rect) {
-        let mut x = text_rect.left();
-        for glyph in &number.glyphs {
-            let width = glyph.size().x;
-            ui.painter()
-                .galley(egui::pos2(x, text_rect.top()), glyph.clone(), color);
-            x += width;
-        }
+    if ui.is_rect_visible(rect)
+        && let Some(galley) = joined_galley(number, text_rect.left(), ui.pixels_per_point())
+    {
+        ui.painter().galley(text_rect.left_top(), galley, color);
     }
     (response, text_rect)
+}
+
+/// The characters of `number` as one galley to paint at x = `left`: one shape
+/// instead of one per character (a third of the shapes of an animating
+/// axis-angle frame, each tessellated, counted and clipped on its own).
+///
+/// Each character lands where painting its own galley at its place would put
+/// it: epaint rounds a galley's position to a pixel, so each character's offset
+/// is its rounded position minus the rounded `left`. `Galley` has a field
+/// private to epaint, so the joined galley starts as a copy of the first
+/// character's; its text (the first character) is only used to say whether
+/// it is empty.
+fn joined_galley(number: &NumberText, left: f32, ppp: f32) -> Option<std::sync::Arc<egui::Galley>> {
+    let (first, rest) = number.glyphs.split_first()?;
+    if rest.is_empty() {
+        return Some(first.clone());
+    }
+    let round = |x: f32| (x * ppp).round() / ppp;
+    let mut joined = egui::Galley::clone(first);
+    joined.rows.clear();
+    joined.num_vertices = 0;
+    joined.num_indices = 0;
+    let mut mesh_bounds = egui::Rect::NOTHING;
+    let mut x = left;
+    for glyph in &number.glyphs {
+        let offset = egui::vec2(round(x) - round(left), 0.0);
+        joined.rows.extend(
+            glyph
+                .rows
+                .iter()
+                .map(|placed| egui::epaint::text::PlacedRow {
+                    pos: placed.pos + offset,
+                    row: placed.row.clone(),
+                    ends_with_newline: false,
+                }),
+        );
+        mesh_bounds = mesh_bounds.union(glyph.mesh_bounds.translate(offset));
+        joined.num_vertices += glyph.num_vertices;
+        joined.num_indices += glyph.num_indices;
+        x += glyph.size().x;
+    }
+    joined.rect = egui::Rect::from_min_size(first.rect.min, number.size);
+    joined.mesh_bounds = mesh_bounds;
+    Some(std::sync::Arc::new(joined))
 }
 
 /// Shows an editable matrix: one [`ParsedField`] per entry, each with the
