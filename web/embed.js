@@ -3,4 +3,5 @@
 import { mountFromQuery } from "./mat4lab.js";
 
 // A start failure is already shown in the element and logged; nothing more to do here.
-mountFromQuery(document.getElementById("mat4lab"), location.search).catch(() => {});
+// Lazy (unless the query says lazy=false): the iframe may sit far down its page.
+mountFromQuery(document.getElementById("mat4lab"), location.search, { lazy: true }).catch(() => {});

@@ -49,7 +49,7 @@ export interface Mat4LabOptions {
   /**
    * Loader only: start when the element scrolls near the viewport. Default true
    * for auto-mounted elements (`data-lazy="false"` starts at once) and for
-   * mountFromQuery() (so embed.html: `?lazy=false`), false for mount(). In an
+   * embed.html (`?lazy=false`), false for mount() and mountFromQuery(). In an
    * iframe, "near the viewport" means near the top page's viewport too.
    */
   lazy?: boolean | "true" | "false";
@@ -149,9 +149,10 @@ export function mount(element: Element | string, options?: Mat4LabOptions): Prom
 /**
  * Like `mount()`, with options from a query string (`"?lesson=axis-angle&angle=30deg"`),
  * parsed as text; or a share link's `"?state=…"` (see `shareLink()`), read exactly.
- * Lazy unless the query says `lazy=false`.
+ * Starts at once unless the query says `lazy=true`, or `defaults.lazy` is
+ * true and the query says nothing (embed.html passes `{ lazy: true }`).
  */
-export function mountFromQuery(element: Element | string, query?: string): Promise<Mat4LabWidget>;
+export function mountFromQuery(element: Element | string, query?: string, defaults?: { lazy?: boolean }): Promise<Mat4LabWidget>;
 
 /**
  * Mounts every `[data-mat4lab]` element under `root` that has no widget yet, each

@@ -890,10 +890,10 @@ function splitOptions(options) {
 }
 
 /** The same for a query string: the loader's keys are taken out of it. */
-function splitQuery(query) {
+function splitQuery(query, lazyByDefault = false) {
   const kept = [];
   let persist = true;
-  let lazy = true;
+  let lazy = lazyByDefault;
   let animate = false;
   let state = false;
   for (const pair of String(query).replace(/^\?/, "").split("&")) {
@@ -910,7 +910,7 @@ function splitQuery(query) {
       continue;
     }
     if (key === "lazy") {
-      lazy = flag(decodeURIComponent(rest.join("=")), true);
+      lazy = flag(decodeURIComponent(rest.join("=")), lazyByDefault);
       continue;
     }
     animate ||= key === "animate";
@@ -1517,14 +1517,14 @@ export async function mount(element, options = {}) {
 
 /**
  * Like mount(), with the options of a query string (`"?lesson=axis-angle&angle=30deg"`),
- * parsed by the same rules as data-* attributes: lazy unless `lazy=false`.
- * Used by embed.html.
+ * parsed by the same rules as data-* attributes. Starts at once unless the
+ * query says `lazy=true`, or `defaults.lazy` is true and the query says
+ * nothing: embed.html passes that, so an iframe further down a course page
+ * starts when it comes near the page's viewport (nearViewportNow()).
  */
-export async function mountFromQuery(element, query = location.search) {
+export async function mountFromQuery(element, query = location.search, defaults = {}) {
   if (typeof element === "string") element = document.querySelector(element);
-  const split = splitQuery(query);
-  // Lazy unless `lazy=false`: an iframe further down a course page starts when
-  // it comes near the page's viewport, like an inline widget (nearViewportNow()).
+  const split = splitQuery(query, flag(defaults?.lazy, false));
   if (split.lazy && element instanceof Element) {
     reserve(element);
     await whenNearViewport(element);
