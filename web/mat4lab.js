@@ -1432,8 +1432,13 @@ class Mat4LabWidget {
   }
 }
 
-async function mountWith(element, author, persist, starter) {
+async function mountWith(element, author, persist, lazy, starter) {
   if (typeof element === "string") element = document.querySelector(element);
+  // A lazy widget keeps its place (reserve()) until it comes near the viewport.
+  if (lazy && element instanceof Element) {
+    reserve(element);
+    await whenNearViewport(element);
+  }
   let canvas = prepare(element);
   let w, inst;
   /** Ends this widget's start turn (see startTurn()). */
@@ -1506,13 +1511,8 @@ function whenNearViewport(element) {
  * run at all, e.g. without WebGPU and WebGL2.
  */
 export async function mount(element, options = {}) {
-  if (typeof element === "string") element = document.querySelector(element);
   const { core, persist, lazy } = splitOptions(options);
-  if (lazy && element instanceof Element) {
-    reserve(element);
-    await whenNearViewport(element);
-  }
-  return mountWith(element, { options: core }, persist, (glue, canvas) => glue.start(canvas, core));
+  return mountWith(element, { options: core }, persist, lazy, (glue, canvas) => glue.start(canvas, core));
 }
 
 /**
@@ -1522,14 +1522,9 @@ export async function mount(element, options = {}) {
  * nothing: embed.html passes that, so an iframe further down a course page
  * starts when it comes near the page's viewport (nearViewportNow()).
  */
-export async function mountFromQuery(element, query = location.search, defaults = {}) {
-  if (typeof element === "string") element = document.querySelector(element);
+export function mountFromQuery(element, query = location.search, defaults = {}) {
   const split = splitQuery(query, flag(defaults?.lazy, false));
-  if (split.lazy && element instanceof Element) {
-    reserve(element);
-    await whenNearViewport(element);
-  }
-  return mountWith(element, { query: split.query }, split.persist, (glue, canvas) => glue.startFromQuery(canvas, split.query));
+  return mountWith(element, { query: split.query }, split.persist, split.lazy, (glue, canvas) => glue.startFromQuery(canvas, split.query));
 }
 
 /**

@@ -119,7 +119,6 @@ struct GpuMesh {
     label: &'static str,
     vertex_buffer: wgpu::Buffer,
     index_buffer: wgpu::Buffer,
-    index_count: u32,
     /// The indices in `index_buffer`. The turning arc is rebuilt every frame,
     /// but its indices only change when its number of segments does (every few
     /// frames), so they are written only then: one `writeBuffer` call less per
@@ -143,7 +142,6 @@ impl GpuMesh {
             label,
             vertex_buffer,
             index_buffer,
-            index_count: mesh.index_count(),
             indices: mesh.indices.clone(),
         }
     }
@@ -157,16 +155,15 @@ impl GpuMesh {
             *self = Self::new(device, self.label, mesh);
             return;
         }
-        if !vertices.is_empty() {
-            queue.write_buffer(&self.vertex_buffer, 0, vertices);
-        }
+        queue.write_buffer(&self.vertex_buffer, 0, vertices);
         if mesh.indices != self.indices {
-            if !indices.is_empty() {
-                queue.write_buffer(&self.index_buffer, 0, indices);
-            }
+            queue.write_buffer(&self.index_buffer, 0, indices);
             self.indices.clone_from(&mesh.indices);
         }
-        self.index_count = mesh.index_count();
+    }
+
+    fn index_count(&self) -> u32 {
+        self.indices.len() as u32
     }
 
     /// Sets this mesh's buffers on `pass`, for draws of its index ranges.
@@ -526,14 +523,15 @@ impl SceneRenderer {
         pass.set_pipeline(&self.opaque_pipeline);
         pass.set_bind_group(0, &self.world_binding.bind_group, &[]);
         self.world_mesh
-            .draw(&mut pass, 0..self.world_mesh.index_count);
-        self.arc_mesh.draw(&mut pass, 0..self.arc_mesh.index_count);
+            .draw(&mut pass, 0..self.world_mesh.index_count());
+        self.arc_mesh
+            .draw(&mut pass, 0..self.arc_mesh.index_count());
         pass.set_bind_group(0, &self.model_binding.bind_group, &[]);
         // The model and its ghost draw from the same buffers, bound once (they
         // stay bound across the pipeline change).
         self.model_mesh.bind(&mut pass);
-        if self.model_mesh.index_count > 0 {
-            pass.draw_indexed(0..self.model_mesh.index_count, 0, 0..1);
+        if self.model_mesh.index_count() > 0 {
+            pass.draw_indexed(0..self.model_mesh.index_count(), 0, 0..1);
         }
         // Then the translucent ghost: depth-tested against the opaque scene, not writing depth.
         if params.show_ghost && self.model_body_index_count > 0 {

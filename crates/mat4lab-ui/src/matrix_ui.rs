@@ -183,15 +183,16 @@ struct NumberText {
     size: egui::Vec2,
 }
 
-/// Lays out the entries of `rows` in the monospace font, one character at a time.
+/// Lays out the entries of `rows` in the monospace font, one character at a time
+/// (each number is then painted as one galley joined from them, see
+/// [`joined_galley`]).
 ///
-/// Each number is painted from one galley per character. A whole-number galley
-/// would be laid out (shaped) again whenever the number changes, which is every
-/// frame while a lesson animates: with a dozen grids that was the largest part
-/// of a frame's UI time in the browser. The font is monospace, so placing the
-/// characters side by side is what shaping would do. A grid asks egui's galley
-/// cache once per distinct character (a dozen: digits, sign, point), not once
-/// per character shown.
+/// A galley laid out from the whole number would be shaped again whenever the
+/// number changes, which is every frame while a lesson animates: with a dozen
+/// grids that was the largest part of a frame's UI time in the browser. The
+/// font is monospace, so placing the characters side by side is what shaping
+/// would do. A grid asks egui's galley cache once per distinct character (a
+/// dozen: digits, sign, point), not once per character shown.
 fn numbers_text<const R: usize, const C: usize>(
     ui: &Ui,
     rows: &[[f64; C]; R],
@@ -249,8 +250,8 @@ fn number_cell(ui: &mut Ui, number: &NumberText, width: f32) -> (egui::Response,
 }
 
 /// The characters of `number` as one galley to paint at x = `left`: one shape
-/// instead of one per character (a third of the shapes of an animating
-/// axis-angle frame, each tessellated, counted and clipped on its own).
+/// instead of one per character, each of which egui tessellates, counts and
+/// clips on its own.
 ///
 /// Each character lands where painting its own galley at its place would put
 /// it: epaint rounds a galley's position to a pixel, so each character's offset
