@@ -170,6 +170,11 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     } else {
         serde_json::json!({ "error": "skipped (--no-native)" })
     };
+    // Every run's figures, for checking a table or a verdict against them.
+    let raw = crate::target_dir().join("bench-runs.json");
+    let runs_json = serde_json::json!({ "browser": &browser, "native": &native });
+    std::fs::write(&raw, serde_json::to_string_pretty(&runs_json)?)
+        .with_context(|| format!("writing {}", raw.display()))?;
     let mut report = report(runs, &paths, &browser, &native)?;
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
@@ -517,6 +522,21 @@ fn verdict(ok: Option<bool>) -> &'static str {
     }
 }
 
+/// The verdict on a ratio target (`ratio ≤ limit`) from the ratio of the
+/// medians and the median of the run-by-run ratios: "met" when both are
+/// within it, "NOT met" when neither is, "unsettled" when they disagree (then
+/// this machine's noise decides, and a rerun can flip it). Without run-by-run
+/// ratios, the ratio of the medians decides alone.
+fn ratio_verdict(ratio: Option<f64>, by_run: Option<(f64, f64, f64)>, limit: f64) -> &'static str {
+    let Some(ratio) = ratio else {
+        return verdict(None);
+    };
+    match by_run.map(|(_, mid, _)| mid <= limit) {
+        Some(by_run_ok) if by_run_ok != (ratio <= limit) => "unsettled",
+        _ => verdict(Some(ratio <= limit)),
+    }
+}
+
 /// The BENCHMARKS.md text.
 fn report(
     runs: u32,
@@ -683,26 +703,26 @@ fn report(
     writeln!(s, "## Targets (medians)\n")?;
     writeln!(
         s,
-        "The verdict is on the ratio of the medians. \"Run by run\" is the same \
+        "\"Measured\" is the ratio of the medians. \"Run by run\" is the same \
          ratio taken within each run (min / median / max), whose pages load \
          seconds apart: it cancels a floor that drifts between runs, not the \
-         noise of each load.\n"
+         noise of each load. A ratio target is met when both the ratio of the \
+         medians and the median run-by-run ratio are within it, NOT met when \
+         neither is, and unsettled when they disagree: then this machine's \
+         noise decides, and a rerun can flip it.\n"
     )?;
     writeln!(s, "| target | backend | measured | run by run | |")?;
     writeln!(s, "|---|---|---:|---:|---|")?;
     let heavy = median(native, "heavy_ms_per_frame");
     let bare = median(native, "bare_ms_per_frame");
     let native_ratio = heavy.zip(bare).map(|(h, b)| h / b);
+    let native_by_run = paired_ratios(native, "heavy_ms_per_frame", "bare_ms_per_frame");
     writeln!(
         s,
         "| native frame CPU ≤ 1.5 × bare | native | {} | {} | {} |",
         native_ratio.map_or("n/a".to_owned(), |r| format!("{r:.2} ×")),
-        run_by_run(paired_ratios(
-            native,
-            "heavy_ms_per_frame",
-            "bare_ms_per_frame"
-        )),
-        verdict(native_ratio.map(|r| r <= 1.5))
+        run_by_run(native_by_run),
+        ratio_verdict(native_ratio, native_by_run, 1.5)
     )?;
     writeln!(
         s,
@@ -724,53 +744,63 @@ fn report(
         let off = median(b, "offscreen_raf_per_s");
         let fmt =
             |x: Option<f64>, unit: &str| x.map_or("n/a".to_owned(), |x| format!("{x:.2}{unit}"));
-        let paired = |a: &str, bare: &str| run_by_run(paired_ratios(b, a, bare));
+        // (target, measured, run by run, verdict)
+        let ratio_line =
+            |target: &'static str, ratio: Option<f64>, a: &str, floor: &str, limit: f64| {
+                let by_run = paired_ratios(b, a, floor);
+                (
+                    target,
+                    fmt(ratio, " ×"),
+                    run_by_run(by_run),
+                    ratio_verdict(ratio, by_run, limit),
+                )
+            };
         let lines = [
-            (
+            ratio_line(
                 "first frame ≤ 1.25 × bare (demo page)",
-                fmt(first, " ×"),
-                paired("demo_first_frame_ms", "bare_first_frame_ms"),
-                first.map(|r| r <= 1.25),
+                first,
+                "demo_first_frame_ms",
+                "bare_first_frame_ms",
+                1.25,
             ),
-            (
+            ratio_line(
                 "first frame ≤ 1.25 × bare (one-widget page)",
-                fmt(first_one, " ×"),
-                paired("one_first_frame_ms", "bare_first_frame_ms"),
-                first_one.map(|r| r <= 1.25),
+                first_one,
+                "one_first_frame_ms",
+                "bare_first_frame_ms",
+                1.25,
             ),
-            (
+            ratio_line(
                 "main thread per frame ≤ 1.5 × bare",
-                fmt(frame, " ×"),
-                paired(
-                    "heavy_main_thread_ms_per_frame",
-                    "bare_main_thread_ms_per_frame",
-                ),
-                frame.map(|r| r <= 1.5),
+                frame,
+                "heavy_main_thread_ms_per_frame",
+                "bare_main_thread_ms_per_frame",
+                1.5,
             ),
             (
                 "zero frames requested by an idle widget",
                 fmt(idle, " /s"),
                 String::new(),
-                idle.map(|x| x == 0.0),
+                verdict(idle.map(|x| x == 0.0)),
             ),
             (
                 "zero frames requested by an off-screen widget",
                 fmt(off, " /s"),
                 String::new(),
-                off.map(|x| x == 0.0),
+                verdict(off.map(|x| x == 0.0)),
             ),
-            (
+            ratio_line(
                 "ten-widget page ready ≤ 2 × one widget",
-                fmt(ten, " ×"),
-                paired("ten_all_drawn_ms", "one_first_frame_ms"),
-                ten.map(|r| r <= 2.0),
+                ten,
+                "ten_all_drawn_ms",
+                "one_first_frame_ms",
+                2.0,
             ),
         ];
-        for (target, measured, by_run, ok) in lines {
+        for (target, measured, by_run, verdict) in lines {
             writeln!(
                 s,
-                "| {target} | {name} | {measured} | {by_run} | {} |",
-                verdict(ok)
+                "| {target} | {name} | {measured} | {by_run} | {verdict} |"
             )?;
         }
     }
@@ -821,6 +851,28 @@ mod tests {
         assert_eq!(stats(&[3.0, 1.0, 2.0]), Some((1.0, 2.0, 3.0)));
         assert_eq!(stats(&[4.0, 1.0, 2.0, 3.0]), Some((1.0, 2.5, 4.0)));
         assert_eq!(stats(&[f64::NAN]), None);
+    }
+
+    #[test]
+    fn a_ratio_target_is_unsettled_when_medians_and_runs_disagree() {
+        let runs = |mid| Some((0.5, mid, 3.0));
+        assert_eq!(ratio_verdict(Some(1.2), runs(1.1), 1.25), "met");
+        assert_eq!(
+            ratio_verdict(Some(1.25), runs(1.25), 1.25),
+            "met",
+            "the limit is within"
+        );
+        assert_eq!(ratio_verdict(Some(1.3), runs(1.4), 1.25), "NOT met");
+        // The 09:08 run's WebGPU frame: 1.48 × on the medians, 1.73 × run by run.
+        assert_eq!(ratio_verdict(Some(1.48), runs(1.73), 1.5), "unsettled");
+        assert_eq!(ratio_verdict(Some(1.6), runs(1.4), 1.5), "unsettled");
+        assert_eq!(
+            ratio_verdict(Some(1.6), None, 1.5),
+            "NOT met",
+            "medians alone"
+        );
+        assert_eq!(ratio_verdict(Some(1.4), None, 1.5), "met");
+        assert_eq!(ratio_verdict(None, runs(1.0), 1.5), "not measured");
     }
 
     #[test]

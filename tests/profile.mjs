@@ -1,0 +1,227 @@
+// Where the time goes, for BENCHMARKS.md's notes (issue #7): profiles one page
+// of a served site in the same headless Chromium as the tests and the bench.
+// Not a *.test.mjs file: `cargo xtask test` does not run it, and it asserts
+// nothing; it prints tables.
+//
+//   node profile.mjs cpu   <path> [seconds] [warm-up s]   main-thread CPU profile of an
+//                                                         animating page, per frame
+//   node profile.mjs trace <path> [seconds] [warm-up s]   Chrome trace of an animating page:
+//                                                         each busy thread's top slices
+//   node profile.mjs start <path> [loads]                 cold loads: when the first WebGPU
+//                                                         adapter came, the widgets' starts
+//                                                         and first frames
+//
+// MAT4LAB_GPU picks the backend (webgpu, webgl2) and MAT4LAB_URL the site, as
+// for the tests. The bench pages (bench/heavy.html, bench/ten.html, bare/) are
+// in the site `cargo xtask bench` builds, target/bench-site/; serve it with e.g.
+// `python3 -m http.server -d target/bench-site 8091`. For Rust function names,
+// build with `MAT4LAB_WASM_NAMES=1 cargo xtask build` and serve dist/ with
+// target/bench-site/bench and bare copied in (such a build skips wasm-opt, so
+// do not take its times for the bench's).
+
+import { launch, BASE, GPU } from "./lib.mjs";
+
+const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
+const USAGE = "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start <path> [loads]";
+
+/** Widgets (or the bare app) of the page, and whether each has drawn. */
+const ALL_DRAWN = () => {
+  const widgets = [...document.querySelectorAll("[data-mat4lab], .widget")];
+  if (widgets.length > 0) return widgets.every((el) => el.mat4lab?.firstFrameMs !== undefined);
+  const bare = document.querySelector("#app");
+  return bare?.bare?.firstFrameMs() !== undefined;
+};
+
+/** Counts requestAnimationFrame calls (eframe asks for one per frame) in `window.__raf`. */
+const COUNT_RAF = () => {
+  window.__raf = 0;
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) => {
+    window.__raf += 1;
+    return raf(cb);
+  };
+};
+
+/** Records when this document's first `requestAdapter()` resolved (ms since navigation). */
+const TIME_ADAPTER = () => {
+  if (!navigator.gpu) return;
+  const request = navigator.gpu.requestAdapter.bind(navigator.gpu);
+  navigator.gpu.requestAdapter = (...args) =>
+    request(...args).then((adapter) => {
+      window.__adapterMs ??= performance.now();
+      return adapter;
+    });
+};
+
+async function openPage(browser, initScripts = []) {
+  const page = await browser.context.newPage();
+  // The bench's viewport: every widget of bench/ten.html is on screen.
+  await page.setViewportSize({ width: 1240, height: 2200 });
+  for (const script of initScripts) await page.addInitScript(script);
+  return page;
+}
+
+/** `rows` ([name, value]) as right-aligned values, the largest `n` first. */
+function table(rows, n, digits) {
+  return [...rows]
+    .sort((a, b) => b[1] - a[1])
+    .slice(0, n)
+    .map(([name, v]) => `${v.toFixed(digits).padStart(9)}  ${name.slice(0, 150)}`)
+    .join("\n");
+}
+
+const label = (frame) =>
+  (frame.functionName || `(${frame.url.split("/").pop() || "native"})`).replace(/::h[0-9a-f]{16}\b/, "");
+
+/** Self and total time (ms) per function name of a CDP CPU profile. */
+function profileTimes(profile) {
+  const byId = new Map(profile.nodes.map((n) => [n.id, n]));
+  const parent = new Map();
+  for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
+  const sampled = new Map();
+  profile.samples.forEach((id, i) => sampled.set(id, (sampled.get(id) ?? 0) + (profile.timeDeltas[i] ?? 0) / 1000));
+  const self = new Map();
+  const total = new Map();
+  for (const [id, ms] of sampled) {
+    const name = label(byId.get(id).callFrame);
+    self.set(name, (self.get(name) ?? 0) + ms);
+    // A recursive function counts once per sample.
+    const seen = new Set();
+    for (let p = id; p !== undefined; p = parent.get(p)) {
+      const n = label(byId.get(p).callFrame);
+      if (seen.has(n)) continue;
+      seen.add(n);
+      total.set(n, (total.get(n) ?? 0) + ms);
+    }
+  }
+  for (const m of [self, total]) for (const k of ["(idle)", "(root)"]) m.delete(k);
+  return { self, total };
+}
+
+async function cpu(seconds = 4, warm = 7) {
+  const browser = await launch(GPU);
+  try {
+    const page = await openPage(browser, [COUNT_RAF]);
+    await page.goto(BASE + path);
+    await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+    await page.waitForTimeout(warm * 1000);
+    const cdp = await browser.context.newCDPSession(page);
+    await cdp.send("Profiler.enable");
+    await cdp.send("Profiler.setSamplingInterval", { interval: 100 });
+    const before = await page.evaluate(() => window.__raf);
+    await cdp.send("Profiler.start");
+    await page.waitForTimeout(seconds * 1000);
+    const { profile } = await cdp.send("Profiler.stop");
+    const frames = (await page.evaluate(() => window.__raf)) - before;
+    const { self, total } = profileTimes(profile);
+    const busy = [...self.values()].reduce((a, b) => a + b, 0);
+    const perFrame = (m) => [...m].map(([k, v]) => [k, v / frames]);
+    console.log(
+      `${path} on ${GPU}: ${frames} frames in ${seconds} s; main thread busy ${(busy / frames).toFixed(2)} ms a frame ` +
+        `("(program)" is the browser's own work, outside JS and wasm: ${((self.get("(program)") ?? 0) / frames).toFixed(2)} ms)`,
+    );
+    console.log("\n-- self time, ms a frame\n" + table(perFrame(self), 40, 3));
+    console.log("\n-- total time (with callees), ms a frame\n" + table(perFrame(total), 60, 3));
+  } finally {
+    await browser.close();
+  }
+}
+
+/** Per thread: the self time (ms) of each slice name, from a trace's complete events. */
+function traceTimes(events) {
+  const names = new Map();
+  for (const e of events) if (e.ph === "M" && e.name === "thread_name") names.set(`${e.pid}:${e.tid}`, e.args.name);
+  const byThread = new Map();
+  for (const e of events) {
+    if (e.ph !== "X" || e.dur === undefined) continue;
+    const k = `${e.pid}:${e.tid}`;
+    if (!byThread.has(k)) byThread.set(k, []);
+    byThread.get(k).push(e);
+  }
+  const threads = [];
+  for (const [k, slices] of byThread) {
+    slices.sort((a, b) => a.ts - b.ts || b.dur - a.dur);
+    const open = [];
+    const self = new Map();
+    let busy = 0;
+    for (const e of slices) {
+      while (open.length && open.at(-1).ts + open.at(-1).dur <= e.ts) open.pop();
+      if (open.length) self.set(open.at(-1).name, (self.get(open.at(-1).name) ?? 0) - e.dur / 1000);
+      else busy += e.dur / 1000;
+      self.set(e.name, (self.get(e.name) ?? 0) + e.dur / 1000);
+      open.push(e);
+    }
+    threads.push({ name: names.get(k) ?? k, busy, self });
+  }
+  return threads.sort((a, b) => b.busy - a.busy);
+}
+
+const TRACE_CATEGORIES = [
+  "toplevel", "devtools.timeline", "blink", "cc", "viz", "gpu", "gpu.angle", "webgl", "v8",
+  "disabled-by-default-gpu.service",
+];
+
+async function trace(seconds = 2, warm = 6) {
+  const browser = await launch(GPU);
+  try {
+    const page = await openPage(browser, [COUNT_RAF]);
+    await page.goto(BASE + path);
+    await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+    await page.waitForTimeout(warm * 1000);
+    const cdp = await browser.context.newCDPSession(page);
+    const events = [];
+    cdp.on("Tracing.dataCollected", (d) => events.push(...d.value));
+    const complete = new Promise((resolve) => cdp.once("Tracing.tracingComplete", resolve));
+    const before = await page.evaluate(() => window.__raf);
+    await cdp.send("Tracing.start", { traceConfig: { includedCategories: TRACE_CATEGORIES }, transferMode: "ReportEvents" });
+    await page.waitForTimeout(seconds * 1000);
+    await cdp.send("Tracing.end");
+    await complete;
+    const frames = (await page.evaluate(() => window.__raf)) - before;
+    console.log(`${path} on ${GPU}: about ${frames} frames in ${seconds} s (the trace's own cost included)`);
+    for (const t of traceTimes(events).filter((t) => t.busy >= 20 * seconds)) {
+      console.log(`\n-- ${t.name}: busy ${t.busy.toFixed(0)} ms; self time of its slices (ms)\n${table(t.self, 15, 1)}`);
+    }
+  } finally {
+    await browser.close();
+  }
+}
+
+async function start(loads = 5) {
+  for (let i = 0; i < loads; i++) {
+    const browser = await launch(GPU);
+    try {
+      const page = await openPage(browser, [TIME_ADAPTER]);
+      await page.goto(BASE + path);
+      await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+      const r = await page.evaluate(() => ({
+        domContentLoaded: performance.getEntriesByType("navigation")[0]?.domContentLoadedEventEnd,
+        adapter: window.__adapterMs,
+        wasm: performance.getEntriesByType("resource").find((e) => e.name.endsWith(".wasm")),
+        starts: performance.getEntriesByName("mat4lab start").map((m) => m.startTime),
+        firstFrames: [...document.querySelectorAll("[data-mat4lab], .widget")].map((el) => el.mat4lab?.firstFrameMs),
+      }));
+      const ms = (x) => (x === undefined ? "-" : x.toFixed(0));
+      console.log(
+        `load ${i + 1}: DOMContentLoaded ${ms(r.domContentLoaded)}, first adapter ${ms(r.adapter)}, ` +
+          `wasm ${ms(r.wasm?.startTime)}-${ms(r.wasm?.responseEnd)}, starts ${r.starts.map(ms).join(" ")}, ` +
+          `first frames ${r.firstFrames.map(ms).join(" ")} (ms from navigation)`,
+      );
+    } finally {
+      await browser.close();
+    }
+  }
+}
+
+const numbers = rest.map(Number);
+if (numbers.some((n) => !Number.isFinite(n) || n <= 0)) {
+  console.error(`${USAGE}\n(the numbers must be positive, got: ${rest.join(" ")})`);
+  process.exit(2);
+}
+if (mode === "cpu") await cpu(...numbers);
+else if (mode === "trace") await trace(...numbers);
+else if (mode === "start") await start(...numbers);
+else {
+  console.error(USAGE);
+  process.exit(2);
+}
