@@ -384,6 +384,57 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.close();
   });
 
+  it("a widget that starts takes no keyboard focus: the field the reader types in keeps it (mount(), a lazy data-* widget, an iframe); a click still focuses the widget", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    await page.evaluate(() => {
+      const answer = document.createElement("input");
+      answer.id = "answer";
+      window.__blurs = 0;
+      answer.addEventListener("blur", () => window.__blurs++);
+      document.getElementById("sandbox").append(answer);
+    });
+    await page.focus("#answer");
+    await page.keyboard.type("ab");
+    // Three starts while the reader is in the field: at once, lazily on scroll, in an iframe.
+    await page.evaluate(async () => {
+      const { mount, autoMount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const now = document.createElement("div");
+      now.id = "now";
+      now.className = "widget";
+      const spacer = document.createElement("div");
+      spacer.style.setProperty("height", "3000px");
+      const later = document.createElement("div");
+      later.id = "later";
+      later.className = "widget";
+      later.dataset.mat4lab = "";
+      later.dataset.lesson = "basis";
+      later.dataset.persist = "false";
+      const frame = document.createElement("iframe");
+      frame.src = "embed.html?lesson=multiply&persist=false&lazy=false";
+      frame.width = "640";
+      frame.height = "420";
+      main.append(now, frame, spacer, later);
+      autoMount(main);
+      await mount(now, { lesson: "axis-angle", animate: false, persist: false });
+    });
+    const drawn = (id) => page.waitForFunction((id) => document.getElementById(id).mat4lab?.firstFrameMs !== undefined, id, { timeout: 60_000 });
+    await drawn("now");
+    await page.evaluate(() => document.getElementById("later").scrollIntoView({ block: "center" }));
+    await drawn("later");
+    await page.waitForFunction(() => document.querySelector("iframe").contentDocument?.readyState === "complete", null, { timeout: 30_000 });
+    const inner = page.frames().find((f) => f.url().includes("embed.html?lesson=multiply"));
+    await inner.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await page.keyboard.type("cd");
+    const kept = await page.evaluate(() => ({ focused: document.activeElement.id, value: document.getElementById("answer").value, blurs: window.__blurs }));
+    assert.deepEqual(kept, { focused: "answer", value: "abcd", blurs: 0 }, "the field keeps the focus and the keys through three starts");
+    // The reader's own click focuses a widget, as before.
+    await page.click("#now canvas");
+    assert.ok(await page.evaluate(() => document.getElementById("now").contains(document.activeElement)), "a click focuses the widget");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
   it("a hidden page (document.visibilityState) draws nothing and requests no frames; shown again, it animates", TIMEOUT, async () => {
     // Headless Chromium never hides a tab, so the test hides it: document.hidden
     // and visibilityState read a flag, and a visibilitychange event is sent.

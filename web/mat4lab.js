@@ -77,14 +77,55 @@ function resumePaused() {
   }
 }
 
-/** Runs `start` counted in glStarting when the page uses a WebGL2 build. */
-async function countedStart(start) {
+/**
+ * Runs `start`, the start of the widget in `element`: counted in glStarting
+ * when the page uses a WebGL2 build, and unable to take the keyboard focus
+ * (see withoutFocusGrab()) unless `mayFocus`.
+ */
+async function countedStart(start, element, mayFocus = false) {
   const gl = compiled?.build.startsWith("webgl2") ?? false;
   if (gl) glStarting++;
   try {
-    return await start();
+    return await (mayFocus ? start() : withoutFocusGrab(element, start));
   } finally {
     if (gl) glStarting--;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// No focus grab on start.
+//
+// eframe focuses its hidden text input as an app starts ("focus the app on
+// startup"): right for an app that is the whole page, wrong for a widget in a
+// course page. Each start took the keyboard from whatever the reader was in
+// (an answer field of the LMS, which got a blur and lost the keys typed next,
+// or the page itself, so Tab went on from inside the last widget started), and
+// a screen reader was moved into the widget unasked. While a widget starts,
+// focus() on an element inside it does nothing unless the focus is already in
+// that widget; the reader's own clicks and Tab focus it as before.
+
+/** Elements whose widget is starting, with how many starts of each run now. */
+const focusGuarded = new Map();
+const nativeFocus = HTMLElement.prototype.focus;
+
+function guardedFocus(...args) {
+  for (const element of focusGuarded.keys()) {
+    if (element.contains(this) && !element.contains(document.activeElement)) return;
+  }
+  return nativeFocus.apply(this, args);
+}
+
+/** Runs `start` (a widget's start in `element`) with focus() inside `element` guarded. */
+async function withoutFocusGrab(element, start) {
+  if (focusGuarded.size === 0) HTMLElement.prototype.focus = guardedFocus;
+  focusGuarded.set(element, (focusGuarded.get(element) ?? 0) + 1);
+  try {
+    return await start();
+  } finally {
+    const n = focusGuarded.get(element) - 1;
+    if (n > 0) focusGuarded.set(element, n);
+    else focusGuarded.delete(element);
+    if (focusGuarded.size === 0) HTMLElement.prototype.focus = nativeFocus;
   }
 }
 
@@ -1135,6 +1176,7 @@ class Mat4LabWidget {
         // Keep the cached state.
       }
     }
+    const hadFocus = this.element.contains(document.activeElement);
     this.#detach();
     try {
       let w, inst, canvas;
@@ -1144,7 +1186,8 @@ class Mat4LabWidget {
         inst.starting.add(this.element);
         try {
           const options = this.#stateJson === null ? (this.#author.options ?? {}) : JSON.parse(this.#stateJson);
-          w = await countedStart(() => inst.glue.start(canvas, options));
+          // A widget that had the focus before the restart may take it again.
+          w = await countedStart(() => inst.glue.start(canvas, options), this.element, hadFocus);
         } finally {
           inst.starting.delete(this.element);
         }
@@ -1451,7 +1494,7 @@ async function mountWith(element, author, persist, lazy, starter) {
       markStart(element);
       inst.starting.add(element);
       try {
-        w = await countedStart(() => starter(inst.glue, canvas));
+        w = await countedStart(() => starter(inst.glue, canvas), element);
       } finally {
         inst.starting.delete(element);
       }
