@@ -176,6 +176,8 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     std::fs::write(&raw, serde_json::to_string_pretty(&runs_json)?)
         .with_context(|| format!("writing {}", raw.display()))?;
     let mut report = report(runs, &paths, &browser, &native)?;
+    // A blank line between the last table and the soak's heading.
+    report.push('\n');
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
     // Without a soak this run (`--soak-seconds 0`), the last measured one stays.
