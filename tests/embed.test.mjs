@@ -435,6 +435,61 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.close();
   });
 
+  it("no keyboard trap: Tab moves through a widget's controls, and Escape, then Tab or Shift+Tab, leaves it (said in its label and shown)", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const button = (id) => {
+        const b = document.createElement("button");
+        b.id = id;
+        b.textContent = id;
+        return b;
+      };
+      const el = document.createElement("div");
+      el.id = "w";
+      el.className = "widget";
+      main.append(button("before"), el, button("after"));
+      await mount(el, { lesson: "inverse", persist: false });
+    });
+    await page.waitForFunction(() => document.getElementById("w").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    const where = () =>
+      page.evaluate(() => {
+        const a = document.activeElement;
+        if (a.id) return a.id;
+        // The mirror and what is in it (its copy-link button).
+        if (a.closest(".mat4lab-mirror")) return "mirror";
+        return a.closest("#w") ? a.tagName.toLowerCase() : `outside: ${a.tagName}`;
+      });
+    await page.focus("#before");
+    await page.keyboard.press("Tab");
+    assert.equal(await where(), "mirror", "Tab: the widget's text mirror first");
+    for (let i = 0; i < 4 && (await where()) === "mirror"; i++) await page.keyboard.press("Tab");
+    assert.equal(await where(), "canvas", "Tab: then the canvas");
+    const notice = await page.evaluate(() => document.querySelector("#w .mat4lab-notice")?.textContent);
+    assert.match(notice ?? "", /Escape, then Tab, leaves it/, "the canvas, focused from the keyboard, says how to leave");
+    assert.match(await page.evaluate(() => document.querySelector("#w canvas").getAttribute("aria-label")), /Escape, then Tab, leaves it/);
+    // Tab alone stays with egui's controls (eframe keeps it from the browser).
+    const seen = new Set();
+    for (let i = 0; i < 12; i++) {
+      await page.keyboard.press("Tab");
+      seen.add(await where());
+    }
+    assert.deepEqual([...seen].filter((s) => !["canvas", "input"].includes(s)), [], `Tab alone stays in the widget: ${[...seen]}`);
+    await page.keyboard.press("Escape");
+    await page.keyboard.press("Tab");
+    assert.equal(await where(), "after", "Escape, then Tab: the next element of the page");
+    await page.keyboard.press("Shift+Tab");
+    assert.equal(await where(), "canvas", "Shift+Tab back: the canvas (eframe's hidden input is not a Tab stop)");
+    await page.keyboard.press("Escape");
+    await page.keyboard.press("Shift+Tab");
+    assert.equal(await where(), "mirror", "Escape, then Shift+Tab: back out, to the mirror");
+    for (let i = 0; i < 4 && (await where()) === "mirror"; i++) await page.keyboard.press("Shift+Tab");
+    assert.equal(await where(), "before");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
   it("a hidden page (document.visibilityState) draws nothing and requests no frames; shown again, it animates", TIMEOUT, async () => {
     // Headless Chromium never hides a tab, so the test hides it: document.hidden
     // and visibilityState read a flag, and a visibilitychange event is sent.

@@ -51,6 +51,8 @@ let instanceCount = 0;
 const live = new Set();
 /** How long a notice ("Graphics were reset…") stays (ms). */
 const NOTICE_MS = 10_000;
+/** How the keyboard moves in and out of a widget (see Mat4LabWidget's #onKeyDown). */
+const KEYBOARD_HINT = "Tab moves through its controls; Escape, then Tab, leaves it.";
 
 // WebGL2 contexts: Chromium lets a page hold 16 at once and loses the oldest
 // when a 17th is made. Restarting a widget whose context was lost that way
@@ -782,7 +784,7 @@ function prepare(element) {
 function newCanvas(element) {
   const canvas = document.createElement("canvas");
   canvas.className = "mat4lab-canvas";
-  canvas.setAttribute("aria-label", "Mat4 Lab: interactive 4×4 matrix widget");
+  canvas.setAttribute("aria-label", `Mat4 Lab: interactive 4×4 matrix widget. ${KEYBOARD_HINT}`);
   css(canvas, { display: "block", width: "100%", height: "100%" });
   element.append(canvas);
   return canvas;
@@ -1004,6 +1006,8 @@ class Mat4LabWidget {
   #messages;
   #mirror;
   #canvas;
+  /** eframe's hidden text input (focused while a field is edited), or null. */
+  #agent = null;
   #resize;
   #backend;
   /** The last state JSON (kept on every change, to restart with after a fault). */
@@ -1029,6 +1033,36 @@ class Mat4LabWidget {
     else this.#lost("its WebGL2 context was lost");
   };
   #onPausedClick = () => this._resume();
+  /** Escape was the last key pressed in the canvas: the next Tab leaves the widget. */
+  #escaped = false;
+  // No keyboard trap (WCAG 2.1.2). While the canvas has the focus, eframe keeps
+  // Tab from the browser, for egui's own Tab order through the controls, so
+  // Tab alone never left the widget. Escape, then Tab (or Shift+Tab), now
+  // leaves it: the Tab goes to the browser and not to eframe. Said in the
+  // canvas's label and shown when the canvas gets the focus from the keyboard.
+  #onKeyDown = (e) => {
+    if (e.target === this.#mirror || !this.element.contains(e.target)) return;
+    if (e.key === "Escape") {
+      this.#escaped = true;
+    } else if (e.key === "Tab" && this.#escaped) {
+      this.#escaped = false;
+      e.stopImmediatePropagation();
+    } else if (!["Shift", "Control", "Alt", "Meta"].includes(e.key)) {
+      this.#escaped = false;
+    }
+  };
+  /** The hint, when the keyboard brings the focus to the canvas from another element. */
+  #onFocusIn = (e) => {
+    // eframe moves the focus between the canvas and its text input (through
+    // none, when it blurs one first) as fields are edited: that is not coming in.
+    const from = e.relatedTarget;
+    if (!from || from === this.#canvas || from === this.#agent) return;
+    if (e.target === this.#canvas && this.#canvas.matches(":focus-visible")) showNotice(this.element, KEYBOARD_HINT);
+  };
+  /** The focus went to an element outside the widget: an Escape pressed before no longer counts. */
+  #onFocusOut = (e) => {
+    if (e.relatedTarget instanceof Node && !this.element.contains(e.relatedTarget)) this.#escaped = false;
+  };
   /** Called once: at the first frame, or when there will be none soon (off screen, destroyed). */
   #onFirstFrame = null;
 
@@ -1040,6 +1074,9 @@ class Mat4LabWidget {
     this.#messages = w.messages();
     this.#mirror = createMirror(element);
     for (const type of INPUT_EVENTS) element.addEventListener(type, this.#onInput, { capture: true, passive: true });
+    element.addEventListener("keydown", this.#onKeyDown, { capture: true });
+    element.addEventListener("focusin", this.#onFocusIn);
+    element.addEventListener("focusout", this.#onFocusOut);
     if (typeof ResizeObserver === "function") {
       this.#resize = new ResizeObserver(() => this.#onInput());
       this.#resize.observe(element);
@@ -1088,6 +1125,12 @@ class Mat4LabWidget {
       w.setDeviceLostListener((message) => queueMicrotask(() => this.#lost(`its WebGPU device was lost (${message})`)));
     }
     canvas.addEventListener("webglcontextlost", this.#onContextLost);
+    // eframe's hidden text input, after the canvas: focused by eframe while a
+    // field is edited, but no stop of its own for Tab (it would hold the Tab
+    // that leaves the widget).
+    const agent = canvas.nextElementSibling;
+    this.#agent = agent instanceof HTMLInputElement ? agent : null;
+    if (this.#agent) this.#agent.tabIndex = -1;
     if (!onScreen) w.setVisible(false);
     w.requestRepaint();
     // Lost while it started (before the listener above): handled the same way.
@@ -1321,7 +1364,7 @@ class Mat4LabWidget {
     this.#stateJson = w.state();
     const state = JSON.parse(this.#stateJson);
     const title = LESSON_TITLES[state.lesson] ?? state.lesson;
-    this.#canvas.setAttribute("aria-label", `Mat4 Lab, ${title} lesson: interactive 4×4 matrix widget`);
+    this.#canvas.setAttribute("aria-label", `Mat4 Lab, ${title} lesson: interactive 4×4 matrix widget. ${KEYBOARD_HINT}`);
     renderMirror(this.#mirror, {
       lesson: state.lesson,
       rows: w.matrix(),
@@ -1464,6 +1507,9 @@ class Mat4LabWidget {
     this.#firstFrameDone();
     this.#listeners.clear();
     for (const type of INPUT_EVENTS) this.element.removeEventListener(type, this.#onInput, { capture: true });
+    this.element.removeEventListener("keydown", this.#onKeyDown, { capture: true });
+    this.element.removeEventListener("focusin", this.#onFocusIn);
+    this.element.removeEventListener("focusout", this.#onFocusOut);
     this.#resize?.disconnect();
     visibility?.unobserve(this.element);
     this.#detach();
