@@ -490,6 +490,42 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.close();
   });
 
+  it("the wheel over a widget scrolls the page, with a hint, until the widget has the focus; then the widget takes it", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const el = document.createElement("div");
+      el.id = "w";
+      el.className = "widget";
+      const spacer = document.createElement("div");
+      spacer.style.setProperty("height", "3000px");
+      main.append(el, spacer);
+      await mount(el, { lesson: "axis-angle", animate: false, persist: false });
+    });
+    await page.waitForFunction(() => document.getElementById("w").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    const box = await page.locator("#w canvas").boundingBox();
+    // Over the 3D view (the right part of the widget), where the wheel zooms.
+    await page.mouse.move(box.x + box.width * 0.75, box.y + box.height * 0.5);
+    const scrollY = () => page.evaluate(() => window.scrollY);
+    assert.equal(await scrollY(), 0);
+    await page.mouse.wheel(0, 120);
+    await page.waitForFunction(() => window.scrollY > 0, null, { timeout: 5_000 }).catch(() => {});
+    const scrolled = await scrollY();
+    assert.ok(scrolled > 0, `the wheel over the widget scrolls the page (scrollY ${scrolled})`);
+    assert.match(await page.evaluate(() => document.querySelector("#w .mat4lab-notice")?.textContent ?? ""), /click the widget first/);
+    // Focused (a click), the widget takes the wheel: the page stays.
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const box2 = await page.locator("#w canvas").boundingBox();
+    await page.mouse.click(box2.x + box2.width * 0.75, box2.y + box2.height * 0.5);
+    assert.ok(await page.evaluate(() => document.getElementById("w").contains(document.activeElement)), "the click focuses the widget");
+    await page.mouse.wheel(0, 120);
+    await page.waitForTimeout(500);
+    assert.equal(await scrollY(), 0, "the focused widget's wheel does not scroll the page");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
   it("a hidden page (document.visibilityState) draws nothing and requests no frames; shown again, it animates", TIMEOUT, async () => {
     // Headless Chromium never hides a tab, so the test hides it: document.hidden
     // and visibilityState read a flag, and a visibilitychange event is sent.

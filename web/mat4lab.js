@@ -53,6 +53,8 @@ const live = new Set();
 const NOTICE_MS = 10_000;
 /** How the keyboard moves in and out of a widget (see Mat4LabWidget's #onKeyDown). */
 const KEYBOARD_HINT = "Tab moves through its controls; Escape, then Tab, leaves it.";
+/** What the wheel does over a widget that does not have the focus (see Mat4LabWidget's #onWheel). */
+const WHEEL_HINT = "The wheel scrolls the page: click the widget first (or hold Ctrl) to zoom or scroll in it";
 
 // WebGL2 contexts: Chromium lets a page hold 16 at once and loses the oldest
 // when a 17th is made. Restarting a widget whose context was lost that way
@@ -1033,6 +1035,24 @@ class Mat4LabWidget {
     else this.#lost("its WebGL2 context was lost");
   };
   #onPausedClick = () => this._resume();
+  /** When the wheel hint was last shown (ms, performance.now()). */
+  #wheelHintAt = -Infinity;
+  // The wheel scrolls the page. eframe prevents the default of every wheel
+  // event over the canvas, so a course page stopped scrolling wherever a
+  // widget passed under the pointer (a Chromebook's touchpad scrolls with
+  // wheel events too). Now, as with embedded maps, the wheel goes to the widget
+  // only while the focus is in it (after a click or Tab) or with Ctrl held (a
+  // touchpad's pinch); otherwise it scrolls the page, and a hint says how to zoom.
+  #onWheel = (e) => {
+    if (e.ctrlKey || e.metaKey || this.element.contains(document.activeElement)) return;
+    if (e.target !== this.#canvas) return;
+    e.stopImmediatePropagation();
+    const now = performance.now();
+    if (now - this.#wheelHintAt > NOTICE_MS) {
+      this.#wheelHintAt = now;
+      showNotice(this.element, WHEEL_HINT);
+    }
+  };
   /** Escape was the last key pressed in the canvas: the next Tab leaves the widget. */
   #escaped = false;
   // No keyboard trap (WCAG 2.1.2). While the canvas has the focus, eframe keeps
@@ -1073,6 +1093,8 @@ class Mat4LabWidget {
     this.#storageKey = storageKey;
     this.#messages = w.messages();
     this.#mirror = createMirror(element);
+    // Before the input listeners: a wheel that scrolls the page wakes nothing.
+    element.addEventListener("wheel", this.#onWheel, { capture: true, passive: true });
     for (const type of INPUT_EVENTS) element.addEventListener(type, this.#onInput, { capture: true, passive: true });
     element.addEventListener("keydown", this.#onKeyDown, { capture: true });
     element.addEventListener("focusin", this.#onFocusIn);
@@ -1507,6 +1529,7 @@ class Mat4LabWidget {
     this.#firstFrameDone();
     this.#listeners.clear();
     for (const type of INPUT_EVENTS) this.element.removeEventListener(type, this.#onInput, { capture: true });
+    this.element.removeEventListener("wheel", this.#onWheel, { capture: true });
     this.element.removeEventListener("keydown", this.#onKeyDown, { capture: true });
     this.element.removeEventListener("focusin", this.#onFocusIn);
     this.element.removeEventListener("focusout", this.#onFocusOut);
