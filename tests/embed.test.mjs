@@ -526,6 +526,59 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.close();
   });
 
+  it("a swipe over a widget scrolls the page, with a hint, until a tap gives the widget the focus; then touch works the widget", TIMEOUT, async () => {
+    const { page, log } = await openPage("sandbox.html");
+    await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const el = document.createElement("div");
+      el.id = "w";
+      el.className = "widget";
+      const spacer = document.createElement("div");
+      spacer.style.setProperty("height", "3000px");
+      main.append(el, spacer);
+      await mount(el, { lesson: "axis-angle", animate: false, persist: false });
+    });
+    await page.waitForFunction(() => document.getElementById("w").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: true, maxTouchPoints: 5 });
+    const box = await page.locator("#w canvas").boundingBox();
+    // Over the 3D view, where a drag orbits.
+    const [x, y] = [box.x + box.width * 0.75, box.y + box.height * 0.6];
+    // A finger drawn 300 px up (CDP touches go through the browser's gesture recognition; its synthesized scroll gesture did not scroll here).
+    const swipe = async () => {
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x, y }] });
+      for (let i = 1; i <= 10; i++) {
+        await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x, y: y - i * 30 }] });
+        await page.waitForTimeout(16);
+      }
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+      await page.waitForTimeout(300);
+    };
+    const scrollY = () => page.evaluate(() => window.scrollY);
+    await swipe();
+    const scrolled = await scrollY();
+    assert.ok(scrolled > 0, `a swipe over the widget scrolls the page (scrollY ${scrolled})`);
+    assert.match(await page.evaluate(() => document.querySelector("#w .mat4lab-notice")?.textContent ?? ""), /tap the widget first/);
+    // A tap gives it the focus; then a swipe orbits the view and the page stays.
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const box2 = await page.locator("#w canvas").boundingBox();
+    const [tx, ty] = [box2.x + box2.width * 0.75, box2.y + box2.height * 0.6];
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x: tx, y: ty }] });
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+    await page.waitForFunction(() => document.getElementById("w").contains(document.activeElement), null, { timeout: 5_000 });
+    await swipe();
+    assert.equal(await scrollY(), 0, "a swipe over the focused widget does not scroll the page");
+    await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: false });
+    // eframe 0.37 listens to touchmove on the document, which Chromium makes
+    // passive, and calls preventDefault() there during a drag on the canvas: a
+    // console error per move of any touch drag in a widget, with or without the
+    // loader's rule (the canvas's own touchstart listener is what stops the scroll).
+    const passive = /Unable to preventDefault inside passive event listener/;
+    assert.deepEqual(log.errors.filter((e) => !passive.test(e)), [], "console errors");
+    await page.close();
+  });
+
   it("a hidden page (document.visibilityState) draws nothing and requests no frames; shown again, it animates", TIMEOUT, async () => {
     // Headless Chromium never hides a tab, so the test hides it: document.hidden
     // and visibilityState read a flag, and a visibilitychange event is sent.

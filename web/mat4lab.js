@@ -53,6 +53,10 @@ const live = new Set();
 const NOTICE_MS = 10_000;
 /** How the keyboard moves in and out of a widget (see Mat4LabWidget's #onKeyDown). */
 const KEYBOARD_HINT = "Tab moves through its controls; Escape, then Tab, leaves it.";
+/** What a swipe does over a widget that does not have the focus (see Mat4LabWidget's #onTouch). */
+const TOUCH_HINT = "Swipes scroll the page: tap the widget first to use it";
+/** The touch events (and touch pointers) a widget without the focus keeps from eframe. */
+const TOUCH_EVENTS = ["touchstart", "touchmove", "touchend", "touchcancel", "pointerdown", "pointermove", "pointerup", "pointercancel"];
 /** What the wheel does over a widget that does not have the focus (see Mat4LabWidget's #onWheel). */
 const WHEEL_HINT = "The wheel scrolls the page: click the widget first (or hold Ctrl) to zoom or scroll in it";
 
@@ -1053,6 +1057,25 @@ class Mat4LabWidget {
       showNotice(this.element, WHEEL_HINT);
     }
   };
+  /** When the touch hint was last shown (ms, performance.now()). */
+  #touchHintAt = -Infinity;
+  // Touch, likewise: eframe prevents the default of touchstart and touchmove
+  // over its canvas, so a swipe over a widget never scrolled the page (on a
+  // phone, where a widget is the page's width, there was nowhere else to
+  // swipe). While the focus is not in the widget, its touches (and touch
+  // pointers) are kept from eframe: a swipe scrolls the page, and a tap only
+  // focuses the widget (the browser's own focus on tap), after which touch
+  // works the widget as before.
+  #onTouch = (e) => {
+    if (e.target !== this.#canvas || this.element.contains(document.activeElement)) return;
+    if (e.type.startsWith("pointer") && e.pointerType !== "touch") return;
+    e.stopImmediatePropagation();
+    const now = performance.now();
+    if ((e.type === "touchstart" || e.type === "pointerdown") && now - this.#touchHintAt > NOTICE_MS) {
+      this.#touchHintAt = now;
+      showNotice(this.element, TOUCH_HINT);
+    }
+  };
   /** Escape was the last key pressed in the canvas: the next Tab leaves the widget. */
   #escaped = false;
   // No keyboard trap (WCAG 2.1.2). While the canvas has the focus, eframe keeps
@@ -1093,8 +1116,9 @@ class Mat4LabWidget {
     this.#storageKey = storageKey;
     this.#messages = w.messages();
     this.#mirror = createMirror(element);
-    // Before the input listeners: a wheel that scrolls the page wakes nothing.
+    // Before the input listeners: a wheel or swipe that scrolls the page wakes nothing.
     element.addEventListener("wheel", this.#onWheel, { capture: true, passive: true });
+    for (const type of TOUCH_EVENTS) element.addEventListener(type, this.#onTouch, { capture: true, passive: true });
     for (const type of INPUT_EVENTS) element.addEventListener(type, this.#onInput, { capture: true, passive: true });
     element.addEventListener("keydown", this.#onKeyDown, { capture: true });
     element.addEventListener("focusin", this.#onFocusIn);
@@ -1530,6 +1554,7 @@ class Mat4LabWidget {
     this.#listeners.clear();
     for (const type of INPUT_EVENTS) this.element.removeEventListener(type, this.#onInput, { capture: true });
     this.element.removeEventListener("wheel", this.#onWheel, { capture: true });
+    for (const type of TOUCH_EVENTS) this.element.removeEventListener(type, this.#onTouch, { capture: true });
     this.element.removeEventListener("keydown", this.#onKeyDown, { capture: true });
     this.element.removeEventListener("focusin", this.#onFocusIn);
     this.element.removeEventListener("focusout", this.#onFocusOut);
