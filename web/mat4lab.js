@@ -133,7 +133,8 @@ async function withoutFocusGrab(element, start) {
     const n = focusGuarded.get(element) - 1;
     if (n > 0) focusGuarded.set(element, n);
     else focusGuarded.delete(element);
-    if (focusGuarded.size === 0) HTMLElement.prototype.focus = nativeFocus;
+    // (Unless other code of the page has replaced focus() meanwhile.)
+    if (focusGuarded.size === 0 && HTMLElement.prototype.focus === guardedFocus) HTMLElement.prototype.focus = nativeFocus;
   }
 }
 
