@@ -530,19 +530,51 @@ pub(crate) fn world_mesh(key: &WorldKey) -> Mesh {
 /// angle. It is a mesh of its own because it changes in every frame of a
 /// turning animation, while the rest of [`world_mesh`] stays as it is.
 pub(crate) fn arc_mesh(key: &WorldKey) -> Mesh {
+    arc_mesh_from(&arc_start_mesh(key), key)
+}
+
+/// The part of `key`'s arc that the angle does not move: the ball at its start
+/// and the spoke to it. Empty without a rotation axis. [`arc_mesh_from`] adds
+/// the rest, so a turning animation builds only that in each frame.
+pub(crate) fn arc_start_mesh(key: &WorldKey) -> Mesh {
     let mut mesh = Mesh::default();
-    if let (Some(axis), Some(angle_rad)) = (
-        key.rotation_axis.and_then(DVec3::try_normalize),
-        key.arc_angle_rad,
-    ) {
-        right_hand_arc(
-            &mut mesh,
-            axis,
-            angle_rad,
-            background_color(key.dark_background),
-        );
+    if let Some(axis) = key.rotation_axis.and_then(DVec3::try_normalize) {
+        let start = arc_point(axis, 0.0);
+        let color = rgba(ROTATION_AXIS_COLOR, 1.0);
+        mesh.sphere(start, ARC_TUBE_RADIUS, color, ARROW_SHADING);
+        let spoke = arc_spoke_color(background_color(key.dark_background));
+        let center = axis * ARC_CENTER_DISTANCE;
+        mesh.cylinder(center, start, ARC_TUBE_RADIUS * 0.45, spoke, FLAT);
     }
     mesh
+}
+
+/// `key`'s arc: `start` (its [`arc_start_mesh`], for the same rotation axis and
+/// background) and the parts that follow the angle. Empty without a rotation
+/// axis or with an angle that draws no arc.
+pub(crate) fn arc_mesh_from(start: &Mesh, key: &WorldKey) -> Mesh {
+    let (Some(axis), Some(angle_rad)) = (
+        key.rotation_axis.and_then(DVec3::try_normalize),
+        key.arc_angle_rad,
+    ) else {
+        return Mesh::default();
+    };
+    if !angle_rad.is_finite() || angle_rad.abs() < 1e-4 {
+        return Mesh::default();
+    }
+    let mut mesh = start.clone();
+    right_hand_arc(
+        &mut mesh,
+        axis,
+        angle_rad,
+        background_color(key.dark_background),
+    );
+    mesh
+}
+
+/// The color of the faint spokes from the arc's center to its ends.
+fn arc_spoke_color(background: [f32; 3]) -> [f32; 4] {
+    rgba(mix(ROTATION_AXIS_COLOR, background, 0.5), 1.0)
 }
 
 /// The point of the right-hand-rule arc about the unit `axis` at angle `t`:
@@ -558,12 +590,10 @@ pub(crate) fn arc_point(axis: DVec3, t: f64) -> DVec3 {
 }
 
 /// The arc of `angle_rad` about the unit `axis`, counter-clockwise seen from the
-/// axis' tip looking toward the origin (right-hand rule), ending in an arrowhead.
-/// (see [`arc_point`]).
+/// axis' tip looking toward the origin (right-hand rule), ending in an arrowhead
+/// (see [`arc_point`]), without the parts of [`arc_start_mesh`]. The angle must
+/// be finite and at least 1e-4 in size.
 fn right_hand_arc(mesh: &mut Mesh, axis: DVec3, angle_rad: f64, background: [f32; 3]) {
-    if !angle_rad.is_finite() || angle_rad.abs() < 1e-4 {
-        return;
-    }
     // More than a full turn would overlap itself; show at most one turn.
     let sweep = angle_rad.clamp(-TAU, TAU);
     let center = axis * ARC_CENTER_DISTANCE;
@@ -580,7 +610,6 @@ fn right_hand_arc(mesh: &mut Mesh, axis: DVec3, angle_rad: f64, background: [f32
         .map(|i| at(body_sweep * f64::from(i) / f64::from(segments)))
         .collect();
     mesh.tube(&points, ARC_TUBE_RADIUS, color, ARROW_SHADING);
-    mesh.sphere(at(0.0), ARC_TUBE_RADIUS, color, ARROW_SHADING);
     mesh.cone(
         at(body_sweep),
         at(sweep),
@@ -589,9 +618,9 @@ fn right_hand_arc(mesh: &mut Mesh, axis: DVec3, angle_rad: f64, background: [f32
         ARROW_SHADING,
     );
 
-    // Faint spokes from the center to the start and the end make the angle readable.
-    let spoke_color = rgba(mix(ROTATION_AXIS_COLOR, background, 0.5), 1.0);
-    mesh.cylinder(center, at(0.0), ARC_TUBE_RADIUS * 0.45, spoke_color, FLAT);
+    // Faint spokes from the center to the start (in the start mesh) and the
+    // end make the angle readable.
+    let spoke_color = arc_spoke_color(background);
     mesh.cylinder(center, at(sweep), ARC_TUBE_RADIUS * 0.45, spoke_color, FLAT);
 }
 
@@ -666,5 +695,49 @@ mod tests {
             0,
             "the arc has vertices of its own"
         );
+    }
+
+    /// The renderer keeps the arc's start from its world key and builds the rest
+    /// each frame: the start must be what every angle's arc begins with, the
+    /// ball at the start included, and nothing without an arc to draw.
+    #[test]
+    fn every_arc_begins_with_its_start_mesh() {
+        for axis in [
+            DVec3::Z,
+            DVec3::new(1.0, 1.0, 1.0),
+            DVec3::new(0.0, -2.0, 0.5),
+        ] {
+            for dark_background in [false, true] {
+                let key = |angle: f64| WorldKey {
+                    rotation_axis: Some(axis),
+                    arc_angle_rad: Some(angle),
+                    dark_background,
+                };
+                let start = arc_start_mesh(&WorldKey {
+                    arc_angle_rad: None,
+                    ..key(0.0)
+                });
+                let ball = arc_point(axis.normalize(), 0.0);
+                let on_ball = start
+                    .vertices
+                    .iter()
+                    .filter(|v| {
+                        let d = Vec3::from(v.position).as_dvec3().distance(ball);
+                        mat4lab_core::approx::approx_eq(d, ARC_TUBE_RADIUS, 1e-6)
+                    })
+                    .count();
+                assert!(on_ball >= 100, "{on_ball} vertices on the start ball");
+                for angle in [1e-3, 0.3, -1.0, PI, -TAU, 9.0] {
+                    let arc = arc_mesh(&key(angle));
+                    assert!(arc.vertices.len() > start.vertices.len(), "angle {angle}");
+                    assert_eq!(arc.vertices[..start.vertices.len()], start.vertices[..]);
+                    assert_eq!(arc.indices[..start.indices.len()], start.indices[..]);
+                    assert_eq!(arc_mesh_from(&start, &key(angle)), arc);
+                }
+                for angle in [0.0, 5e-5, f64::NAN, f64::INFINITY] {
+                    assert!(arc_mesh(&key(angle)).vertices.is_empty(), "angle {angle}");
+                }
+            }
+        }
     }
 }

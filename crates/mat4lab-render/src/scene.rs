@@ -182,29 +182,81 @@ impl GpuMesh {
     }
 }
 
-/// One draw's uniform buffer and its bind group.
-struct DrawBinding {
-    buffer: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
+/// The slots of the uniform buffer, one per draw: the world, the model, its ghost.
+#[derive(Debug, Clone, Copy)]
+enum Slot {
+    World = 0,
+    Model = 1,
+    Ghost = 2,
 }
 
-impl DrawBinding {
-    fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, label: &str) -> Self {
+/// The uniforms of every draw in one buffer, a slot per [`Slot`] at a dynamic
+/// offset, written with one `write_buffer` a frame, and only when they changed.
+///
+/// On WebGPU each `write_buffer` is a call into JavaScript and a command for
+/// the GPU process; three buffers took three a frame.
+struct Uniforms {
+    buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    /// Bytes from one slot to the next: `DrawUniforms` rounded up to the
+    /// device's uniform offset alignment.
+    stride: usize,
+    /// The bytes last written, to skip a write of the same bytes.
+    written: Vec<u8>,
+}
+
+impl Uniforms {
+    const SLOTS: usize = 3;
+
+    fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, offset_alignment: u32) -> Self {
+        let size = size_of::<DrawUniforms>();
+        let alignment = (offset_alignment as usize).max(1);
+        let stride = size.div_ceil(alignment) * alignment;
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some(label),
-            size: size_of::<DrawUniforms>() as u64,
+            label: Some("mat4lab scene uniforms"),
+            size: (stride * Self::SLOTS) as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some(label),
+            label: Some("mat4lab scene uniforms"),
             layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
-                resource: buffer.as_entire_binding(),
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &buffer,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(size as u64),
+                }),
             }],
         });
-        Self { buffer, bind_group }
+        Self {
+            buffer,
+            bind_group,
+            stride,
+            written: Vec::new(),
+        }
+    }
+
+    /// Writes the slots (in [`Slot`] order) unless they equal the last write.
+    fn write(&mut self, queue: &wgpu::Queue, slots: &[DrawUniforms; Self::SLOTS]) {
+        let mut bytes = vec![0_u8; self.stride * Self::SLOTS];
+        for (chunk, u) in bytes.chunks_exact_mut(self.stride).zip(slots) {
+            let u = bytemuck::bytes_of(u);
+            if let Some(head) = chunk.get_mut(..u.len()) {
+                head.copy_from_slice(u);
+            }
+        }
+        if bytes != self.written {
+            queue.write_buffer(&self.buffer, 0, &bytes);
+            self.written = bytes;
+        }
+    }
+
+    /// Binds `slot`'s uniforms as group 0 of `pass`.
+    fn bind(&self, pass: &mut wgpu::RenderPass<'_>, slot: Slot) {
+        let offset = (slot as usize * self.stride) as u32;
+        pass.set_bind_group(0, &self.bind_group, &[offset]);
     }
 }
 
@@ -229,9 +281,7 @@ pub struct SceneRenderer {
     ghost_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
     sampler: wgpu::Sampler,
-    model_binding: DrawBinding,
-    ghost_binding: DrawBinding,
-    world_binding: DrawBinding,
+    uniforms: Uniforms,
     model_mesh: GpuMesh,
     model_body_index_count: u32,
     model_highlight: Option<usize>,
@@ -240,6 +290,8 @@ pub struct SceneRenderer {
     world_key: WorldKey,
     arc_mesh: GpuMesh,
     arc_key: WorldKey,
+    /// The part of the arc that does not move with the angle, for `world_key`.
+    arc_start: Mesh,
     targets: Option<Targets>,
     /// The device's largest 2D texture side, read once: on WebGPU each
     /// `device.limits()` reads every limit from JavaScript (tens of calls).
@@ -274,7 +326,8 @@ impl SceneRenderer {
                 visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
+                    // One buffer for every draw, a slot each (see `Uniforms`).
+                    has_dynamic_offset: true,
                     min_binding_size: wgpu::BufferSize::new(size_of::<DrawUniforms>() as u64),
                 },
                 count: None,
@@ -424,6 +477,9 @@ impl SceneRenderer {
             ..Default::default()
         });
 
+        // Read once: on WebGPU each `device.limits()` reads every limit from
+        // JavaScript (tens of calls).
+        let limits = device.limits();
         let model = mesh::model_mesh(None);
         let world_key = WorldKey {
             rotation_axis: None,
@@ -431,9 +487,11 @@ impl SceneRenderer {
             dark_background: true,
         };
         Self {
-            model_binding: DrawBinding::new(device, &scene_layout, "mat4lab model uniforms"),
-            ghost_binding: DrawBinding::new(device, &scene_layout, "mat4lab ghost uniforms"),
-            world_binding: DrawBinding::new(device, &scene_layout, "mat4lab world uniforms"),
+            uniforms: Uniforms::new(
+                device,
+                &scene_layout,
+                limits.min_uniform_buffer_offset_alignment,
+            ),
             model_mesh: GpuMesh::new(device, "mat4lab model mesh", &model.mesh),
             model_body_index_count: model.body_index_count,
             model_highlight: None,
@@ -441,13 +499,14 @@ impl SceneRenderer {
             arc_mesh: GpuMesh::new(device, "mat4lab arc mesh", &mesh::arc_mesh(&world_key)),
             world_key,
             arc_key: world_key,
+            arc_start: mesh::arc_start_mesh(&world_key),
             blit_layout,
             opaque_pipeline,
             ghost_pipeline,
             blit_pipeline,
             sampler,
             targets: None,
-            max_texture_side: device.limits().max_texture_dimension_2d.max(1),
+            max_texture_side: limits.max_texture_dimension_2d.max(1),
         }
     }
 
@@ -476,19 +535,17 @@ impl SceneRenderer {
         let clip_from_world = camera.clip_from_world(width as f32 / height as f32);
         let (right, up, back) = camera.basis_in_world();
         let light = (-0.3 * right + 0.6 * up + 0.7 * back).normalize_or(Vec3::Y);
-        let uniforms = [
-            (&self.model_binding, &params.world_from_model, [1.0, 1.0]),
-            (
-                &self.ghost_binding,
-                &DMat4::IDENTITY,
-                [GHOST_ALPHA, GHOST_SATURATION],
-            ),
-            (&self.world_binding, &DMat4::IDENTITY, [1.0, 1.0]),
-        ];
-        for (binding, world_from_model, style) in uniforms {
-            let u = DrawUniforms::new(clip_from_world, world_from_model, light, style);
-            queue.write_buffer(&binding.buffer, 0, bytemuck::bytes_of(&u));
-        }
+        let draw = |world_from_model: &DMat4, style| {
+            DrawUniforms::new(clip_from_world, world_from_model, light, style)
+        };
+        self.uniforms.write(
+            queue,
+            &[
+                draw(&DMat4::IDENTITY, [1.0, 1.0]),
+                draw(&params.world_from_model, [1.0, 1.0]),
+                draw(&DMat4::IDENTITY, [GHOST_ALPHA, GHOST_SATURATION]),
+            ],
+        );
 
         let Some(targets) = &self.targets else {
             return;
@@ -521,12 +578,12 @@ impl SceneRenderer {
         });
         // Opaque first: the world (grid, axes, rotation axis), then the model.
         pass.set_pipeline(&self.opaque_pipeline);
-        pass.set_bind_group(0, &self.world_binding.bind_group, &[]);
+        self.uniforms.bind(&mut pass, Slot::World);
         self.world_mesh
             .draw(&mut pass, 0..self.world_mesh.index_count());
         self.arc_mesh
             .draw(&mut pass, 0..self.arc_mesh.index_count());
-        pass.set_bind_group(0, &self.model_binding.bind_group, &[]);
+        self.uniforms.bind(&mut pass, Slot::Model);
         // The model and its ghost draw from the same buffers, bound once (they
         // stay bound across the pipeline change).
         self.model_mesh.bind(&mut pass);
@@ -536,7 +593,7 @@ impl SceneRenderer {
         // Then the translucent ghost: depth-tested against the opaque scene, not writing depth.
         if params.show_ghost && self.model_body_index_count > 0 {
             pass.set_pipeline(&self.ghost_pipeline);
-            pass.set_bind_group(0, &self.ghost_binding.bind_group, &[]);
+            self.uniforms.bind(&mut pass, Slot::Ghost);
             pass.draw_indexed(0..self.model_body_index_count, 0, 0..1);
         }
     }
@@ -583,6 +640,7 @@ impl SceneRenderer {
         if world_key != self.world_key {
             self.world_mesh
                 .upload(device, queue, &mesh::world_mesh(&world_key));
+            self.arc_start = mesh::arc_start_mesh(&world_key);
             self.world_key = world_key;
         }
         // The arc alone follows the angle: a turning animation rebuilds only it.
@@ -591,8 +649,11 @@ impl SceneRenderer {
             ..world_key
         };
         if arc_key != self.arc_key {
-            self.arc_mesh
-                .upload(device, queue, &mesh::arc_mesh(&arc_key));
+            self.arc_mesh.upload(
+                device,
+                queue,
+                &mesh::arc_mesh_from(&self.arc_start, &arc_key),
+            );
             self.arc_key = arc_key;
         }
     }
