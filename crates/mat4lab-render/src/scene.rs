@@ -201,8 +201,10 @@ struct Uniforms {
     /// Bytes from one slot to the next: `DrawUniforms` rounded up to the
     /// device's uniform offset alignment.
     stride: usize,
-    /// The bytes last written, to skip a write of the same bytes.
-    written: Vec<u8>,
+    /// The buffer's bytes as last written (padding included), reused for each
+    /// write: a slot is copied in only when it changed, and nothing is written
+    /// when none did.
+    bytes: Vec<u8>,
 }
 
 impl Uniforms {
@@ -234,22 +236,24 @@ impl Uniforms {
             buffer,
             bind_group,
             stride,
-            written: Vec::new(),
+            bytes: vec![0; stride * Self::SLOTS],
         }
     }
 
     /// Writes the slots (in [`Slot`] order) unless they equal the last write.
     fn write(&mut self, queue: &wgpu::Queue, slots: &[DrawUniforms; Self::SLOTS]) {
-        let mut bytes = vec![0_u8; self.stride * Self::SLOTS];
-        for (chunk, u) in bytes.chunks_exact_mut(self.stride).zip(slots) {
+        let mut changed = false;
+        for (chunk, u) in self.bytes.chunks_exact_mut(self.stride).zip(slots) {
             let u = bytemuck::bytes_of(u);
-            if let Some(head) = chunk.get_mut(..u.len()) {
+            if let Some(head) = chunk.get_mut(..u.len())
+                && head != u
+            {
                 head.copy_from_slice(u);
+                changed = true;
             }
         }
-        if bytes != self.written {
-            queue.write_buffer(&self.buffer, 0, &bytes);
-            self.written = bytes;
+        if changed {
+            queue.write_buffer(&self.buffer, 0, &self.bytes);
         }
     }
 
