@@ -70,8 +70,25 @@ fn main() -> ExitCode {
 }
 
 /// The workspace root (two levels above this crate).
+///
+/// `cargo run` (so `cargo xtask`) sets `CARGO_MANIFEST_DIR` when it runs us, and
+/// that is preferred over the directory this binary was compiled in: a target
+/// directory copied from another clone would otherwise build and test that
+/// clone's sources until xtask itself was rebuilt.
 fn workspace_root() -> PathBuf {
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    root_from(
+        std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from),
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")),
+    )
+}
+
+/// The workspace root from xtask's manifest directory as cargo gave it when it
+/// ran us (`run_by_cargo`, used when it is an xtask crate that exists) or else
+/// the one it was compiled in.
+fn root_from(run_by_cargo: Option<PathBuf>, compiled_in: PathBuf) -> PathBuf {
+    let here = run_by_cargo
+        .filter(|dir| dir.ends_with("crates/xtask") && dir.join("Cargo.toml").is_file())
+        .unwrap_or(compiled_in);
     here.ancestors()
         .nth(2)
         .map_or_else(|| here.clone(), PathBuf::from)
@@ -96,4 +113,30 @@ fn target_dir() -> PathBuf {
                 }
             },
         )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_root_is_the_clone_cargo_ran_us_in_not_the_one_we_were_built_in() {
+        let clone = std::env::temp_dir().join(format!("xtask-root-{}", std::process::id()));
+        let xtask = clone.join("crates/xtask");
+        std::fs::create_dir_all(&xtask).expect("temp dir");
+        std::fs::write(xtask.join("Cargo.toml"), "").expect("temp manifest");
+        let built_in = PathBuf::from("/elsewhere/crates/xtask");
+        assert_eq!(root_from(Some(xtask.clone()), built_in.clone()), clone);
+        // Not an xtask crate, or one that does not exist: the compiled-in one.
+        assert_eq!(
+            root_from(Some(clone.clone()), built_in.clone()),
+            PathBuf::from("/elsewhere")
+        );
+        assert_eq!(
+            root_from(Some(clone.join("nope/crates/xtask")), built_in.clone()),
+            PathBuf::from("/elsewhere")
+        );
+        assert_eq!(root_from(None, built_in), PathBuf::from("/elsewhere"));
+        std::fs::remove_dir_all(&clone).expect("temp dir removed");
+    }
 }
