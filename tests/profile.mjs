@@ -10,6 +10,12 @@
 //   node profile.mjs start <path> [loads]                 cold loads: when the first WebGPU
 //                                                         adapter came, the widgets' starts
 //                                                         and first frames
+//   node profile.mjs compare <rounds> <site> <site>...    main thread per frame of
+//                                                         bench/heavy.html and the animating
+//                                                         bare app, as the bench measures it,
+//                                                         on each served site in turn (a fresh
+//                                                         browser each, the order alternating):
+//                                                         two builds of the same commit
 //
 // MAT4LAB_GPU picks the backend (webgpu, webgl2) and MAT4LAB_URL the site, as
 // for the tests. The bench pages (bench/heavy.html, bench/ten.html, bare/) are
@@ -22,7 +28,8 @@
 import { launch, BASE, GPU } from "./lib.mjs";
 
 const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
-const USAGE = "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start <path> [loads]";
+const USAGE =
+  "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start <path> [loads] | compare <rounds> <site URL> <site URL>...";
 
 /** Widgets (or the bare app) of the page, and whether each has drawn. */
 const ALL_DRAWN = () => {
@@ -211,6 +218,63 @@ async function start(loads = 5) {
       await browser.close();
     }
   }
+}
+
+/** Main-thread task time per requested frame (ms) of an open page, over `seconds`, as tests/bench.mjs takes it. */
+async function msPerFrame(browser, page, seconds) {
+  const cdp = await browser.context.newCDPSession(page);
+  await cdp.send("Performance.enable");
+  const task = async () => (await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "TaskDuration").value;
+  const t0 = await task();
+  const f0 = await page.evaluate(() => window.__raf);
+  await page.waitForTimeout(seconds * 1000);
+  const t1 = await task();
+  const f1 = await page.evaluate(() => window.__raf);
+  await cdp.detach();
+  if (f1 === f0) throw new Error(`${page.url()} requested no frame in ${seconds} s`);
+  return ((t1 - t0) * 1000) / (f1 - f0);
+}
+
+/** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order). */
+async function compare(rounds, sites) {
+  const median = (a) => [...a].sort((x, y) => x - y)[(a.length - 1) >> 1];
+  const got = new Map(sites.map((s) => [s, { heavy: [], bare: [] }]));
+  for (let round = 0; round < rounds; round++) {
+    for (const site of round % 2 ? [...sites].reverse() : sites) {
+      const browser = await launch(GPU);
+      try {
+        for (const [key, page_path] of [["heavy", "bench/heavy.html"], ["bare", "bare/index.html?animate"]]) {
+          const page = await openPage(browser, [COUNT_RAF]);
+          await page.goto(new URL(page_path, site).href);
+          await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+          // The bench's warm-up and window: 5 s, then 3 s.
+          await page.waitForTimeout(5000);
+          got.get(site)[key].push(await msPerFrame(browser, page, 3));
+          await page.close();
+        }
+      } finally {
+        await browser.close();
+      }
+    }
+  }
+  console.log("site: ms a frame, heavy / bare, medians; ratio of the medians; median of the round-by-round ratios");
+  for (const [site, { heavy, bare }] of got) {
+    const rounds_ratio = median(heavy.map((h, i) => h / bare[i]));
+    console.log(
+      `${site}: ${median(heavy).toFixed(2)} / ${median(bare).toFixed(2)} ms; ${(median(heavy) / median(bare)).toFixed(2)} x; ` +
+        `${rounds_ratio.toFixed(2)} x  (heavy ${heavy.map((v) => v.toFixed(2)).join(" ")}; bare ${bare.map((v) => v.toFixed(2)).join(" ")})`,
+    );
+  }
+}
+
+if (mode === "compare") {
+  const [rounds, ...sites] = [path, ...rest];
+  if (!(Number(rounds) > 0) || sites.length === 0 || sites.some((s) => !URL.canParse(s))) {
+    console.error(`${USAGE}\n(compare needs a positive number of rounds and site URLs, got: ${[path, ...rest].join(" ")})`);
+    process.exit(2);
+  }
+  await compare(Number(rounds), sites);
+  process.exit(0);
 }
 
 const numbers = rest.map(Number);
