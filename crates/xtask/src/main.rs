@@ -120,11 +120,11 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_root_is_the_clone_cargo_ran_us_in_not_the_one_we_were_built_in() {
+    fn the_root_is_the_clone_cargo_ran_us_in_not_the_one_we_were_built_in() -> anyhow::Result<()> {
         let clone = std::env::temp_dir().join(format!("xtask-root-{}", std::process::id()));
         let xtask = clone.join("crates/xtask");
-        std::fs::create_dir_all(&xtask).expect("temp dir");
-        std::fs::write(xtask.join("Cargo.toml"), "").expect("temp manifest");
+        std::fs::create_dir_all(&xtask)?;
+        std::fs::write(xtask.join("Cargo.toml"), "")?;
         let built_in = PathBuf::from("/elsewhere/crates/xtask");
         assert_eq!(root_from(Some(xtask.clone()), built_in.clone()), clone);
         // Not an xtask crate, or one that does not exist: the compiled-in one.
@@ -137,6 +137,7 @@ mod tests {
             PathBuf::from("/elsewhere")
         );
         assert_eq!(root_from(None, built_in), PathBuf::from("/elsewhere"));
-        std::fs::remove_dir_all(&clone).expect("temp dir removed");
+        std::fs::remove_dir_all(&clone)?;
+        Ok(())
     }
 }
