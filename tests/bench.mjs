@@ -6,26 +6,13 @@
 //
 // Not a *.test.mjs file: `cargo xtask test` does not run it.
 
-import { launch, BASE, GPU } from "./lib.mjs";
+import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, WINDOW_MS, perFrame } from "./lib.mjs";
 import { soak, SOAK_WIDGETS } from "./soak.mjs";
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
 /** The soak (issue #8): how long (s; 0 skips it) and when its first sample is taken. */
 const SOAK_SECONDS = Number(process.env.BENCH_SOAK_S ?? 300);
 const SOAK_FIRST_AT = Math.min(60, SOAK_SECONDS / 2);
-/** How long a frame-rate window lasts (ms). */
-const WINDOW_MS = 3000;
-
-// Counts requestAnimationFrame calls (how eframe asks for a frame), per window.
-const COUNT_RAF = () => {
-  window.__raf = 0;
-  const raf = window.requestAnimationFrame.bind(window);
-  window.requestAnimationFrame = (cb) => {
-    window.__raf += 1;
-    return raf(cb);
-  };
-};
-
 /** Opens `path` in a new page; `beforeGoto(page, context)` runs first and its value is returned as `before`. */
 async function open(context, path, beforeGoto) {
   const page = await context.newPage();
@@ -60,23 +47,6 @@ async function backendOf(page, sel, bare = false) {
     const el = document.querySelector(sel);
     return bare ? el.bare.backend() : el.mat4lab.backend;
   }, [sel, bare]);
-}
-
-/** Main-thread task time per requested frame (ms) and frames per second, over a window. */
-async function perFrame(context, page) {
-  const cdp = await context.newCDPSession(page);
-  await cdp.send("Performance.enable");
-  const task = async () => (await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "TaskDuration").value;
-  const t0 = await task();
-  const f0 = await page.evaluate(() => window.__raf);
-  const w0 = Date.now();
-  await page.waitForTimeout(WINDOW_MS);
-  const t1 = await task();
-  const f1 = await page.evaluate(() => window.__raf);
-  const seconds = (Date.now() - w0) / 1000;
-  await cdp.detach();
-  const frames = f1 - f0;
-  return { msPerFrame: frames > 0 ? ((t1 - t0) * 1000) / frames : null, fps: frames / seconds };
 }
 
 /**
@@ -124,10 +94,7 @@ async function rafPerSecond(page) {
   return (f1 - f0) / ((Date.now() - w0) / 1000);
 }
 
-// Long enough for V8 to move the hot wasm functions from its baseline compiler
-// to the optimizing one (at the ~12 frames per second of SwiftShader that took
-// 3-5 s: the first 2 s of the widget ran at twice the steady time per frame).
-const settle = (page) => page.waitForTimeout(5000);
+const settle = (page) => page.waitForTimeout(WARM_UP_MS);
 
 const results = { backend: GPU, runs: RUNS, errors: [] };
 function push(key, value) {

@@ -193,3 +193,47 @@ export async function writeOutput(name, data) {
   await mkdir(OUTPUT, { recursive: true });
   await writeFile(join(OUTPUT, name), JSON.stringify(data) + "\n");
 }
+
+// Measuring an animating page (tests/bench.mjs and profile.mjs's `compare`).
+
+/** An init script: counts requestAnimationFrame calls (eframe asks for one per frame) in `window.__raf`. */
+export const COUNT_RAF = () => {
+  window.__raf = 0;
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) => {
+    window.__raf += 1;
+    return raf(cb);
+  };
+};
+
+/**
+ * How long an animating page runs before it is measured (ms): long enough for
+ * V8 to move the hot wasm functions from its baseline compiler to the optimizing
+ * one (at the ~12 frames per second of SwiftShader that took 3-5 s: the first
+ * 2 s of the widget ran at twice the steady time per frame).
+ */
+export const WARM_UP_MS = 5000;
+
+/** How long a frame-rate window lasts (ms). */
+export const WINDOW_MS = 3000;
+
+/**
+ * Main-thread task time per requested frame (ms; null when no frame was
+ * requested) and frames per second of a page loaded with COUNT_RAF, over one
+ * window.
+ */
+export async function perFrame(context, page) {
+  const cdp = await context.newCDPSession(page);
+  await cdp.send("Performance.enable");
+  const task = async () => (await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "TaskDuration").value;
+  const t0 = await task();
+  const f0 = await page.evaluate(() => window.__raf);
+  const w0 = Date.now();
+  await page.waitForTimeout(WINDOW_MS);
+  const t1 = await task();
+  const f1 = await page.evaluate(() => window.__raf);
+  const seconds = (Date.now() - w0) / 1000;
+  await cdp.detach();
+  const frames = f1 - f0;
+  return { msPerFrame: frames > 0 ? ((t1 - t0) * 1000) / frames : null, fps: frames / seconds };
+}

@@ -25,7 +25,7 @@
 // target/bench-site/bench and bare copied in (such a build skips wasm-opt, so
 // do not take its times for the bench's).
 
-import { launch, BASE, GPU } from "./lib.mjs";
+import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, perFrame } from "./lib.mjs";
 
 const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
 const USAGE =
@@ -37,16 +37,6 @@ const ALL_DRAWN = () => {
   if (widgets.length > 0) return widgets.every((el) => el.mat4lab?.firstFrameMs !== undefined);
   const bare = document.querySelector("#app");
   return bare?.bare?.firstFrameMs() !== undefined;
-};
-
-/** Counts requestAnimationFrame calls (eframe asks for one per frame) in `window.__raf`. */
-const COUNT_RAF = () => {
-  window.__raf = 0;
-  const raf = window.requestAnimationFrame.bind(window);
-  window.requestAnimationFrame = (cb) => {
-    window.__raf += 1;
-    return raf(cb);
-  };
 };
 
 /** Records when this document's first `requestAdapter()` resolved (ms since navigation). */
@@ -122,13 +112,13 @@ async function cpu(seconds = 4, warm = 7) {
     const frames = (await page.evaluate(() => window.__raf)) - before;
     const { self, total } = profileTimes(profile);
     const busy = [...self.values()].reduce((a, b) => a + b, 0);
-    const perFrame = (m) => [...m].map(([k, v]) => [k, v / frames]);
+    const eachFrame = (m) => [...m].map(([k, v]) => [k, v / frames]);
     console.log(
       `${path} on ${GPU}: ${frames} frames in ${seconds} s; main thread busy ${(busy / frames).toFixed(2)} ms a frame ` +
         `("(program)" is the browser's own work, outside JS and wasm: ${((self.get("(program)") ?? 0) / frames).toFixed(2)} ms)`,
     );
-    console.log("\n-- self time, ms a frame\n" + table(perFrame(self), 40, 3));
-    console.log("\n-- total time (with callees), ms a frame\n" + table(perFrame(total), 60, 3));
+    console.log("\n-- self time, ms a frame\n" + table(eachFrame(self), 40, 3));
+    console.log("\n-- total time (with callees), ms a frame\n" + table(eachFrame(total), 60, 3));
   } finally {
     await browser.close();
   }
@@ -220,21 +210,6 @@ async function start(loads = 5) {
   }
 }
 
-/** Main-thread task time per requested frame (ms) of an open page, over `seconds`, as tests/bench.mjs takes it. */
-async function msPerFrame(browser, page, seconds) {
-  const cdp = await browser.context.newCDPSession(page);
-  await cdp.send("Performance.enable");
-  const task = async () => (await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "TaskDuration").value;
-  const t0 = await task();
-  const f0 = await page.evaluate(() => window.__raf);
-  await page.waitForTimeout(seconds * 1000);
-  const t1 = await task();
-  const f1 = await page.evaluate(() => window.__raf);
-  await cdp.detach();
-  if (f1 === f0) throw new Error(`${page.url()} requested no frame in ${seconds} s`);
-  return ((t1 - t0) * 1000) / (f1 - f0);
-}
-
 /** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order). */
 async function compare(rounds, sites) {
   const median = (a) => [...a].sort((x, y) => x - y)[(a.length - 1) >> 1];
@@ -247,9 +222,10 @@ async function compare(rounds, sites) {
           const page = await openPage(browser, [COUNT_RAF]);
           await page.goto(new URL(page_path, site).href);
           await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
-          // The bench's warm-up and window: 5 s, then 3 s.
-          await page.waitForTimeout(5000);
-          got.get(site)[key].push(await msPerFrame(browser, page, 3));
+          await page.waitForTimeout(WARM_UP_MS);
+          const { msPerFrame } = await perFrame(browser.context, page);
+          if (msPerFrame === null) throw new Error(`${page.url()} requested no frame`);
+          got.get(site)[key].push(msPerFrame);
           await page.close();
         }
       } finally {
