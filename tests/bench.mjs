@@ -148,6 +148,12 @@ for (let run = 0; run < RUNS; run++) {
       inFreshBrowser("bench/one.html", async (page) => {
         push("one_first_frame_ms", (await firstFrames(page, "[data-mat4lab]"))[0]);
       }),
+    // The demo page's floor: the same page (text, boxes, iframe) with the bare
+    // app in the first widget's box (`bare-demo.html`, written by the bench).
+    () =>
+      inFreshBrowser("bare-demo.html", async (page) => {
+        push("bare_demo_first_frame_ms", (await firstFrames(page, "#app", true))[0]);
+      }),
     () =>
       inFreshBrowser("bare/index.html", async (page) => {
         push("bare_first_frame_ms", (await firstFrames(page, "#app", true))[0]);

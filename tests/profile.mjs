@@ -10,6 +10,10 @@
 //   node profile.mjs start <path> [loads]                 cold loads: when the first WebGPU
 //                                                         adapter came, the widgets' starts
 //                                                         and first frames
+//   node profile.mjs coldtrace <path> [loads]             Chrome trace of cold loads, from
+//                                                         navigation to the first frame: each
+//                                                         busy thread's top slices, and when
+//                                                         the GPU process's main thread was busy
 //   node profile.mjs compare <rounds> <site> <site>...    main thread per frame of
 //                                                         bench/heavy.html and the animating
 //                                                         bare app, as the bench measures it,
@@ -29,7 +33,7 @@ import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, perFrame } from "./lib.mjs";
 
 const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
 const USAGE =
-  "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start <path> [loads] | compare <rounds> <site URL> <site URL>...";
+  "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start|coldtrace <path> [loads] | compare <rounds> <site URL> <site URL>...";
 
 /** Widgets (or the bare app) of the page, and whether each has drawn. */
 const ALL_DRAWN = () => {
@@ -155,7 +159,7 @@ function traceTimes(events) {
 
 const TRACE_CATEGORIES = [
   "toplevel", "devtools.timeline", "blink", "cc", "viz", "gpu", "gpu.angle", "webgl", "v8",
-  "disabled-by-default-gpu.service",
+  "disabled-by-default-gpu.service", "gpu.dawn", "disabled-by-default-gpu.dawn", "webgpu", "disabled-by-default-webgpu", "fonts", "loading",
 ];
 
 async function trace(seconds = 2, warm = 6) {
@@ -210,6 +214,57 @@ async function start(loads = 5) {
   }
 }
 
+/**
+ * `coldtrace`: traces cold loads (a fresh browser each) from before navigation until the
+ * page's first frame, and prints each busy thread's top slices up to that frame.
+ */
+async function coldtrace(loads = 1) {
+  for (let i = 0; i < loads; i++) {
+    const browser = await launch(GPU);
+    try {
+      const page = await openPage(browser);
+      const cdp = await browser.context.newCDPSession(page);
+      const events = [];
+      cdp.on("Tracing.dataCollected", (d) => events.push(...d.value));
+      const complete = new Promise((resolve) => cdp.once("Tracing.tracingComplete", resolve));
+      await cdp.send("Tracing.start", { traceConfig: { includedCategories: TRACE_CATEGORIES }, transferMode: "ReportEvents" });
+      const t0 = Date.now();
+      await page.goto(BASE + path);
+      await page.waitForFunction(FIRST_DRAWN, null, { timeout: 120_000, polling: 10 });
+      const wallMs = Date.now() - t0;
+      const firstFrame = await page.evaluate(FIRST_FRAME_MS);
+      await cdp.send("Tracing.end");
+      await complete;
+      // The navigation's start in trace time: the first slice of the page's main thread
+      // is close enough; the cut is the first frame after it.
+      const start = Math.min(...events.filter((e) => e.ph === "X" && e.ts > 0).map((e) => e.ts));
+      const cut = start + wallMs * 1000;
+      const before = events.filter((e) => e.ph !== "X" || e.ts < cut);
+      console.log(`${path} on ${GPU}, load ${i + 1}: first frame ${firstFrame?.toFixed(0)} ms from navigation; the trace's first ${wallMs} ms`);
+      for (const t of traceTimes(before).filter((t) => t.busy >= 20)) {
+        console.log(`\n-- ${t.name}: busy ${t.busy.toFixed(0)} ms; self time of its slices (ms)\n${table(t.self, 12, 1)}`);
+      }
+    } finally {
+      await browser.close();
+    }
+  }
+}
+
+/** Whether any widget (or the bare app) of the page has drawn. */
+const FIRST_DRAWN = () => {
+  const widgets = [...document.querySelectorAll("[data-mat4lab], .widget")];
+  if (widgets.length > 0) return widgets.some((el) => el.mat4lab?.firstFrameMs !== undefined);
+  return document.querySelector("#app")?.bare?.firstFrameMs() !== undefined;
+};
+
+/** The page's first frame, ms from navigation (the earliest widget's, or the bare app's). */
+const FIRST_FRAME_MS = () => {
+  const times = [...document.querySelectorAll("[data-mat4lab], .widget")]
+    .map((el) => el.mat4lab?.firstFrameMs)
+    .filter((t) => t !== undefined);
+  return times.length ? Math.min(...times) : document.querySelector("#app")?.bare?.firstFrameMs();
+};
+
 /** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order). */
 async function compare(rounds, sites) {
   const median = (a) => [...a].sort((x, y) => x - y)[(a.length - 1) >> 1];
@@ -261,6 +316,7 @@ if (numbers.some((n) => !Number.isFinite(n) || n <= 0)) {
 if (mode === "cpu") await cpu(...numbers);
 else if (mode === "trace") await trace(...numbers);
 else if (mode === "start") await start(...numbers);
+else if (mode === "coldtrace") await coldtrace(...numbers);
 else {
   console.error(USAGE);
   process.exit(2);

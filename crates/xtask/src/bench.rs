@@ -84,6 +84,123 @@ fn page(title: &str, body: &str) -> String {
     )
 }
 
+/// `text` with the one occurrence of `from` replaced by `to`; an error naming
+/// `what` when `from` is not there exactly once (the page changed under the bench).
+fn replace_once(text: &str, from: &str, to: &str, what: &str) -> anyhow::Result<String> {
+    match text.matches(from).count() {
+        1 => Ok(text.replacen(from, to, 1)),
+        n => bail!("the demo page's floor: expected {what} (`{from}`) once, found it {n} times"),
+    }
+}
+
+/// The floor of the demo page's first frame: the demo page (`index_html`, its
+/// text, code blocks, boxes and iframe, on the same stylesheet) with the bare app
+/// in the first widget's box instead of the widgets. Written at the site's root as
+/// `bare-demo.html`, beside `index.html`. Its iframe shows [`floor_embed_page`]:
+/// the demo page's iframe holds an off-screen widget that does not start before
+/// the first frame, so its floor is the same document without the loader.
+///
+/// The demo page's excess over the bare app's page is then split in two: what
+/// the page itself costs the browser (its layout, and on this machine
+/// SwiftShader compiling the pipelines that draw its text and borders, in the
+/// GPU process that also starts WebGPU), and what the widgets cost.
+fn floor_demo_page(index_html: &str) -> anyhow::Result<String> {
+    let mut s = replace_once(
+        index_html,
+        r#"<script type="module" src="mat4lab.js"></script>"#,
+        r#"<script type="module" src="bare/bare.js"></script>"#,
+        "the loader's script tag",
+    )?;
+    s = replace_once(
+        &s,
+        r#"<script type="module" src="demo.js"></script>"#,
+        "",
+        "the demo script's tag",
+    )?;
+    s = replace_once(
+        &s,
+        r#"<link rel="stylesheet" href="demo.css">"#,
+        r#"<link rel="stylesheet" href="demo.css"><link rel="stylesheet" href="bench/floor.css">"#,
+        "the demo stylesheet's link",
+    )?;
+    // The iframe element (the code blocks show one too, as text: `&lt;iframe`).
+    let tag = s
+        .find("<iframe ")
+        .and_then(|at| s[at..].find('>').map(|end| at..at + end))
+        .ok_or_else(|| {
+            anyhow!("the demo page's floor: expected an <iframe> element, found none")
+        })?;
+    let iframe = replace_once(
+        &s[tag.clone()],
+        r#"src="embed.html?"#,
+        r#"src="bench/embed-floor.html?"#,
+        "the iframe's embed.html",
+    )?;
+    s.replace_range(tag, &iframe);
+    // The widgets' boxes stay (the same layout), as plain boxes.
+    let widget = r#"class="widget" data-mat4lab"#;
+    if !s.contains(widget) {
+        bail!("the demo page's floor: expected data-mat4lab widgets (`{widget}`), found none");
+    }
+    s = s.replace(widget, r#"class="widget""#);
+    // The bare app goes into the first box.
+    let first = s
+        .find(r#"class="widget""#)
+        .and_then(|at| s[at..].find("></div>").map(|end| at + end + 1))
+        .ok_or_else(|| {
+            anyhow!("the demo page's floor: no empty widget box (`class=\"widget\" …></div>`)")
+        })?;
+    s.insert_str(first, r#"<div id="app"></div>"#);
+    Ok(s)
+}
+
+/// The floor page's iframe document: `embed.html` (`embed_html`) without its
+/// script, from `bench/` (see [`floor_demo_page`]).
+fn floor_embed_page(embed_html: &str) -> anyhow::Result<String> {
+    let s = replace_once(
+        embed_html,
+        r#"<script type="module" src="embed.js"></script>"#,
+        "",
+        "embed.html's script tag",
+    )?;
+    let s = replace_once(
+        &s,
+        r#"href="embed.css""#,
+        r#"href="../embed.css""#,
+        "embed.html's stylesheet",
+    )?;
+    replace_once(
+        &s,
+        r#"href="favicon.svg""#,
+        r#"href="../favicon.svg""#,
+        "embed.html's icon",
+    )
+}
+
+/// The bare app fills its box on the floor page, as a widget's canvas does.
+const FLOOR_CSS: &str = "#app, #app canvas { display: block; width: 100%; height: 100%; }\n";
+
+/// Writes the demo page's floor (`bare-demo.html`, `bench/embed-floor.html`,
+/// `bench/floor.css`) into the site `dist` from its `index.html` and `embed.html`.
+fn write_floor_pages(dist: &Path) -> anyhow::Result<()> {
+    let read = |name: &str| {
+        std::fs::read_to_string(dist.join(name))
+            .with_context(|| format!("reading {name} of the site"))
+    };
+    let pages = [
+        ("bare-demo.html", floor_demo_page(&read("index.html")?)?),
+        (
+            "bench/embed-floor.html",
+            floor_embed_page(&read("embed.html")?)?,
+        ),
+        ("bench/floor.css", FLOOR_CSS.to_owned()),
+    ];
+    for (name, text) in pages {
+        std::fs::write(dist.join(name), text).with_context(|| format!("writing {name}"))?;
+    }
+    Ok(())
+}
+
 fn write_pages(dir: &Path) -> anyhow::Result<()> {
     std::fs::create_dir_all(dir)?;
     for (name, body) in PAGES {
@@ -149,6 +266,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     build::build_into(&dist)?;
     build::build_app(&BARE, &dist)?;
     write_pages(&dist.join("bench"))?;
+    write_floor_pages(&dist)?;
     let sizes = build::sizes(&dist)?;
     let mut paths = build::page_bytes(&sizes)?;
     for v in &VARIANTS {
@@ -592,7 +710,7 @@ fn report(
         rule.push_str("---|");
     }
     writeln!(s, "{header}\n{rule}")?;
-    let rows: [(&str, &str, f64, usize); 14] = [
+    let rows: [(&str, &str, f64, usize); 15] = [
         (
             "first frame, demo page (ms from navigation)",
             "demo_first_frame_ms",
@@ -606,6 +724,12 @@ fn report(
             0,
         ),
         ("first frame, bare app (ms)", "bare_first_frame_ms", 1.0, 0),
+        (
+            "first frame, bare app on the demo page's text, boxes and iframe (ms; `bare-demo.html`)",
+            "bare_demo_first_frame_ms",
+            1.0,
+            0,
+        ),
         (
             "main thread per frame, axis-angle animating (ms)",
             "heavy_main_thread_ms_per_frame",
@@ -737,6 +861,7 @@ fn report(
         let ratio = |a: &str, bare: &str| Some(median(b, a)? / median(b, bare)?);
         let first = ratio("demo_first_frame_ms", "bare_first_frame_ms");
         let first_one = ratio("one_first_frame_ms", "bare_first_frame_ms");
+        let first_same_page = ratio("demo_first_frame_ms", "bare_demo_first_frame_ms");
         let frame = ratio(
             "heavy_main_thread_ms_per_frame",
             "bare_main_thread_ms_per_frame",
@@ -763,6 +888,13 @@ fn report(
                 first,
                 "demo_first_frame_ms",
                 "bare_first_frame_ms",
+                1.25,
+            ),
+            ratio_line(
+                "(not the issue's: first frame ≤ 1.25 × the bare app on the same page (demo page))",
+                first_same_page,
+                "demo_first_frame_ms",
+                "bare_demo_first_frame_ms",
                 1.25,
             ),
             ratio_line(
@@ -824,6 +956,65 @@ fn report(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_demo_floor_is_the_demo_page_with_the_bare_app_in_the_first_box() -> anyhow::Result<()> {
+        let demo = include_str!("../../../index.html");
+        let floor = floor_demo_page(demo)?;
+        // No widget, no loader, no demo script: the bare app alone.
+        assert!(!floor.contains(r#"class="widget" data-mat4lab"#), "{floor}");
+        assert!(
+            !floor.contains(r#"<script type="module" src="mat4lab.js">"#)
+                && !floor.contains(r#"<script type="module" src="demo.js">"#)
+        );
+        assert_eq!(floor.matches(r#"src="bare/bare.js""#).count(), 1);
+        assert_eq!(floor.matches(r#"<div id="app"></div>"#).count(), 1);
+        // In the first widget's box, which keeps its id and options (the same layout).
+        let first_box = floor
+            .find(r#"id="widget-z" class="widget""#)
+            .ok_or_else(|| anyhow!("no first box"))?;
+        let app = floor
+            .find(r#"<div id="app">"#)
+            .ok_or_else(|| anyhow!("no app"))?;
+        assert!(
+            first_box < app && !floor[first_box..app].contains("</div>"),
+            "{floor}"
+        );
+        assert!(floor.contains(r#"src="bench/embed-floor.html?lesson="#));
+        // The page's text is untouched: the same text as the demo page, outside the tags changed.
+        let text = |html: &str| {
+            html.split('<')
+                .filter_map(|t| t.split_once('>').map(|(_, after)| after.to_owned()))
+                .collect::<String>()
+        };
+        assert_eq!(text(&floor), text(demo));
+        Ok(())
+    }
+
+    #[test]
+    fn the_embed_floor_is_embed_html_without_its_script() -> anyhow::Result<()> {
+        let floor = floor_embed_page(include_str!("../../../web/embed.html"))?;
+        assert!(!floor.contains("<script"), "{floor}");
+        assert!(
+            floor.contains(r#"href="../embed.css""#) && floor.contains(r#"href="../favicon.svg""#)
+        );
+        Ok(())
+    }
+
+    #[test]
+    fn a_demo_page_without_what_the_floor_replaces_is_an_error_naming_it() {
+        let message =
+            |r: anyhow::Result<String>| r.err().map(|e| e.to_string()).unwrap_or_default();
+        let no_loader = message(floor_demo_page("<html><body></body></html>"));
+        assert!(
+            no_loader.contains("the loader's script tag") && no_loader.contains("found it 0 times"),
+            "{no_loader}"
+        );
+        let demo = include_str!("../../../index.html")
+            .replace(r#"class="widget" data-mat4lab"#, r#"class="box""#);
+        let no_widget = message(floor_demo_page(&demo));
+        assert!(no_widget.contains("found none"), "{no_widget}");
+    }
 
     #[test]
     fn splice_replaces_only_its_section() {
