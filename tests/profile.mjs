@@ -37,10 +37,11 @@ const USAGE =
 
 /** Widgets (or the bare app) of the page, and whether each has drawn. */
 const ALL_DRAWN = () => {
+  // The bare app's pages (bare-demo.html keeps the demo page's empty widget boxes).
+  const app = document.querySelector("#app");
+  if (app) return app.bare?.firstFrameMs() !== undefined;
   const widgets = [...document.querySelectorAll("[data-mat4lab], .widget")];
-  if (widgets.length > 0) return widgets.every((el) => el.mat4lab?.firstFrameMs !== undefined);
-  const bare = document.querySelector("#app");
-  return bare?.bare?.firstFrameMs() !== undefined;
+  return widgets.length > 0 && widgets.every((el) => el.mat4lab?.firstFrameMs !== undefined);
 };
 
 /** Records when this document's first `requestAdapter()` resolved (ms since navigation). */
@@ -250,19 +251,22 @@ async function coldtrace(loads = 1) {
   }
 }
 
-/** Whether any widget (or the bare app) of the page has drawn. */
+/** Whether the bare app, or any widget of the page, has drawn. */
 const FIRST_DRAWN = () => {
+  const app = document.querySelector("#app");
+  if (app) return app.bare?.firstFrameMs() !== undefined;
   const widgets = [...document.querySelectorAll("[data-mat4lab], .widget")];
-  if (widgets.length > 0) return widgets.some((el) => el.mat4lab?.firstFrameMs !== undefined);
-  return document.querySelector("#app")?.bare?.firstFrameMs() !== undefined;
+  return widgets.some((el) => el.mat4lab?.firstFrameMs !== undefined);
 };
 
-/** The page's first frame, ms from navigation (the earliest widget's, or the bare app's). */
+/** The page's first frame, ms from navigation (the bare app's, or the earliest widget's). */
 const FIRST_FRAME_MS = () => {
+  const app = document.querySelector("#app");
+  if (app) return app.bare.firstFrameMs();
   const times = [...document.querySelectorAll("[data-mat4lab], .widget")]
     .map((el) => el.mat4lab?.firstFrameMs)
     .filter((t) => t !== undefined);
-  return times.length ? Math.min(...times) : document.querySelector("#app")?.bare?.firstFrameMs();
+  return times.length ? Math.min(...times) : undefined;
 };
 
 /** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order). */

@@ -674,11 +674,15 @@ fn report(
         "Written by `cargo xtask bench` (issue #7); rerun it to refresh. Browser figures are \
          min / median / max over {runs} runs in headless Chromium with the browser tests' flags: \
          SwiftShader WebGPU, and no WebGPU (so WebGL2, on SwiftShader GL). Each first-frame page \
-         (demo, one widget, bare, ten widgets) is the only page of a fresh browser (empty \
+         (demo, one widget, bare, bare on the demo page, ten widgets) is the only page of a fresh browser (empty \
          profile, no cache), in alternating order; the per-frame and frame-request figures share \
          one fresh browser per run and are taken after 5 s of warm-up (V8's optimizing tier). \
          \"bare\" is `crates/bare-egui`, a heading, a label and a slider on the same eframe, \
-         wgpu, profile and wasm-bindgen steps: the floor of any egui app here.\n"
+         wgpu, profile and wasm-bindgen steps: the floor of any egui app here. \
+         \"bare on the demo page\" (`bare-demo.html`) is the demo page itself, its text, \
+         code, boxes and iframe, with the bare app in the first widget's box and no widget: \
+         the floor of that page, which the issue's demo-page target does not use (it compares \
+         with the bare app's page, which has no text).\n"
     )?;
     writeln!(s, "- Machine: {}", machine())?;
     writeln!(s, "- Date: {date}")?;
