@@ -14,6 +14,9 @@
 //                                                         navigation to the first frame: each
 //                                                         busy thread's top slices, and when
 //                                                         the GPU process's main thread was busy
+//   node profile.mjs coldcpu <path> [loads]               main-thread CPU profile of cold
+//                                                         loads, from navigation to the first
+//                                                         frame (summed over the loads)
 //   node profile.mjs compare <rounds> <site> <site>...    main thread per frame of
 //                                                         bench/heavy.html and the animating
 //                                                         bare app, as the bench measures it,
@@ -33,7 +36,7 @@ import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, perFrame } from "./lib.mjs";
 
 const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
 const USAGE =
-  "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start|coldtrace <path> [loads] | compare <rounds> <site URL> <site URL>...";
+  "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start|coldtrace|coldcpu <path> [loads] | compare <rounds> <site URL> <site URL>...";
 
 /** Widgets (or the bare app) of the page, and whether each has drawn. */
 const ALL_DRAWN = () => {
@@ -251,6 +254,43 @@ async function coldtrace(loads = 1) {
   }
 }
 
+/**
+ * `coldcpu`: the page's main-thread CPU profile from navigation to its first frame, in
+ * cold loads (a fresh browser each), summed over the loads. The profiler starts on a
+ * file of the same site, so the page loads in the process it profiles.
+ */
+async function coldcpu(loads = 1) {
+  const sum = { self: new Map(), total: new Map() };
+  const firstFrames = [];
+  for (let i = 0; i < loads; i++) {
+    const browser = await launch(GPU);
+    try {
+      const page = await openPage(browser);
+      await page.goto(new URL("favicon.svg", BASE).href);
+      const cdp = await browser.context.newCDPSession(page);
+      await cdp.send("Profiler.enable");
+      await cdp.send("Profiler.setSamplingInterval", { interval: 100 });
+      await cdp.send("Profiler.start");
+      await page.goto(BASE + path);
+      await page.waitForFunction(FIRST_DRAWN, null, { timeout: 120_000, polling: 10 });
+      const { profile } = await cdp.send("Profiler.stop");
+      firstFrames.push(await page.evaluate(FIRST_FRAME_MS));
+      const { self, total } = profileTimes(profile);
+      for (const k of ["self", "total"]) for (const [name, ms] of (k === "self" ? self : total)) sum[k].set(name, (sum[k].get(name) ?? 0) + ms);
+    } finally {
+      await browser.close();
+    }
+  }
+  const each = (m) => [...m].map(([k, v]) => [k, v / loads]);
+  const busy = [...sum.self.values()].reduce((a, b) => a + b, 0) / loads;
+  console.log(
+    `${path} on ${GPU}: first frames ${firstFrames.map((t) => t?.toFixed(0)).join(" ")} ms; main thread busy ${busy.toFixed(0)} ms ` +
+      `a load until then ("(program)": ${((sum.self.get("(program)") ?? 0) / loads).toFixed(0)} ms)`,
+  );
+  console.log("\n-- self time, ms a load\n" + table(each(sum.self), 30, 1));
+  console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), Number(process.env.PROFILE_ROWS ?? 50), 1));
+}
+
 /** Whether the bare app, or any widget of the page, has drawn. */
 const FIRST_DRAWN = () => {
   const app = document.querySelector("#app");
@@ -321,6 +361,7 @@ if (mode === "cpu") await cpu(...numbers);
 else if (mode === "trace") await trace(...numbers);
 else if (mode === "start") await start(...numbers);
 else if (mode === "coldtrace") await coldtrace(...numbers);
+else if (mode === "coldcpu") await coldcpu(...numbers);
 else {
   console.error(USAGE);
   process.exit(2);
