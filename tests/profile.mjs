@@ -15,8 +15,8 @@
 //                                                         busy thread's top slices, and when
 //                                                         the GPU process's main thread was busy
 //   node profile.mjs coldcpu <path> [loads]               main-thread CPU profile of cold
-//                                                         loads, from navigation to the first
-//                                                         frame (summed over the loads)
+//                                                         loads, from navigation until every
+//                                                         widget has drawn (averaged)
 //   node profile.mjs compare <rounds> <site> <site>...    main thread per frame of
 //                                                         bench/heavy.html and the animating
 //                                                         bare app, as the bench measures it,
@@ -255,7 +255,8 @@ async function coldtrace(loads = 1) {
 }
 
 /**
- * `coldcpu`: the page's main-thread CPU profile from navigation to its first frame, in
+ * `coldcpu`: the page's main-thread CPU profile from navigation until every widget (or the
+ * bare app) has drawn, in
  * cold loads (a fresh browser each), summed over the loads. The profiler starts on a
  * file of the same site, so the page loads in the process it profiles.
  */
@@ -272,9 +273,9 @@ async function coldcpu(loads = 1) {
       await cdp.send("Profiler.setSamplingInterval", { interval: 100 });
       await cdp.send("Profiler.start");
       await page.goto(BASE + path);
-      await page.waitForFunction(FIRST_DRAWN, null, { timeout: 120_000, polling: 10 });
+      await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000, polling: 10 });
       const { profile } = await cdp.send("Profiler.stop");
-      firstFrames.push(await page.evaluate(FIRST_FRAME_MS));
+      firstFrames.push(await page.evaluate(LAST_FRAME_MS));
       const { self, total } = profileTimes(profile);
       for (const k of ["self", "total"]) for (const [name, ms] of (k === "self" ? self : total)) sum[k].set(name, (sum[k].get(name) ?? 0) + ms);
     } finally {
@@ -284,12 +285,19 @@ async function coldcpu(loads = 1) {
   const each = (m) => [...m].map(([k, v]) => [k, v / loads]);
   const busy = [...sum.self.values()].reduce((a, b) => a + b, 0) / loads;
   console.log(
-    `${path} on ${GPU}: first frames ${firstFrames.map((t) => t?.toFixed(0)).join(" ")} ms; main thread busy ${busy.toFixed(0)} ms ` +
+    `${path} on ${GPU}: all drawn at ${firstFrames.map((t) => t?.toFixed(0)).join(" ")} ms; main thread busy ${busy.toFixed(0)} ms ` +
       `a load until then ("(program)": ${((sum.self.get("(program)") ?? 0) / loads).toFixed(0)} ms)`,
   );
   console.log("\n-- self time, ms a load\n" + table(each(sum.self), 30, 1));
   console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), Number(process.env.PROFILE_ROWS ?? 50), 1));
 }
+
+/** When the page's last widget (or the bare app) drew its first frame, ms from navigation. */
+const LAST_FRAME_MS = () => {
+  const app = document.querySelector("#app");
+  if (app) return app.bare.firstFrameMs();
+  return Math.max(...[...document.querySelectorAll("[data-mat4lab], .widget")].map((el) => el.mat4lab.firstFrameMs));
+};
 
 /** Whether the bare app, or any widget of the page, has drawn. */
 const FIRST_DRAWN = () => {
