@@ -38,14 +38,30 @@ const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
 const USAGE =
   "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start|coldtrace|coldcpu <path> [loads] | compare <rounds> <site URL> <site URL>...";
 
-/** Widgets (or the bare app) of the page, and whether each has drawn. */
-const ALL_DRAWN = () => {
-  // The bare app's pages (bare-demo.html keeps the demo page's empty widget boxes).
+/**
+ * In the page (a function, not a string: the demo pages' CSP forbids eval): the
+ * first-frame times (ms from navigation; undefined until drawn) of the bare app, if
+ * the page has one (bare-demo.html keeps the demo page's empty widget boxes), else of
+ * every widget, reduced by `query`: "every" or "some" (whether they have drawn),
+ * "min" or "max" (of those drawn).
+ */
+const FIRST_FRAMES = (query) => {
   const app = document.querySelector("#app");
-  if (app) return app.bare?.firstFrameMs() !== undefined;
-  const widgets = [...document.querySelectorAll("[data-mat4lab], .widget")];
-  return widgets.length > 0 && widgets.every((el) => el.mat4lab?.firstFrameMs !== undefined);
+  const times = app
+    ? [app.bare?.firstFrameMs()]
+    : [...document.querySelectorAll("[data-mat4lab], .widget")].map((el) => el.mat4lab?.firstFrameMs);
+  const drawn = times.filter((t) => t !== undefined);
+  if (query === "every") return times.length > 0 && drawn.length === times.length;
+  if (query === "some") return drawn.length > 0;
+  return Math[query](...drawn);
 };
+
+/** Waits until every widget of `page` (or the bare app) has drawn, or (`which = "some"`) the first. */
+const waitDrawn = (page, which = "every", polling = "raf") =>
+  page.waitForFunction(FIRST_FRAMES, which, { timeout: 120_000, polling });
+
+/** The page's first frame (`"min"`) or its last widget's (`"max"`), ms from navigation. */
+const frameMs = (page, pick) => page.evaluate(FIRST_FRAMES, pick);
 
 /** Records when this document's first `requestAdapter()` resolved (ms since navigation). */
 const TIME_ADAPTER = () => {
@@ -108,7 +124,7 @@ async function cpu(seconds = 4, warm = 7) {
   try {
     const page = await openPage(browser, [COUNT_RAF]);
     await page.goto(BASE + path);
-    await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+    await waitDrawn(page);
     await page.waitForTimeout(warm * 1000);
     const cdp = await browser.context.newCDPSession(page);
     await cdp.send("Profiler.enable");
@@ -171,7 +187,7 @@ async function trace(seconds = 2, warm = 6) {
   try {
     const page = await openPage(browser, [COUNT_RAF]);
     await page.goto(BASE + path);
-    await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+    await waitDrawn(page);
     await page.waitForTimeout(warm * 1000);
     const cdp = await browser.context.newCDPSession(page);
     const events = [];
@@ -198,7 +214,7 @@ async function start(loads = 5) {
     try {
       const page = await openPage(browser, [TIME_ADAPTER]);
       await page.goto(BASE + path);
-      await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+      await waitDrawn(page);
       const r = await page.evaluate(() => ({
         domContentLoaded: performance.getEntriesByType("navigation")[0]?.domContentLoadedEventEnd,
         adapter: window.__adapterMs,
@@ -234,13 +250,13 @@ async function coldtrace(loads = 1) {
       await cdp.send("Tracing.start", { traceConfig: { includedCategories: TRACE_CATEGORIES }, transferMode: "ReportEvents" });
       const t0 = Date.now();
       await page.goto(BASE + path);
-      await page.waitForFunction(FIRST_DRAWN, null, { timeout: 120_000, polling: 10 });
+      await waitDrawn(page, "some", 10);
       const wallMs = Date.now() - t0;
-      const firstFrame = await page.evaluate(FIRST_FRAME_MS);
+      const firstFrame = await frameMs(page, "min");
       await cdp.send("Tracing.end");
       await complete;
-      // The navigation's start in trace time: the first slice of the page's main thread
-      // is close enough; the cut is the first frame after it.
+      // The trace began just before navigation: its earliest slice (any thread) stands
+      // for t0, and the cut is the first frame's wall time after it.
       const start = Math.min(...events.filter((e) => e.ph === "X" && e.ts > 0).map((e) => e.ts));
       const cut = start + wallMs * 1000;
       const before = events.filter((e) => e.ph !== "X" || e.ts < cut);
@@ -255,14 +271,13 @@ async function coldtrace(loads = 1) {
 }
 
 /**
- * `coldcpu`: the page's main-thread CPU profile from navigation until every widget (or the
- * bare app) has drawn, in
- * cold loads (a fresh browser each), summed over the loads. The profiler starts on a
+ * `coldcpu`: the page's main-thread CPU profile from navigation until every widget (or
+ * the bare app) has drawn, in cold loads (a fresh browser each), averaged over the loads. The profiler starts on a
  * file of the same site, so the page loads in the process it profiles.
  */
 async function coldcpu(loads = 1) {
   const sum = { self: new Map(), total: new Map() };
-  const firstFrames = [];
+  const drawnAt = [];
   for (let i = 0; i < loads; i++) {
     const browser = await launch(GPU);
     try {
@@ -273,11 +288,11 @@ async function coldcpu(loads = 1) {
       await cdp.send("Profiler.setSamplingInterval", { interval: 100 });
       await cdp.send("Profiler.start");
       await page.goto(BASE + path);
-      await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000, polling: 10 });
+      await waitDrawn(page, "every", 10);
       const { profile } = await cdp.send("Profiler.stop");
-      firstFrames.push(await page.evaluate(LAST_FRAME_MS));
-      const { self, total } = profileTimes(profile);
-      for (const k of ["self", "total"]) for (const [name, ms] of (k === "self" ? self : total)) sum[k].set(name, (sum[k].get(name) ?? 0) + ms);
+      drawnAt.push(await frameMs(page, "max"));
+      const times = profileTimes(profile);
+      for (const k of ["self", "total"]) for (const [name, ms] of times[k]) sum[k].set(name, (sum[k].get(name) ?? 0) + ms);
     } finally {
       await browser.close();
     }
@@ -285,37 +300,12 @@ async function coldcpu(loads = 1) {
   const each = (m) => [...m].map(([k, v]) => [k, v / loads]);
   const busy = [...sum.self.values()].reduce((a, b) => a + b, 0) / loads;
   console.log(
-    `${path} on ${GPU}: all drawn at ${firstFrames.map((t) => t?.toFixed(0)).join(" ")} ms; main thread busy ${busy.toFixed(0)} ms ` +
+    `${path} on ${GPU}: all drawn at ${drawnAt.map((t) => t.toFixed(0)).join(" ")} ms; main thread busy ${busy.toFixed(0)} ms ` +
       `a load until then ("(program)": ${((sum.self.get("(program)") ?? 0) / loads).toFixed(0)} ms)`,
   );
   console.log("\n-- self time, ms a load\n" + table(each(sum.self), 30, 1));
   console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), Number(process.env.PROFILE_ROWS ?? 50), 1));
 }
-
-/** When the page's last widget (or the bare app) drew its first frame, ms from navigation. */
-const LAST_FRAME_MS = () => {
-  const app = document.querySelector("#app");
-  if (app) return app.bare.firstFrameMs();
-  return Math.max(...[...document.querySelectorAll("[data-mat4lab], .widget")].map((el) => el.mat4lab.firstFrameMs));
-};
-
-/** Whether the bare app, or any widget of the page, has drawn. */
-const FIRST_DRAWN = () => {
-  const app = document.querySelector("#app");
-  if (app) return app.bare?.firstFrameMs() !== undefined;
-  const widgets = [...document.querySelectorAll("[data-mat4lab], .widget")];
-  return widgets.some((el) => el.mat4lab?.firstFrameMs !== undefined);
-};
-
-/** The page's first frame, ms from navigation (the bare app's, or the earliest widget's). */
-const FIRST_FRAME_MS = () => {
-  const app = document.querySelector("#app");
-  if (app) return app.bare.firstFrameMs();
-  const times = [...document.querySelectorAll("[data-mat4lab], .widget")]
-    .map((el) => el.mat4lab?.firstFrameMs)
-    .filter((t) => t !== undefined);
-  return times.length ? Math.min(...times) : undefined;
-};
 
 /** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order). */
 async function compare(rounds, sites) {
@@ -328,7 +318,7 @@ async function compare(rounds, sites) {
         for (const [key, page_path] of [["heavy", "bench/heavy.html"], ["bare", "bare/index.html?animate"]]) {
           const page = await openPage(browser, [COUNT_RAF]);
           await page.goto(new URL(page_path, site).href);
-          await page.waitForFunction(ALL_DRAWN, null, { timeout: 120_000 });
+          await waitDrawn(page);
           await page.waitForTimeout(WARM_UP_MS);
           const { msPerFrame } = await perFrame(browser.context, page);
           if (msPerFrame === null) throw new Error(`${page.url()} requested no frame`);
