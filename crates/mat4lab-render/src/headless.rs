@@ -1,7 +1,7 @@
 //! A device without a window, for tests and the desktop `--screenshot`, with readback.
 
 use crate::RenderError;
-use crate::scene::{OFFSCREEN_FORMAT, SceneParams, SceneRenderer};
+use crate::scene::{SceneParams, SceneRenderer};
 use std::sync::Mutex;
 
 /// A headless device for tests and the CLI.
@@ -142,8 +142,7 @@ impl Headless {
             .renderer
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
-        let renderer =
-            renderer.get_or_insert_with(|| SceneRenderer::new(&self.device, OFFSCREEN_FORMAT));
+        let renderer = renderer.get_or_insert_with(|| SceneRenderer::new(&self.device));
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
@@ -169,83 +168,94 @@ impl Headless {
     /// The rows the GPU copies are padded to [`wgpu::COPY_BYTES_PER_ROW_ALIGNMENT`];
     /// the padding is dropped here.
     pub fn read_texture(&self, texture: &wgpu::Texture) -> Result<image::RgbaImage, RenderError> {
-        use wgpu::TextureFormat as F;
-        let bgra = match texture.format() {
-            F::Rgba8Unorm | F::Rgba8UnormSrgb => false,
-            F::Bgra8Unorm | F::Bgra8UnormSrgb => true,
-            other => {
-                return Err(RenderError::Readback(format!(
-                    "cannot read back a {other:?} texture, only 8-bit RGBA or BGRA"
-                )));
-            }
-        };
-        let (width, height) = (texture.width(), texture.height());
-        let error_scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("mat4lab headless readback encoder"),
-            });
-        let unpadded_bytes_per_row = width * 4;
-        let padded_bytes_per_row = unpadded_bytes_per_row
-            .div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("mat4lab headless readback buffer"),
-            size: u64::from(padded_bytes_per_row) * u64::from(height),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        encoder.copy_texture_to_buffer(
-            texture.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_bytes_per_row),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-        );
-        self.queue.submit([encoder.finish()]);
-        if let Some(error) = pollster::block_on(error_scope.pop()) {
-            return Err(RenderError::Gpu(error.to_string()));
-        }
-
-        let slice = buffer.slice(..);
-        let (sender, receiver) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |result| {
-            // The receiver waits below; if it is gone there is no one to tell.
-            sender.send(result).ok();
-        });
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|error| RenderError::Readback(format!("waiting for the GPU: {error}")))?;
-        receiver
-            .recv()
-            .map_err(|_| RenderError::Readback("the map callback never ran".to_owned()))?
-            .map_err(|error| RenderError::Readback(format!("mapping the buffer: {error}")))?;
-        let mut pixels = Vec::with_capacity((unpadded_bytes_per_row * height) as usize);
-        {
-            let mapped = slice.get_mapped_range().map_err(|error| {
-                RenderError::Readback(format!("reading the mapped buffer: {error}"))
-            })?;
-            for row in mapped.chunks(padded_bytes_per_row as usize) {
-                pixels.extend_from_slice(row.get(..unpadded_bytes_per_row as usize).unwrap_or(row));
-            }
-        }
-        buffer.unmap();
-        if bgra {
-            for pixel in pixels.chunks_exact_mut(4) {
-                pixel.swap(0, 2);
-            }
-        }
-        image::RgbaImage::from_raw(width, height, pixels)
-            .ok_or_else(|| RenderError::Readback("the buffer is smaller than the image".to_owned()))
+        read_texture(&self.device, &self.queue, texture)
     }
+}
+
+/// Reads a 2D texture of an 8-bit RGBA or BGRA format (`COPY_SRC` usage) of
+/// `device` back as an RGBA8 image of its size, bytes as stored (BGRA is swizzled
+/// to RGBA): [`Headless::read_texture`] for any device, such as egui's.
+///
+/// The rows the GPU copies are padded to [`wgpu::COPY_BYTES_PER_ROW_ALIGNMENT`];
+/// the padding is dropped here.
+pub fn read_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+) -> Result<image::RgbaImage, RenderError> {
+    use wgpu::TextureFormat as F;
+    let bgra = match texture.format() {
+        F::Rgba8Unorm | F::Rgba8UnormSrgb => false,
+        F::Bgra8Unorm | F::Bgra8UnormSrgb => true,
+        other => {
+            return Err(RenderError::Readback(format!(
+                "cannot read back a {other:?} texture, only 8-bit RGBA or BGRA"
+            )));
+        }
+    };
+    let (width, height) = (texture.width(), texture.height());
+    let error_scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("mat4lab headless readback encoder"),
+    });
+    let unpadded_bytes_per_row = width * 4;
+    let padded_bytes_per_row = unpadded_bytes_per_row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+        * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("mat4lab headless readback buffer"),
+        size: u64::from(padded_bytes_per_row) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded_bytes_per_row),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+    );
+    queue.submit([encoder.finish()]);
+    if let Some(error) = pollster::block_on(error_scope.pop()) {
+        return Err(RenderError::Gpu(error.to_string()));
+    }
+
+    let slice = buffer.slice(..);
+    let (sender, receiver) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |result| {
+        // The receiver waits below; if it is gone there is no one to tell.
+        sender.send(result).ok();
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|error| RenderError::Readback(format!("waiting for the GPU: {error}")))?;
+    receiver
+        .recv()
+        .map_err(|_| RenderError::Readback("the map callback never ran".to_owned()))?
+        .map_err(|error| RenderError::Readback(format!("mapping the buffer: {error}")))?;
+    let mut pixels = Vec::with_capacity((unpadded_bytes_per_row * height) as usize);
+    {
+        let mapped = slice.get_mapped_range().map_err(|error| {
+            RenderError::Readback(format!("reading the mapped buffer: {error}"))
+        })?;
+        for row in mapped.chunks(padded_bytes_per_row as usize) {
+            pixels.extend_from_slice(row.get(..unpadded_bytes_per_row as usize).unwrap_or(row));
+        }
+    }
+    buffer.unmap();
+    if bgra {
+        for pixel in pixels.chunks_exact_mut(4) {
+            pixel.swap(0, 2);
+        }
+    }
+    image::RgbaImage::from_raw(width, height, pixels)
+        .ok_or_else(|| RenderError::Readback("the buffer is smaller than the image".to_owned()))
 }
