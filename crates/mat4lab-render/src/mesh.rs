@@ -253,6 +253,11 @@ impl Mesh {
         if points.len() < 2 {
             return;
         }
+        // The turning arc's tube is rebuilt every frame: room for it at once,
+        // not by doubling as it grows.
+        let sides = SIDES as usize;
+        self.vertices.reserve(points.len() * (sides + 1));
+        self.indices.reserve((points.len() - 1) * sides * 6);
         let mut previous_ring: Option<u32> = None;
         let mut reference = None;
         for (i, &p) in points.iter().enumerate() {
