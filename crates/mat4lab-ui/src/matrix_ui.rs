@@ -176,11 +176,21 @@ fn fixed_rows<T>(
     });
 }
 
-/// A number ready to paint: its text, one galley per character, and its size.
-struct NumberText {
+/// Text ready to paint as one galley (see [`joined_galley`]): the text, the
+/// galleys of its pieces, left to right, and its size.
+struct JoinedText {
     text: String,
-    glyphs: Vec<std::sync::Arc<egui::Galley>>,
+    pieces: Vec<std::sync::Arc<egui::Galley>>,
     size: egui::Vec2,
+}
+
+impl JoinedText {
+    fn new(text: String, pieces: Vec<std::sync::Arc<egui::Galley>>) -> Self {
+        let size = pieces.iter().fold(egui::Vec2::ZERO, |size, g| {
+            egui::vec2(size.x + g.size().x, size.y.max(g.size().y))
+        });
+        Self { text, pieces, size }
+    }
 }
 
 /// Lays out the entries of `rows` in the monospace font, one character at a time
@@ -196,7 +206,7 @@ struct NumberText {
 fn numbers_text<const R: usize, const C: usize>(
     ui: &Ui,
     rows: &[[f64; C]; R],
-) -> Vec<Vec<NumberText>> {
+) -> Vec<Vec<JoinedText>> {
     let font_id = egui::TextStyle::Monospace.resolve(ui.style());
     let color = ui.visuals().text_color();
     let mut table: Vec<(char, std::sync::Arc<egui::Galley>)> = Vec::new();
@@ -214,12 +224,8 @@ fn numbers_text<const R: usize, const C: usize>(
                 row.iter()
                     .map(|v| {
                         let text = format_entry(*v);
-                        let glyphs: Vec<std::sync::Arc<egui::Galley>> =
-                            text.chars().map(&mut glyph).collect();
-                        let size = glyphs.iter().fold(egui::Vec2::ZERO, |size, g| {
-                            egui::vec2(size.x + g.size().x, size.y.max(g.size().y))
-                        });
-                        NumberText { text, glyphs, size }
+                        let glyphs = text.chars().map(&mut glyph).collect();
+                        JoinedText::new(text, glyphs)
                     })
                     .collect()
             })
@@ -229,7 +235,7 @@ fn numbers_text<const R: usize, const C: usize>(
 
 /// One cell `width` wide holding `number`, right-aligned; returns the cell's
 /// response (sensing hover) and where the text is.
-fn number_cell(ui: &mut Ui, number: &NumberText, width: f32) -> (egui::Response, egui::Rect) {
+fn number_cell(ui: &mut Ui, number: &JoinedText, width: f32) -> (egui::Response, egui::Rect) {
     let color = ui.visuals().text_color();
     let text_size = number.size;
     let cell = egui::vec2(width.max(text_size.x), text_size.y);
@@ -249,18 +255,17 @@ fn number_cell(ui: &mut Ui, number: &NumberText, width: f32) -> (egui::Response,
     (response, text_rect)
 }
 
-/// The characters of `number` as one galley to paint at x = `left`: one shape
-/// instead of one per character, each of which egui tessellates, counts and
-/// clips on its own.
+/// The pieces of `text` as one galley to paint at x = `left`: one shape
+/// instead of one per piece, each of which egui tessellates, counts and clips
+/// on its own.
 ///
-/// Each character lands where painting its own galley at its place would put
-/// it: epaint rounds a galley's position to a pixel, so each character's offset
-/// is its rounded position minus the rounded `left`. `Galley` has a field
-/// private to epaint, so the joined galley starts as a copy of the first
-/// character's; its text (the first character) is only used to say whether
-/// it is empty.
-fn joined_galley(number: &NumberText, left: f32, ppp: f32) -> Option<std::sync::Arc<egui::Galley>> {
-    let (first, rest) = number.glyphs.split_first()?;
+/// Each piece lands where painting its own galley at its place would put it:
+/// epaint rounds a galley's position to a pixel, so each piece's offset is its
+/// rounded position minus the rounded `left`. `Galley` has a field private to
+/// epaint, so the joined galley starts as a copy of the first piece's; its text
+/// (the first piece) is only used to say whether it is empty.
+fn joined_galley(text: &JoinedText, left: f32, ppp: f32) -> Option<std::sync::Arc<egui::Galley>> {
+    let (first, rest) = text.pieces.split_first()?;
     if rest.is_empty() {
         return Some(first.clone());
     }
@@ -271,10 +276,10 @@ fn joined_galley(number: &NumberText, left: f32, ppp: f32) -> Option<std::sync::
     joined.num_indices = 0;
     let mut mesh_bounds = egui::Rect::NOTHING;
     let mut x = left;
-    for glyph in &number.glyphs {
+    for piece in &text.pieces {
         let offset = egui::vec2(round(x) - round(left), 0.0);
         joined.rows.extend(
-            glyph
+            piece
                 .rows
                 .iter()
                 .map(|placed| egui::epaint::text::PlacedRow {
@@ -283,14 +288,83 @@ fn joined_galley(number: &NumberText, left: f32, ppp: f32) -> Option<std::sync::
                     ends_with_newline: false,
                 }),
         );
-        mesh_bounds = mesh_bounds.union(glyph.mesh_bounds.translate(offset));
-        joined.num_vertices += glyph.num_vertices;
-        joined.num_indices += glyph.num_indices;
-        x += glyph.size().x;
+        mesh_bounds = mesh_bounds.union(piece.mesh_bounds.translate(offset));
+        joined.num_vertices += piece.num_vertices;
+        joined.num_indices += piece.num_indices;
+        x += piece.size().x;
     }
-    joined.rect = egui::Rect::from_min_size(first.rect.min, number.size);
+    joined.rect = egui::Rect::from_min_size(first.rect.min, text.size);
     joined.mesh_bounds = mesh_bounds;
     Some(std::sync::Arc::new(joined))
+}
+
+/// The pieces [`live_label`] lays out `text` in: each ASCII digit and point
+/// alone, every run of other characters whole.
+fn live_pieces(text: &str) -> Vec<&str> {
+    let mut pieces = Vec::new();
+    let mut run_start = 0;
+    for (i, c) in text.char_indices() {
+        if c.is_ascii_digit() || c == '.' {
+            if run_start < i {
+                pieces.extend(text.get(run_start..i));
+            }
+            pieces.extend(text.get(i..i + 1));
+            run_start = i + 1;
+        }
+    }
+    if run_start < text.len() {
+        pieces.extend(text.get(run_start..));
+    }
+    pieces
+}
+
+/// A one-line label for text whose numbers change every frame while a lesson
+/// animates (the angle, its sine, a check's residual), drawn like
+/// [`egui::Label`] with the same style, without wrapping.
+///
+/// A label is shaped anew whenever its text changes: for these that was the
+/// largest part of the text layout in an animating frame. This one is laid out
+/// from pieces (each digit and point alone, the words between them whole) that
+/// egui's galley cache keeps across frames, joined side by side: digits have
+/// one width in the fonts shipped, and no pair across a piece's edge is kerned
+/// in them. Its accessible label is the whole text, as a `Label`'s.
+pub fn live_label(ui: &mut Ui, text: impl Into<RichText>) -> egui::Response {
+    let text: RichText = text.into();
+    let plain = text.text().to_owned();
+    let mut job = egui::text::LayoutJob::default();
+    text.append_to(
+        &mut job,
+        ui.style(),
+        egui::FontSelection::Default,
+        egui::Align::Center,
+    );
+    let format = job
+        .sections
+        .first()
+        .map(|section| section.format.clone())
+        .unwrap_or_default();
+    let pieces = ui.ctx().fonts_mut(|fonts| {
+        live_pieces(&plain)
+            .into_iter()
+            .map(|piece| {
+                fonts.layout_job(egui::text::LayoutJob::single_section(
+                    piece.to_owned(),
+                    format.clone(),
+                ))
+            })
+            .collect()
+    });
+    let joined = JoinedText::new(plain, pieces);
+    let (rect, response) = ui.allocate_exact_size(joined.size, Sense::hover());
+    if ui.is_rect_visible(rect)
+        && let Some(galley) = joined_galley(&joined, rect.left(), ui.pixels_per_point())
+    {
+        // A text without a color of its own takes the label color, as a `Label`'s does.
+        ui.painter()
+            .galley(rect.left_top(), galley, ui.visuals().text_color());
+    }
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &joined.text));
+    response
 }
 
 /// Shows an editable matrix: one [`ParsedField`] per entry, each with the
@@ -475,4 +549,50 @@ fn copy_menu_ui<const R: usize, const C: usize>(ui: &mut Ui, name: &str, rows: &
     let label = copy_menu_label(name);
     ui.ctx()
         .accesskit_node_builder(response.id, move |node| node.set_label(label));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::live_pieces;
+
+    #[test]
+    fn live_pieces_split_digits_and_points_alone_and_keep_the_words_whole() {
+        assert_eq!(
+            live_pieces("residual 2.2e-16 (≤ 1e-9: passed)"),
+            [
+                "residual ",
+                "2",
+                ".",
+                "2",
+                "e-",
+                "1",
+                "6",
+                " (≤ ",
+                "1",
+                "e-",
+                "9",
+                ": passed)"
+            ]
+        );
+        assert_eq!(
+            live_pieces("α = 30.0° (0.5236 rad):"),
+            [
+                "α = ", "3", "0", ".", "0", "° (", "0", ".", "5", "2", "3", "6", " rad):"
+            ]
+        );
+        assert_eq!(live_pieces("12"), ["1", "2"]);
+        assert!(live_pieces("").is_empty());
+    }
+
+    #[test]
+    fn live_pieces_join_back_to_the_text() {
+        for text in [
+            "sin α = -0.5000,",
+            "1 − cos α = 0.1340",
+            "U²",
+            "∞ 1.5e+30 ≤",
+        ] {
+            assert_eq!(live_pieces(text).concat(), text);
+        }
+    }
 }

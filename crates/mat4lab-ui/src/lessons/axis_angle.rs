@@ -10,6 +10,7 @@ use serde_json::json;
 
 use super::{CHECK_TOL, LessonCtx, W3, angle_label, check_row, format_angle, format_number};
 use crate::fields::{ParsedField, note};
+use crate::matrix_ui::live_label;
 use crate::matrix_ui::matrix_grid;
 
 /// The fields of the options `axis`, `angle` and `translation`, shared by the
@@ -196,13 +197,14 @@ pub(crate) fn ui(fields: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) 
 
 fn matrices_ui(ui: &mut Ui, cx: &LessonCtx<'_>, parts: &RodriguesParts) {
     let alpha = parts.angle_rad;
-    ui.label(format!(
-        "α = {}{}:   sin α = {:.4},   1 − cos α = {:.4}",
-        angle_label(alpha, cx.options.angle_unit),
-        if cx.animating { " (animated)" } else { "" },
-        alpha.sin(),
-        1.0 - alpha.cos()
-    ));
+    // Every number here changes with every frame of the animation: live labels,
+    // one per phrase, so that a narrow widget still wraps between them.
+    ui.scope(|ui| {
+        // Wrapped lines as close as a label's own: no button-high rows.
+        ui.spacing_mut().interact_size.y = 0.0;
+        ui.spacing_mut().item_spacing = egui::vec2(12.0, 0.0);
+        ui.horizontal_wrapped(|ui| phrases_ui(ui, cx, alpha));
+    });
     super::flow(ui, 2.0 * W3, |ui| {
         matrix_grid(ui, "U", "U", &mat4lab_core::rows3(&parts.u), None);
         matrix_grid(ui, "U²", "U²", &mat4lab_core::rows3(&parts.u2), None);
@@ -223,6 +225,20 @@ fn matrices_ui(ui: &mut Ui, cx: &LessonCtx<'_>, parts: &RodriguesParts) {
             None,
         );
     });
+}
+
+/// The angle, its sine and one minus its cosine: a live label each.
+fn phrases_ui(ui: &mut Ui, cx: &LessonCtx<'_>, alpha: f64) {
+    live_label(
+        ui,
+        format!(
+            "α = {}{}:",
+            angle_label(alpha, cx.options.angle_unit),
+            if cx.animating { " (animated)" } else { "" }
+        ),
+    );
+    live_label(ui, format!("sin α = {:.4},", alpha.sin()));
+    live_label(ui, format!("1 − cos α = {:.4}", 1.0 - alpha.cos()));
 }
 
 fn checks_ui(ui: &mut Ui, parts: &RodriguesParts) {

@@ -68,7 +68,9 @@ pub(crate) fn check_row(ui: &mut Ui, statement: &str, residual: f64, tol: f64) {
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new(mark).color(color).strong());
         ui.label(statement);
-        ui.label(
+        // The residual changes with every frame of an animation.
+        crate::matrix_ui::live_label(
+            ui,
             RichText::new(format!(
                 "residual {residual:.1e} (≤ {tol:.0e}: {})",
                 if ok { "passed" } else { "failed" }
