@@ -1,7 +1,7 @@
 //! A device without a window, for tests and the desktop `--screenshot`, with readback.
 
 use crate::RenderError;
-use crate::scene::{SceneParams, SceneRenderer};
+use crate::scene::{OFFSCREEN_FORMAT, SceneParams, SceneRenderer};
 use std::sync::Mutex;
 
 /// A headless device for tests and the CLI.
@@ -142,7 +142,8 @@ impl Headless {
             .renderer
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner);
-        let renderer = renderer.get_or_insert_with(|| SceneRenderer::new(&self.device));
+        let renderer =
+            renderer.get_or_insert_with(|| SceneRenderer::new(&self.device, OFFSCREEN_FORMAT));
         let mut encoder = self
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {

@@ -6,8 +6,8 @@
 //!
 //! - [`SceneRenderer`] owns the GPU resources. [`SceneRenderer::render`] draws the
 //!   scene into its own 4× multisampled offscreen target (resolved to an
-//!   `Rgba8Unorm` texture, [`SceneRenderer::color_view`]), which the UI shows as an
-//!   egui image (no pipeline of its own for the copy).
+//!   `Rgba8Unorm` texture); [`SceneRenderer::paint`] copies that image into an egui
+//!   paint-callback render pass with a full-viewport triangle.
 //! - [`OrbitCamera`] and [`project_to_screen`] give the same projection the GPU
 //!   uses, so tests and the UI can find things on screen ([`MODEL_MARKERS`]).
 //! - [`Headless`] (native only) makes a device without a window for tests and the
@@ -20,8 +20,8 @@
 //!   too, so matrices are uploaded with `to_cols_array_2d` unchanged.
 //! - Clip space is wgpu's: depth in `0..1` (`glam::Mat4::perspective_rh`).
 //! - Colors in the meshes and shaders are final display (gamma-space) values. The
-//!   offscreen target is `Rgba8Unorm`, so they are stored unchanged, which is what
-//!   egui expects of a texture it shows (it converts for an `*Srgb` target itself).
+//!   offscreen target is `Rgba8Unorm`, so they are stored unchanged; the blit
+//!   converts them when egui's target is an `*Srgb` format (see `blit.wgsl`).
 //! - Everything stays within `wgpu::Limits::downlevel_webgl2_defaults()`: uniform
 //!   buffers only, no storage buffers, no compute, so the web build runs on WebGL2.
 //!
@@ -39,7 +39,7 @@ pub use camera::{OrbitCamera, project_to_screen};
 #[cfg(not(target_arch = "wasm32"))]
 pub use headless::{Headless, read_texture};
 pub use mesh::{ARROW_COLORS, MARKER_RADIUS, MODEL_MARKERS, ROTATION_AXIS_COLOR, background_color};
-pub use scene::{OFFSCREEN_FORMAT, SAMPLE_COUNT, SceneParams, SceneRenderer};
+pub use scene::{OFFSCREEN_FORMAT, PaintTarget, SAMPLE_COUNT, SceneParams, SceneRenderer};
 
 /// Errors of the headless device and of reading renders back.
 ///

@@ -1,4 +1,4 @@
-//! The scene renderer: pipelines, buffers and the offscreen target.
+//! The scene renderer: pipelines, buffers, the offscreen target and the blit.
 
 use crate::camera::OrbitCamera;
 use crate::mesh::{self, Mesh, Vertex, WorldKey};
@@ -49,6 +49,29 @@ impl Default for SceneParams {
             highlight_column: None,
             camera: OrbitCamera::default(),
             dark_background: true,
+        }
+    }
+}
+
+/// The render pass [`SceneRenderer::paint`] draws into: its color format, its
+/// sample count and its depth format, which the blit pipeline must match.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PaintTarget {
+    /// Color format of the pass (egui's `target_format`), sRGB or not.
+    pub format: wgpu::TextureFormat,
+    /// Samples per pixel of the pass (egui's `msaa_samples`, usually 1).
+    pub sample_count: u32,
+    /// Depth format of the pass, if it has a depth attachment (egui's `depth_format`).
+    pub depth_format: Option<wgpu::TextureFormat>,
+}
+
+impl PaintTarget {
+    /// A pass with one color attachment of `format`, 1 sample, no depth: eframe's default.
+    pub fn color_only(format: wgpu::TextureFormat) -> Self {
+        Self {
+            format,
+            sample_count: 1,
+            depth_format: None,
         }
     }
 }
@@ -241,23 +264,27 @@ impl Uniforms {
     }
 }
 
-/// The offscreen targets at one size.
+/// The offscreen targets at one size, and the blit's bind group reading them.
 struct Targets {
     size_px: [u32; 2],
     msaa_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
     resolved: wgpu::Texture,
     resolved_view: wgpu::TextureView,
+    blit_bind_group: wgpu::BindGroup,
 }
 
 /// GPU resources of the scene; created once per device.
 ///
 /// Each frame: [`SceneRenderer::render`] (in egui-wgpu's `prepare`) draws into the
-/// renderer's own 4× MSAA target, resolved to an `Rgba8Unorm` texture
-/// ([`SceneRenderer::color_view`]), which the UI shows as an egui image.
+/// renderer's own 4× MSAA target, resolved to an `Rgba8Unorm` texture; then
+/// [`SceneRenderer::paint`] (in `paint`) copies that texture into egui's pass.
 pub struct SceneRenderer {
+    blit_layout: wgpu::BindGroupLayout,
     opaque_pipeline: wgpu::RenderPipeline,
     ghost_pipeline: wgpu::RenderPipeline,
+    blit_pipeline: wgpu::RenderPipeline,
+    sampler: wgpu::Sampler,
     uniforms: Uniforms,
     model_mesh: GpuMesh,
     model_body_index_count: u32,
@@ -270,21 +297,30 @@ pub struct SceneRenderer {
     /// The part of the arc that does not move with the angle, for `world_key`.
     arc_start: Mesh,
     targets: Option<Targets>,
-    /// How many times the targets were (re)created: a new number means a new
-    /// [`SceneRenderer::color_view`].
-    targets_generation: u64,
     /// The device's largest 2D texture side, read once: on WebGPU each
     /// `device.limits()` reads every limit from JavaScript (tens of calls).
     max_texture_side: u32,
 }
 
 impl SceneRenderer {
-    /// Creates the pipelines and buffers; the targets come with the first
-    /// [`SceneRenderer::ensure_targets`] or [`SceneRenderer::render`].
-    pub fn new(device: &wgpu::Device) -> Self {
+    /// Creates the pipelines and buffers.
+    ///
+    /// `output_format`: the format of the render pass that [`SceneRenderer::paint`]
+    /// draws into (egui's target format, may be `*Srgb` or not), with 1 sample and
+    /// no depth attachment. For other passes use [`SceneRenderer::for_paint_target`].
+    pub fn new(device: &wgpu::Device, output_format: wgpu::TextureFormat) -> Self {
+        Self::for_paint_target(device, PaintTarget::color_only(output_format))
+    }
+
+    /// Like [`SceneRenderer::new`], for a paint pass with any sample count and depth attachment.
+    pub fn for_paint_target(device: &wgpu::Device, paint_target: PaintTarget) -> Self {
         let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("mat4lab scene.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("scene.wgsl").into()),
+        });
+        let blit_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("mat4lab blit.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
         });
 
         let scene_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -366,6 +402,85 @@ impl SceneRenderer {
             Some(wgpu::Face::Back),
         );
 
+        let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("mat4lab blit layout"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
+        });
+        let blit_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("mat4lab blit pipeline layout"),
+            bind_group_layouts: &[Some(&blit_layout)],
+            immediate_size: 0,
+        });
+        // The offscreen image holds display values; an sRGB target would encode
+        // them again on write, so its entry point decodes them first.
+        let blit_fragment_entry = if paint_target.format.is_srgb() {
+            "fs_to_srgb_target"
+        } else {
+            "fs_to_unorm_target"
+        };
+        let blit_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("mat4lab blit pipeline"),
+            layout: Some(&blit_pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &blit_shader,
+                entry_point: Some("vs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: paint_target
+                .depth_format
+                .map(|format| wgpu::DepthStencilState {
+                    format,
+                    depth_write_enabled: Some(false),
+                    depth_compare: Some(wgpu::CompareFunction::Always),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+            multisample: wgpu::MultisampleState {
+                count: paint_target.sample_count.max(1),
+                ..Default::default()
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &blit_shader,
+                entry_point: Some(blit_fragment_entry),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: paint_target.format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("mat4lab blit sampler"),
+            address_mode_u: wgpu::AddressMode::ClampToEdge,
+            address_mode_v: wgpu::AddressMode::ClampToEdge,
+            address_mode_w: wgpu::AddressMode::ClampToEdge,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+
         // Read once: on WebGPU each `device.limits()` reads every limit from
         // JavaScript (tens of calls).
         let limits = device.limits();
@@ -389,10 +504,12 @@ impl SceneRenderer {
             world_key,
             arc_key: world_key,
             arc_start: mesh::arc_start_mesh(&world_key),
+            blit_layout,
             opaque_pipeline,
             ghost_pipeline,
+            blit_pipeline,
+            sampler,
             targets: None,
-            targets_generation: 0,
             max_texture_side: limits.max_texture_dimension_2d.max(1),
         }
     }
@@ -412,13 +529,12 @@ impl SceneRenderer {
         size_px: [u32; 2],
         params: &SceneParams,
     ) {
+        let max_side = self.max_texture_side;
+        let size_px = size_px.map(|side| side.clamp(1, max_side));
         self.ensure_targets(device, size_px);
         self.update_meshes(device, queue, params);
 
-        let Some(targets) = &self.targets else {
-            return;
-        };
-        let [width, height] = targets.size_px;
+        let [width, height] = size_px;
         let camera = &params.camera;
         let clip_from_world = camera.clip_from_world(width as f32 / height as f32);
         let (right, up, back) = camera.basis_in_world();
@@ -435,6 +551,9 @@ impl SceneRenderer {
             ],
         );
 
+        let Some(targets) = &self.targets else {
+            return;
+        };
         let [r, g, b] = mesh::background_color(params.dark_background).map(f64::from);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("mat4lab scene pass"),
@@ -483,25 +602,28 @@ impl SceneRenderer {
         }
     }
 
+    /// Draws the last rendered image as a full-viewport triangle into `pass`
+    /// (whose target has the output format given to [`SceneRenderer::new`]).
+    ///
+    /// egui sets the viewport to the widget's rect, so this fills it. The displayed
+    /// colors equal the offscreen image's bytes for sRGB and non-sRGB formats alike.
+    /// Draws nothing before the first [`SceneRenderer::render`].
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
+        let Some(targets) = &self.targets else {
+            return;
+        };
+        pass.set_pipeline(&self.blit_pipeline);
+        pass.set_bind_group(0, &targets.blit_bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+
     /// The resolved color texture of the last render (`Rgba8Unorm`, `COPY_SRC`,
     /// `TEXTURE_BINDING`), for readback; `None` before the first render.
     pub fn color_texture(&self) -> Option<&wgpu::Texture> {
         self.targets.as_ref().map(|targets| &targets.resolved)
     }
 
-    /// A view of [`SceneRenderer::color_texture`]; `None` before the first
-    /// [`SceneRenderer::ensure_targets`] or render.
-    pub fn color_view(&self) -> Option<&wgpu::TextureView> {
-        self.targets.as_ref().map(|targets| &targets.resolved_view)
-    }
-
-    /// Counts the creations of the targets: when it changes, so did
-    /// [`SceneRenderer::color_view`] (an egui texture showing it must be updated).
-    pub fn targets_generation(&self) -> u64 {
-        self.targets_generation
-    }
-
-    /// The size in pixels of the targets, if any.
+    /// The size in pixels of the last render, if any.
     pub fn size_px(&self) -> Option<[u32; 2]> {
         self.targets.as_ref().map(|targets| targets.size_px)
     }
@@ -540,13 +662,7 @@ impl SceneRenderer {
         }
     }
 
-    /// Makes the targets `size_px` (physical pixels; a zero side counts as 1, and
-    /// sides are capped at the device's texture limit), recreating them when the
-    /// size changed; [`SceneRenderer::render`] calls it too. Call it before a
-    /// frame's render to show that frame's [`SceneRenderer::color_view`].
-    pub fn ensure_targets(&mut self, device: &wgpu::Device, size_px: [u32; 2]) {
-        let max_side = self.max_texture_side;
-        let size_px = size_px.map(|side| side.clamp(1, max_side));
+    fn ensure_targets(&mut self, device: &wgpu::Device, size_px: [u32; 2]) {
         if self.targets.as_ref().is_some_and(|t| t.size_px == size_px) {
             return;
         }
@@ -594,14 +710,28 @@ impl SceneRenderer {
                 | wgpu::TextureUsages::COPY_SRC,
         );
         let resolved_view = view(&resolved, "mat4lab scene resolved color view");
+        let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("mat4lab blit bind group"),
+            layout: &self.blit_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&resolved_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        });
         self.targets = Some(Targets {
             size_px,
             msaa_view: view(&msaa, "mat4lab scene msaa color view"),
             depth_view: view(&depth, "mat4lab scene msaa depth view"),
             resolved,
             resolved_view,
+            blit_bind_group,
         });
-        self.targets_generation += 1;
     }
 }
 

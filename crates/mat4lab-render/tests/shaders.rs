@@ -32,8 +32,8 @@ fn every_wgsl_file_parses_and_validates() {
         .filter_map(|p| p.file_name()?.to_str().map(str::to_owned))
         .collect();
     assert!(
-        names.contains(&"scene.wgsl".to_owned()),
-        "expected scene.wgsl in {}, found {names:?}",
+        names.contains(&"scene.wgsl".to_owned()) && names.contains(&"blit.wgsl".to_owned()),
+        "expected scene.wgsl and blit.wgsl in {}, found {names:?}",
         src.display()
     );
     for path in &files {

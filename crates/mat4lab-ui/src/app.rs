@@ -531,7 +531,7 @@ impl eframe::App for Mat4LabApp {
         crate::fonts::cap_texture_side(raw_input);
     }
 
-    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.apply_theme(&ctx);
         self.shot_step(&ctx);
@@ -569,8 +569,7 @@ impl eframe::App for Mat4LabApp {
         if show_view {
             let params = self.scene_params(&ctx);
             egui::CentralPanel::default().show(ui, |ui| {
-                let render_state = frame.wgpu_render_state().filter(|_| self.has_gpu);
-                let r = view_ui(ui, &mut self.camera, &params, render_state);
+                let r = view_ui(ui, &mut self.camera, &params, self.has_gpu);
                 self.hovered_column = r.hovered_column;
                 self.view_rect = Some(r.rect);
             });

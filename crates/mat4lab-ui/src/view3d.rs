@@ -1,6 +1,5 @@
-//! The 3D view: the scene rendered by [`mat4lab_render::SceneRenderer`] in an
-//! [`egui_wgpu`] callback's `prepare`, shown as an egui image of its texture,
-//! plus orbit and zoom input.
+//! The 3D view: an [`egui_wgpu`] paint callback that renders the scene with
+//! [`mat4lab_render::SceneRenderer`], plus orbit and zoom input.
 
 use egui_wgpu::wgpu;
 use mat4lab_render::{OrbitCamera, SceneParams, SceneRenderer};
@@ -12,55 +11,12 @@ pub fn install_renderer(render_state: Option<&egui_wgpu::RenderState>) -> bool {
     let Some(rs) = render_state else {
         return false;
     };
-    let renderer = SceneRenderer::new(&rs.device);
+    let renderer = SceneRenderer::new(&rs.device, rs.target_format);
     rs.renderer.write().callback_resources.insert(renderer);
     true
 }
 
-/// The egui texture that shows the scene renderer's color target, kept beside it
-/// in egui-wgpu's callback resources (so a new renderer, after a lost device,
-/// starts without one).
-struct SceneImage {
-    id: egui::TextureId,
-    /// The [`SceneRenderer::targets_generation`] `id` shows.
-    generation: u64,
-}
-
-/// Makes the scene's targets `size_px` and returns the egui texture showing its
-/// color target, registering or updating it when the targets are new; `None`
-/// without a [`SceneRenderer`] in `rs`.
-///
-/// The copy into egui's pass is then egui's own textured mesh: no pipeline of
-/// our own (one GL program less per widget on WebGL2). egui expects a texture's
-/// bytes to be display values, which is what the `Rgba8Unorm` target holds.
-fn scene_image(rs: &egui_wgpu::RenderState, size_px: [u32; 2]) -> Option<egui::TextureId> {
-    let mut renderer = rs.renderer.write();
-    let scene = renderer.callback_resources.get_mut::<SceneRenderer>()?;
-    scene.ensure_targets(&rs.device, size_px);
-    let generation = scene.targets_generation();
-    let view = scene.color_view()?.clone();
-    let shown = renderer
-        .callback_resources
-        .get::<SceneImage>()
-        .map(|image| (image.id, image.generation));
-    // Drawn at its own pixel size: nearest sampling copies it exactly.
-    let filter = wgpu::FilterMode::Nearest;
-    let id = match shown {
-        Some((id, shown_generation)) if shown_generation == generation => return Some(id),
-        Some((id, _)) => {
-            renderer.update_egui_texture_from_wgpu_texture(&rs.device, &view, filter, id);
-            id
-        }
-        None => renderer.register_native_texture(&rs.device, &view, filter),
-    };
-    renderer
-        .callback_resources
-        .insert(SceneImage { id, generation });
-    Some(id)
-}
-
-/// One frame's callback: what to render and at which pixel size. It paints
-/// nothing itself; the image of the result follows it in egui's shapes.
+/// One frame's paint callback: what to draw and at which pixel size.
 pub struct SceneCallback {
     /// The scene to draw.
     pub params: SceneParams,
@@ -86,9 +42,12 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     fn paint(
         &self,
         _info: egui::PaintCallbackInfo,
-        _render_pass: &mut wgpu::RenderPass<'static>,
-        _resources: &egui_wgpu::CallbackResources,
+        render_pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
     ) {
+        if let Some(renderer) = resources.get::<SceneRenderer>() {
+            renderer.paint(render_pass);
+        }
     }
 }
 
@@ -103,14 +62,11 @@ pub struct ViewResponse {
 
 /// Shows the 3D view filling `ui`'s available space, with orbit (drag, arrow
 /// keys), zoom (wheel, pinch, +/-) and reset (double-click, R or Home).
-///
-/// `render_state`: the wgpu state holding the [`SceneRenderer`] that
-/// [`install_renderer`] put there; without one the view shows a note.
 pub fn view_ui(
     ui: &mut egui::Ui,
     camera: &mut OrbitCamera,
     params: &SceneParams,
-    render_state: Option<&egui_wgpu::RenderState>,
+    has_gpu: bool,
 ) -> ViewResponse {
     let size = ui.available_size().max(egui::vec2(64.0, 64.0));
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
@@ -179,9 +135,15 @@ pub fn view_ui(
     }
 
     let ppp = ui.ctx().pixels_per_point();
+    // The pixels of the viewport egui gives the callback (each edge rounded to
+    // a pixel, see `ViewportInPixels::from_points`): the scene is rendered at
+    // exactly that size, so the blit copies it texel for pixel. Rounding the
+    // width instead could make it one pixel off at a fractional scale (a 1.5×
+    // projector), and the whole view was resampled, a little blurred.
+    let edge = |x: f32| (x * ppp).round();
     let size_px = [
-        ((rect.width() * ppp).round() as u32).max(1),
-        ((rect.height() * ppp).round() as u32).max(1),
+        ((edge(rect.max.x) - edge(rect.min.x)) as u32).max(1),
+        ((edge(rect.max.y) - edge(rect.min.y)) as u32).max(1),
     ];
     let mut params = params.clone();
     params.camera = *camera;
@@ -200,23 +162,11 @@ pub fn view_ui(
         }
     }
 
-    if let Some(image) = render_state.and_then(|rs| scene_image(rs, size_px)) {
+    if has_gpu {
         ui.painter().add(egui_wgpu::Callback::new_paint_callback(
             rect,
             SceneCallback { params, size_px },
         ));
-        // On the pixel grid, `size_px` big: one texel per pixel.
-        let min = (rect.min.to_vec2() * ppp).round() / ppp;
-        let shown = egui::Rect::from_min_size(
-            min.to_pos2(),
-            egui::vec2(size_px[0] as f32, size_px[1] as f32) / ppp,
-        );
-        ui.painter().image(
-            image,
-            shown,
-            egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-            egui::Color32::WHITE,
-        );
     } else {
         ui.painter()
             .rect_filled(rect, 4.0, ui.visuals().extreme_bg_color);

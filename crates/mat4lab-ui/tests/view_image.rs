@@ -1,6 +1,7 @@
-//! The 3D view on screen is the scene renderer's image, pixel for pixel: egui
-//! shows the renderer's `Rgba8Unorm` texture as an image (no copy pipeline of
-//! our own), and the image covers the view's rect at one texel per pixel.
+//! The 3D view on screen is the scene renderer's image, pixel for pixel: the
+//! blit copies the renderer's `Rgba8Unorm` texture into egui's pass over the
+//! view's rect, one texel per pixel, at an integer and a fractional scale (the
+//! render crate's `paint.rs` checks the blit alone, for each target format).
 
 #![allow(
     clippy::expect_used,
@@ -41,18 +42,17 @@ fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32) {
         .expect("read the scene back");
 
     let ppp = pixels_per_point;
-    let (x0, y0) = (
-        (view.min.x * ppp).round() as u32,
-        (view.min.y * ppp).round() as u32,
-    );
+    // The viewport egui gives the callback: each edge rounded to a pixel.
+    let edge = |x: f32| (x * ppp).round() as u32;
     assert_eq!(
         [image.width(), image.height()],
         [
-            (view.width() * ppp).round() as u32,
-            (view.height() * ppp).round() as u32
+            edge(view.max.x) - edge(view.min.x),
+            edge(view.max.y) - edge(view.min.y)
         ],
-        "the scene is rendered at the view's size in pixels"
+        "the scene is rendered at the size in pixels of the view's viewport"
     );
+    let (x0, y0) = (edge(view.min.x), edge(view.min.y));
     let mut worst = 0;
     for (x, y, expected) in image.enumerate_pixels() {
         let shown = screen.get_pixel(x0 + x, y0 + y);

@@ -1,0 +1,164 @@
+//! The blit into egui's pass: the widget shows the offscreen image's colors exactly,
+//! whether egui's target is sRGB or not, and fills exactly the viewport egui sets.
+
+#![allow(
+    clippy::expect_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
+mod common;
+
+use mat4lab_render::{SceneParams, SceneRenderer};
+
+const SCENE_SIZE: [u32; 2] = [64, 48];
+const TARGET_SIZE: [u32; 2] = [100, 80];
+/// Where egui would put the widget: (x, y) of its top-left corner in the target.
+const VIEWPORT_ORIGIN: [u32; 2] = [20, 10];
+/// What the target is cleared to, outside the widget.
+const CLEAR: wgpu::Color = wgpu::Color {
+    r: 1.0,
+    g: 0.0,
+    b: 1.0,
+    a: 1.0,
+};
+
+/// Renders the scene and paints it into a target of `format`, as egui would; returns
+/// (the offscreen image, the painted target), both as RGBA8 bytes as stored.
+fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImage) {
+    let headless = common::lavapipe();
+    let (device, queue) = (&headless.device, &headless.queue);
+    let mut renderer = SceneRenderer::new(device, format);
+    let target = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("test paint target"),
+        size: wgpu::Extent3d {
+            width: TARGET_SIZE[0],
+            height: TARGET_SIZE[1],
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let target_view = target.create_view(&wgpu::TextureViewDescriptor::default());
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("test paint encoder"),
+    });
+    renderer.render(
+        device,
+        queue,
+        &mut encoder,
+        SCENE_SIZE,
+        &SceneParams::default(),
+    );
+    {
+        // egui hands the callback a RenderPass<'static>.
+        let mut pass = encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("test paint pass"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &target_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(CLEAR),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                ..Default::default()
+            })
+            .forget_lifetime();
+        pass.set_viewport(
+            VIEWPORT_ORIGIN[0] as f32,
+            VIEWPORT_ORIGIN[1] as f32,
+            SCENE_SIZE[0] as f32,
+            SCENE_SIZE[1] as f32,
+            0.0,
+            1.0,
+        );
+        renderer.paint(&mut pass);
+    }
+    queue.submit([encoder.finish()]);
+    let offscreen = headless
+        .read_texture(renderer.color_texture().expect("rendered"))
+        .expect("read offscreen");
+    let painted = headless.read_texture(&target).expect("read target");
+    (offscreen, painted)
+}
+
+fn assert_painted_equals_offscreen(format: wgpu::TextureFormat) {
+    let (offscreen, painted) = paint_into(format);
+    let [ox, oy] = VIEWPORT_ORIGIN;
+    for (x, y, pixel) in painted.enumerate_pixels() {
+        let inside = (ox..ox + SCENE_SIZE[0]).contains(&x) && (oy..oy + SCENE_SIZE[1]).contains(&y);
+        if inside {
+            let expected = offscreen.get_pixel(x - ox, y - oy);
+            // Decoding to linear in f32 and the target's sRGB encoding round-trip an
+            // 8-bit value to itself, up to one step of rounding.
+            let diff = expected
+                .0
+                .iter()
+                .zip(pixel.0.iter())
+                .map(|(a, b)| a.abs_diff(*b))
+                .max();
+            assert!(
+                diff.is_some_and(|d| d <= 1),
+                "{format:?}: pixel ({x}, {y}) is {pixel:?}, the offscreen image has {expected:?}"
+            );
+        } else {
+            assert_eq!(
+                pixel.0,
+                [255, 0, 255, 255],
+                "{format:?}: pixel ({x}, {y}) is outside the viewport"
+            );
+        }
+    }
+}
+
+#[test]
+fn paint_into_rgba8_unorm_shows_the_offscreen_colors() {
+    assert_painted_equals_offscreen(wgpu::TextureFormat::Rgba8Unorm);
+}
+
+#[test]
+fn paint_into_rgba8_srgb_shows_the_offscreen_colors() {
+    assert_painted_equals_offscreen(wgpu::TextureFormat::Rgba8UnormSrgb);
+}
+
+#[test]
+fn paint_into_bgra8_unorm_shows_the_offscreen_colors() {
+    assert_painted_equals_offscreen(wgpu::TextureFormat::Bgra8Unorm);
+}
+
+#[test]
+fn paint_into_bgra8_srgb_shows_the_offscreen_colors() {
+    assert_painted_equals_offscreen(wgpu::TextureFormat::Bgra8UnormSrgb);
+}
+
+#[test]
+fn resizing_recreates_the_targets() {
+    let headless = common::lavapipe();
+    let mut renderer = SceneRenderer::new(&headless.device, wgpu::TextureFormat::Rgba8Unorm);
+    assert!(renderer.color_texture().is_none());
+    for size in [[32, 24], [50, 20], [50, 20]] {
+        let mut encoder = headless
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("test resize"),
+            });
+        renderer.render(
+            &headless.device,
+            &headless.queue,
+            &mut encoder,
+            size,
+            &SceneParams::default(),
+        );
+        headless.queue.submit([encoder.finish()]);
+        let texture = renderer.color_texture().expect("rendered");
+        assert_eq!([texture.width(), texture.height()], size);
+        assert_eq!(texture.format(), wgpu::TextureFormat::Rgba8Unorm);
+        assert!(texture.usage().contains(wgpu::TextureUsages::COPY_SRC));
+    }
+}
