@@ -94,13 +94,25 @@ function table(rows, n, digits) {
 const label = (frame) =>
   (frame.functionName || `(${frame.url.split("/").pop() || "native"})`).replace(/::h[0-9a-f]{16}\b/, "");
 
-/** Self and total time (ms) per function name of a CDP CPU profile. */
+/**
+ * The most a sample counts for (µs; the sampling interval is 100 µs). On these 2
+ * cores the main thread is often descheduled while the GPU process and
+ * SwiftShader's threads run: the sample after such a gap has a delta of
+ * milliseconds, and counting all of it charged the function it landed in (one
+ * button's layout once showed 0.3 ms a frame from 4 samples). Capped, the figures
+ * are close to CPU time; the uncapped sum is printed beside them.
+ */
+const SAMPLE_CAP_US = 300;
+
+/** Self and total time (ms) per function name of a CDP CPU profile, each sample capped at SAMPLE_CAP_US. */
 function profileTimes(profile) {
   const byId = new Map(profile.nodes.map((n) => [n.id, n]));
   const parent = new Map();
   for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
   const sampled = new Map();
-  profile.samples.forEach((id, i) => sampled.set(id, (sampled.get(id) ?? 0) + (profile.timeDeltas[i] ?? 0) / 1000));
+  profile.samples.forEach((id, i) =>
+    sampled.set(id, (sampled.get(id) ?? 0) + Math.min(profile.timeDeltas[i] ?? 0, SAMPLE_CAP_US) / 1000),
+  );
   const self = new Map();
   const total = new Map();
   for (const [id, ms] of sampled) {
@@ -137,8 +149,11 @@ async function cpu(seconds = 4, warm = 7) {
     const { self, total } = profileTimes(profile);
     const busy = [...self.values()].reduce((a, b) => a + b, 0);
     const eachFrame = (m) => [...m].map(([k, v]) => [k, v / frames]);
+    const idle = new Set(profile.nodes.filter((n) => ["(idle)", "(root)"].includes(n.callFrame.functionName)).map((n) => n.id));
+    const uncapped = profile.samples.reduce((sum, id, i) => sum + (idle.has(id) ? 0 : (profile.timeDeltas[i] ?? 0) / 1000), 0);
     console.log(
       `${path} on ${GPU}: ${frames} frames in ${seconds} s; main thread busy ${(busy / frames).toFixed(2)} ms a frame ` +
+        `(samples capped at ${SAMPLE_CAP_US} µs; uncapped ${(uncapped / frames).toFixed(2)} ms) ` +
         `("(program)" is the browser's own work, outside JS and wasm: ${((self.get("(program)") ?? 0) / frames).toFixed(2)} ms)`,
     );
     console.log("\n-- self time, ms a frame\n" + table(eachFrame(self), 40, 3));
