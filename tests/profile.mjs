@@ -104,6 +104,9 @@ const label = (frame) =>
  */
 const SAMPLE_CAP_US = 300;
 
+/** How many rows the tables of totals print (`PROFILE_ROWS`, for `cpu` and `coldcpu`). */
+const rows = (fallback) => Number(process.env.PROFILE_ROWS ?? fallback);
+
 /** Self and total time (ms) per function name of a CDP CPU profile, each sample capped at SAMPLE_CAP_US. */
 function profileTimes(profile) {
   const byId = new Map(profile.nodes.map((n) => [n.id, n]));
@@ -157,7 +160,7 @@ async function cpu(seconds = 4, warm = 7) {
         `("(program)" is the browser's own work, outside JS and wasm: ${((self.get("(program)") ?? 0) / frames).toFixed(2)} ms)`,
     );
     console.log("\n-- self time, ms a frame\n" + table(eachFrame(self), 40, 3));
-    console.log("\n-- total time (with callees), ms a frame\n" + table(eachFrame(total), 60, 3));
+    console.log("\n-- total time (with callees), ms a frame\n" + table(eachFrame(total), rows(60), 3));
   } finally {
     await browser.close();
   }
@@ -319,7 +322,7 @@ async function coldcpu(loads = 1) {
       `a load until then ("(program)": ${((sum.self.get("(program)") ?? 0) / loads).toFixed(0)} ms)`,
   );
   console.log("\n-- self time, ms a load\n" + table(each(sum.self), 30, 1));
-  console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), Number(process.env.PROFILE_ROWS ?? 50), 1));
+  console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), rows(50), 1));
 }
 
 /** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order). */

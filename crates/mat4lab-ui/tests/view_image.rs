@@ -42,17 +42,16 @@ fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32) {
         .expect("read the scene back");
 
     let ppp = pixels_per_point;
-    // The viewport egui gives the callback: each edge rounded to a pixel.
-    let edge = |x: f32| (x * ppp).round() as u32;
+    // The viewport egui-wgpu gives the callback, by egui's own rule.
+    let viewport =
+        egui::epaint::ViewportInPixels::from_points(&view, ppp, [screen.width(), screen.height()]);
+    let px = |v: i32| u32::try_from(v).expect("a viewport inside the screen");
     assert_eq!(
         [image.width(), image.height()],
-        [
-            edge(view.max.x) - edge(view.min.x),
-            edge(view.max.y) - edge(view.min.y)
-        ],
+        [px(viewport.width_px), px(viewport.height_px)],
         "the scene is rendered at the size in pixels of the view's viewport"
     );
-    let (x0, y0) = (edge(view.min.x), edge(view.min.y));
+    let (x0, y0) = (px(viewport.left_px), px(viewport.top_px));
     let mut worst = 0;
     for (x, y, expected) in image.enumerate_pixels() {
         let shown = screen.get_pixel(x0 + x, y0 + y);
