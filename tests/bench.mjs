@@ -122,13 +122,14 @@ async function inFreshBrowser(path, measure, beforeGoto) {
   }
 }
 
-/** Per frame, animating, after the warm-up: pushes `<key>_main_thread_ms_per_frame` and `<key>_fps`. */
+/** Per frame, animating, after the warm-up: pushes `<key>_main_thread_ms_per_frame`, `<key>_main_thread_cpu_ms_per_frame` and `<key>_fps`. */
 async function animating(context, path, key, bare) {
   await onPage(context, path, async (page) => {
     await firstFrames(page, bare ? "#app" : "[data-mat4lab]", bare);
     await settle(page);
     const r = await perFrame(context, page);
     push(`${key}_main_thread_ms_per_frame`, r.msPerFrame);
+    push(`${key}_main_thread_cpu_ms_per_frame`, r.cpuMsPerFrame);
     push(`${key}_fps`, r.fps);
   });
 }

@@ -218,22 +218,34 @@ export const WARM_UP_MS = 5000;
 export const WINDOW_MS = 3000;
 
 /**
- * Main-thread task time per requested frame (ms; null when no frame was
- * requested) and frames per second of a page loaded with COUNT_RAF, over one
- * window.
+ * Per requested frame of a page loaded with COUNT_RAF, over one window (ms; null
+ * when no frame was requested): `msPerFrame`, the main thread's task time (wall
+ * clock: it includes the time the thread was descheduled inside a task, which on
+ * 2 shared cores is often spent waiting for the GPU process), and `cpuMsPerFrame`,
+ * the main thread's CPU time (CDP's `ThreadTime`, thread ticks: the CPU it used,
+ * whether inside a task or not). Also `fps`, frames per second.
  */
 export async function perFrame(context, page) {
   const cdp = await context.newCDPSession(page);
   await cdp.send("Performance.enable");
-  const task = async () => (await cdp.send("Performance.getMetrics")).metrics.find((m) => m.name === "TaskDuration").value;
-  const t0 = await task();
+  const metrics = async () => {
+    const all = (await cdp.send("Performance.getMetrics")).metrics;
+    const value = (name) => {
+      const m = all.find((x) => x.name === name);
+      if (!m) throw new Error(`CDP Performance.getMetrics has no ${name}`);
+      return m.value;
+    };
+    return { task: value("TaskDuration"), thread: value("ThreadTime") };
+  };
+  const m0 = await metrics();
   const f0 = await page.evaluate(() => window.__raf);
   const w0 = Date.now();
   await page.waitForTimeout(WINDOW_MS);
-  const t1 = await task();
+  const m1 = await metrics();
   const f1 = await page.evaluate(() => window.__raf);
   const seconds = (Date.now() - w0) / 1000;
   await cdp.detach();
   const frames = f1 - f0;
-  return { msPerFrame: frames > 0 ? ((t1 - t0) * 1000) / frames : null, fps: frames / seconds };
+  const per = (a, b) => (frames > 0 ? ((b - a) * 1000) / frames : null);
+  return { msPerFrame: per(m0.task, m1.task), cpuMsPerFrame: per(m0.thread, m1.thread), fps: frames / seconds };
 }

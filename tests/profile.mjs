@@ -17,12 +17,12 @@
 //   node profile.mjs coldcpu <path> [loads]               main-thread CPU profile of cold
 //                                                         loads, from navigation until every
 //                                                         widget has drawn (averaged)
-//   node profile.mjs compare <rounds> <site> <site>...    main thread per frame of
-//                                                         bench/heavy.html and the animating
-//                                                         bare app, as the bench measures it,
-//                                                         on each served site in turn (a fresh
-//                                                         browser each, the order alternating):
-//                                                         two builds of the same commit
+//   node profile.mjs compare <rounds> <site> <site>...    main thread per frame (task time and
+//                                                         CPU time) of bench/heavy.html and the
+//                                                         animating bare app, as the bench
+//                                                         measures them, on each served site in
+//                                                         turn (a fresh browser each, the order
+//                                                         alternating): two builds of the same commit
 //
 // MAT4LAB_GPU picks the backend (webgpu, webgl2) and MAT4LAB_URL the site, as
 // for the tests. The bench pages (bench/heavy.html, bench/ten.html, bare/) are
@@ -325,9 +325,13 @@ async function coldcpu(loads = 1) {
   console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), rows(50), 1));
 }
 
-/** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order). */
+/** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order): task time and CPU time. */
 async function compare(rounds, sites) {
   const median = (a) => [...a].sort((x, y) => x - y)[(a.length - 1) >> 1];
+  const measures = [
+    ["task time (wall)", "msPerFrame"],
+    ["CPU time", "cpuMsPerFrame"],
+  ];
   const got = new Map(sites.map((s) => [s, { heavy: [], bare: [] }]));
   for (let round = 0; round < rounds; round++) {
     for (const site of round % 2 ? [...sites].reverse() : sites) {
@@ -338,9 +342,9 @@ async function compare(rounds, sites) {
           await page.goto(new URL(page_path, site).href);
           await waitDrawn(page);
           await page.waitForTimeout(WARM_UP_MS);
-          const { msPerFrame } = await perFrame(browser.context, page);
-          if (msPerFrame === null) throw new Error(`${page.url()} requested no frame`);
-          got.get(site)[key].push(msPerFrame);
+          const r = await perFrame(browser.context, page);
+          if (r.msPerFrame === null) throw new Error(`${page.url()} requested no frame`);
+          got.get(site)[key].push(r);
           await page.close();
         }
       } finally {
@@ -348,13 +352,17 @@ async function compare(rounds, sites) {
       }
     }
   }
-  console.log("site: ms a frame, heavy / bare, medians; ratio of the medians; median of the round-by-round ratios");
-  for (const [site, { heavy, bare }] of got) {
-    const rounds_ratio = median(heavy.map((h, i) => h / bare[i]));
-    console.log(
-      `${site}: ${median(heavy).toFixed(2)} / ${median(bare).toFixed(2)} ms; ${(median(heavy) / median(bare)).toFixed(2)} x; ` +
-        `${rounds_ratio.toFixed(2)} x  (heavy ${heavy.map((v) => v.toFixed(2)).join(" ")}; bare ${bare.map((v) => v.toFixed(2)).join(" ")})`,
-    );
+  for (const [title, field] of measures) {
+    console.log(`main thread ${title}: site: ms a frame, heavy / bare, medians; ratio of the medians; median of the round-by-round ratios`);
+    for (const [site, runs] of got) {
+      const heavy = runs.heavy.map((r) => r[field]);
+      const bare = runs.bare.map((r) => r[field]);
+      const rounds_ratio = median(heavy.map((h, i) => h / bare[i]));
+      console.log(
+        `${site}: ${median(heavy).toFixed(2)} / ${median(bare).toFixed(2)} ms; ${(median(heavy) / median(bare)).toFixed(2)} x; ` +
+          `${rounds_ratio.toFixed(2)} x  (heavy ${heavy.map((v) => v.toFixed(2)).join(" ")}; bare ${bare.map((v) => v.toFixed(2)).join(" ")})`,
+      );
+    }
   }
 }
 

@@ -682,7 +682,12 @@ fn report(
          \"bare on the demo page\" (`bare-demo.html`) is the demo page itself, its text, \
          code, boxes and iframe, with the bare app in the first widget's box and no widget: \
          the floor of that page, which the issue's demo-page target does not use (it compares \
-         with the bare app's page, which has no text).\n"
+         with the bare app's page, which has no text). \
+         \"Main thread per frame\" is measured twice, over the same window (CDP's \
+         `Performance.getMetrics`): task time, the wall-clock time of the main thread's tasks, \
+         which includes the time the thread was descheduled inside them (on 2 shared cores, \
+         often while the GPU process draws), and CPU time (`ThreadTime`), what the main thread \
+         actually ran.\n"
     )?;
     writeln!(s, "- Machine: {}", machine())?;
     writeln!(s, "- Date: {date}")?;
@@ -714,7 +719,7 @@ fn report(
         rule.push_str("---|");
     }
     writeln!(s, "{header}\n{rule}")?;
-    let rows: [(&str, &str, f64, usize); 15] = [
+    let rows: [(&str, &str, f64, usize); 17] = [
         (
             "first frame, demo page (ms from navigation)",
             "demo_first_frame_ms",
@@ -741,6 +746,12 @@ fn report(
             2,
         ),
         (
+            "main thread CPU per frame, axis-angle animating (ms; thread time)",
+            "heavy_main_thread_cpu_ms_per_frame",
+            1.0,
+            2,
+        ),
+        (
             "frames per second, axis-angle animating",
             "heavy_fps",
             1.0,
@@ -749,6 +760,12 @@ fn report(
         (
             "main thread per frame, bare animating (ms)",
             "bare_main_thread_ms_per_frame",
+            1.0,
+            2,
+        ),
+        (
+            "main thread CPU per frame, bare animating (ms; thread time)",
+            "bare_main_thread_cpu_ms_per_frame",
             1.0,
             2,
         ),
@@ -870,6 +887,10 @@ fn report(
             "heavy_main_thread_ms_per_frame",
             "bare_main_thread_ms_per_frame",
         );
+        let frame_cpu = ratio(
+            "heavy_main_thread_cpu_ms_per_frame",
+            "bare_main_thread_cpu_ms_per_frame",
+        );
         let ten = ratio("ten_all_drawn_ms", "one_first_frame_ms");
         let idle = median(b, "idle_raf_per_s");
         let off = median(b, "offscreen_raf_per_s");
@@ -909,10 +930,17 @@ fn report(
                 1.25,
             ),
             ratio_line(
-                "main thread per frame ≤ 1.5 × bare",
+                "main thread per frame ≤ 1.5 × bare (task time)",
                 frame,
                 "heavy_main_thread_ms_per_frame",
                 "bare_main_thread_ms_per_frame",
+                1.5,
+            ),
+            ratio_line(
+                "main thread per frame ≤ 1.5 × bare (CPU time)",
+                frame_cpu,
+                "heavy_main_thread_cpu_ms_per_frame",
+                "bare_main_thread_cpu_ms_per_frame",
                 1.5,
             ),
             (
