@@ -293,25 +293,19 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let runs_json = serde_json::json!({ "browser": &browser, "native": &native });
     std::fs::write(&raw, serde_json::to_string_pretty(&runs_json)?)
         .with_context(|| format!("writing {}", raw.display()))?;
-    let mut report = report(runs, &paths, &browser, &native)?;
-    // A blank line between the last table and the soak's heading.
-    report.push('\n');
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
     // Without a soak this run (`--soak-seconds 0`), the last measured one stays.
-    match section_range(&old, SOAK_SECTION) {
-        Some(range) if soak_seconds == 0 => {
-            report.push_str(old[range].trim_end());
-            report.push('\n');
-        }
-        _ => report.push_str(&soak_section(&browser, None)?),
-    }
-    // The lever table is measured by hand (each lever is a build of its own);
-    // keep it across reruns.
-    if let Some(at) = old.find(KEPT_SECTION) {
-        report.push('\n');
-        report.push_str(&old[at..]);
-    }
+    let soak = if soak_seconds == 0 && section_range(&old, SOAK_SECTION).is_some() {
+        None
+    } else {
+        Some(soak_section(&browser, None)?)
+    };
+    let report = assemble(
+        report(runs, &paths, &browser, &native)?,
+        &old,
+        soak.as_deref(),
+    );
     std::fs::write(&file, &report).with_context(|| format!("writing {}", file.display()))?;
     println!("\n{report}");
     println!("xtask bench: wrote {}", file.display());
@@ -379,6 +373,31 @@ fn section_range(text: &str, heading: &str) -> Option<std::ops::Range<usize>> {
         .find("\n## ")
         .map_or(text.len(), |i| at + heading.len() + i + 1);
     Some(at..end)
+}
+
+/// BENCHMARKS.md from this run's `report` and the file as it was (`old`): then
+/// the soak's section, this run's (`soak`) or else the last measured one, and
+/// the lever table, kept from `old` (it is measured by hand, each lever a build
+/// of its own). One blank line between sections.
+fn assemble(mut report: String, old: &str, soak: Option<&str>) -> String {
+    let mut add = |section: &str| {
+        report.truncate(report.trim_end().len());
+        report.push_str("\n\n");
+        report.push_str(section.trim_end());
+        report.push('\n');
+    };
+    match soak {
+        Some(section) => add(section),
+        None => {
+            if let Some(range) = section_range(old, SOAK_SECTION) {
+                add(&old[range]);
+            }
+        }
+    }
+    if let Some(at) = old.find(KEPT_SECTION) {
+        add(&old[at..]);
+    }
+    report
 }
 
 /// `text` with the section that starts at `heading` (see [`section_range`])
@@ -1046,6 +1065,29 @@ mod tests {
             .replace(r#"class="widget" data-mat4lab"#, r#"class="box""#);
         let no_widget = message(floor_demo_page(&demo));
         assert!(no_widget.contains("found none"), "{no_widget}");
+    }
+
+    #[test]
+    fn assemble_keeps_one_blank_line_between_sections() {
+        let old = format!("# B\n\nold run\n\n{SOAK_SECTION}\nold soak\n\n{KEPT_SECTION}\nlevers\n");
+        // A measured soak (its section ends with a blank line) replaces the old one.
+        assert_eq!(
+            assemble(
+                "# B\n\nnew run\n".to_owned(),
+                &old,
+                Some(&format!("{SOAK_SECTION}\nnew soak\n\n"))
+            ),
+            format!("# B\n\nnew run\n\n{SOAK_SECTION}\nnew soak\n\n{KEPT_SECTION}\nlevers\n")
+        );
+        // Without one, the old soak stays; rerunning changes nothing.
+        let once = assemble("# B\n\nnew run\n\n".to_owned(), &old, None);
+        assert_eq!(
+            once,
+            format!("# B\n\nnew run\n\n{SOAK_SECTION}\nold soak\n\n{KEPT_SECTION}\nlevers\n")
+        );
+        assert_eq!(assemble("# B\n\nnew run\n".to_owned(), &once, None), once);
+        // A first run: no file yet.
+        assert_eq!(assemble("# B\n".to_owned(), "", None), "# B\n");
     }
 
     #[test]
