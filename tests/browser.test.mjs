@@ -122,10 +122,10 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
     }
     assertDrawn(await drawnStats(page.locator("#embed")), "the embed.html iframe");
 
-    // Start turns (web/mat4lab.js, startTurn()): with WebGPU the page's first
-    // widget starts alone, the iframe's included, and the others after its first
-    // frame; with WebGL2 they start as they come (no order to check). Each start is a User Timing
-    // mark; times are made absolute with each document's timeOrigin.
+    // Start turns (web/mat4lab.js, startTurn()): on both backends the page's
+    // first widget starts alone, the iframe's included, and the others after its
+    // first frame. Each start is a User Timing mark; times are made absolute with
+    // each document's timeOrigin.
     const marks = (f) =>
       f.evaluate(() => ({
         origin: performance.timeOrigin,
@@ -140,9 +140,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
     assert.equal(firstFrames.length, 4, "a first frame for each widget");
     const firstDrawn = Math.min(...firstFrames);
     const startedBeforeIt = starts.filter((t) => t < firstDrawn).length;
-    if (GPU === "webgpu") {
-      assert.equal(startedBeforeIt, 1, `widgets whose start began before the page's first frame: ${startedBeforeIt}, expected only the first one`);
-    }
+    assert.equal(startedBeforeIt, 1, `widgets whose start began before the page's first frame: ${startedBeforeIt}, expected only the first one`);
 
     timings.demo_page_first_frame_ms = Math.round(info[0].firstFrameMs);
     timings.demo_page_last_first_frame_ms = Math.round(Math.max(...info.map((w) => w.firstFrameMs)));

@@ -255,19 +255,23 @@ Object.defineProperty(window, SHARE_KEY, {
 });
 
 // ---------------------------------------------------------------------------
-// Start turns: on WebGPU the page's first widget starts alone.
+// Start turns: the page's first widget starts alone.
 //
-// The WebGPU widgets of a page draw with one device (shared_gpu.rs), so they
-// all started the moment it was ready, and each one's start and first UI pass
-// (text layout and glyphs, 100 ms or more) ran before any of them showed. Now
-// the first widget to start (an iframe of the same origin counts: it asks the
+// The first widget to start (an iframe of the same origin counts: it asks the
 // page) starts alone, and the others once it has drawn its first frame, failed,
-// gone off screen or been destroyed, or after FIRST_ALONE_MS. On the demo page
-// its first widget drew at 843 instead of 1088 ms (8 alternating cold loads,
-// medians); the ten-widget page was all drawn at 1071 instead of 1125 ms.
-// On WebGL2, where each widget has a context of its own, the same rule gained
-// nothing on the demo page (848 vs 862 ms) and had the ten-widget page drawn
-// 140 ms later (1683 vs 1540), so there every widget starts as it comes.
+// gone off screen or been destroyed, or after FIRST_ALONE_MS. Started together,
+// each one's start and first UI pass (text layout and glyphs, 100 ms or more)
+// ran before any of them showed.
+// - WebGPU (the widgets share one device, shared_gpu.rs): on the demo page its
+//   first widget drew at 843 instead of 1088 ms (8 alternating cold loads,
+//   medians); the ten-widget page was all drawn at 1071 instead of 1125 ms.
+// - WebGL2 (a context per widget): the demo page's first widget drew at 629
+//   instead of 761 ms (8 alternating cold loads, medians; every load of one
+//   faster than every load of the other). The ten-widget page, every widget on
+//   screen, was all drawn later, at 1632 instead of 1442 ms (8 loads): its first
+//   widget's start no longer overlaps the nine others'. A reader looks at the
+//   first widget; a course page starts its widgets as they come into view. (An
+//   earlier build, 2026-12-17, measured no gain on the demo page: 848 vs 862 ms.)
 
 /** How long the other widgets wait at most for the first one's first frame (ms). */
 const FIRST_ALONE_MS = 5000;
@@ -275,12 +279,11 @@ const FIRST_ALONE_MS = 5000;
 let firstTurnOver = null;
 
 /**
- * This page's turn for a widget about to start on `build`: resolves when it
- * may start, with a function to call once its first frame is drawn (or it will
- * draw none), or with null when nobody waits for it.
+ * This page's turn for a widget about to start: resolves when it may start,
+ * with a function to call once its first frame is drawn (or it will draw
+ * none), or with null when nobody waits for it.
  */
-function localTurn(build) {
-  if (build !== "webgpu") return Promise.resolve(null);
+function localTurn() {
   if (firstTurnOver) return firstTurnOver.then(() => null);
   let over;
   firstTurnOver = new Promise((resolve) => (over = resolve));
@@ -294,7 +297,7 @@ function localTurn(build) {
 async function startTurn() {
   const turn = typeof compiled.turn === "function" ? compiled.turn : localTurn;
   try {
-    const end = await turn(compiled.build);
+    const end = await turn();
     return typeof end === "function" ? end : null;
   } catch {
     // The parent page went away: nobody waits.
