@@ -299,7 +299,12 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let soak = if soak_seconds == 0 && section_range(&old, SOAK_SECTION).is_some() {
         None
     } else {
-        Some(soak_section(&browser, None)?)
+        let commit = command_text("git", &["rev-parse", "--short", "HEAD"]);
+        let date = command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"]);
+        Some(soak_section(
+            &browser,
+            &format!("{date}, commit {commit}, by `cargo xtask bench`"),
+        )?)
     };
     let report = assemble(
         report(runs, &paths, &browser, &native)?,
@@ -354,7 +359,10 @@ fn soak_only_command(soak_seconds: u32) -> anyhow::Result<()> {
     let browser = run_bench_mjs(&url, 0, soak_seconds)?;
     let commit = command_text("git", &["rev-parse", "--short", "HEAD"]);
     let date = command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"]);
-    let section = soak_section(&browser, Some(&format!("{date}, commit {commit}")))?;
+    let section = soak_section(
+        &browser,
+        &format!("{date}, commit {commit}, by `cargo xtask bench --soak-only`"),
+    )?;
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
     let text = splice_section(&old, SOAK_SECTION, &section, KEPT_SECTION);
@@ -416,8 +424,9 @@ fn soak_number(soak: &Value, key: &str) -> Option<f64> {
     soak.get(key).and_then(Value::as_f64)
 }
 
-/// The soak's section of BENCHMARKS.md, from each backend's `soak` figures.
-fn soak_section(browser: &[Value], stamp: Option<&str>) -> anyhow::Result<String> {
+/// The soak's section of BENCHMARKS.md, from each backend's `soak` figures;
+/// `stamp` says when, on which commit and by which command it was measured.
+fn soak_section(browser: &[Value], stamp: &str) -> anyhow::Result<String> {
     let mut s = String::new();
     writeln!(s, "{SOAK_SECTION}\n")?;
     let soaks: Vec<(&str, &Value)> = browser
@@ -442,9 +451,8 @@ fn soak_section(browser: &[Value], stamp: Option<&str>) -> anyhow::Result<String
         soak_number(any, "seconds").unwrap_or(0.0),
         soak_number(any, "first_at_s").unwrap_or(0.0),
     )?;
-    if let Some(stamp) = stamp {
-        writeln!(s, "\nMeasured {stamp}, by `cargo xtask bench --soak-only`.")?;
-    }
+    // A run without a soak keeps this section: the stamp says which run it is.
+    writeln!(s, "\nMeasured {stamp}.")?;
     writeln!(s)?;
     let mut header = "| figure |".to_owned();
     let mut rule = "|---|".to_owned();
@@ -1065,6 +1073,21 @@ mod tests {
             .replace(r#"class="widget" data-mat4lab"#, r#"class="box""#);
         let no_widget = message(floor_demo_page(&demo));
         assert!(no_widget.contains("found none"), "{no_widget}");
+    }
+
+    #[test]
+    fn a_measured_soak_says_when_and_on_which_commit() -> anyhow::Result<()> {
+        let browser = [serde_json::json!({
+            "backend": "webgpu",
+            "soak": { "widgets": 20, "seconds": 300, "first_at_s": 60, "js_heap_change_pct": 0.5 },
+        })];
+        let section = soak_section(&browser, "2026-12-18 18:18 UTC, commit abc1234, by `x`")?;
+        assert!(section.starts_with(SOAK_SECTION));
+        assert!(section.contains("\nMeasured 2026-12-18 18:18 UTC, commit abc1234, by `x`.\n"));
+        // Not measured: no stamp, and it says so.
+        let none = soak_section(&[serde_json::json!({ "backend": "webgpu" })], "unused")?;
+        assert!(none.contains("Not measured") && !none.contains("unused"));
+        Ok(())
     }
 
     #[test]
