@@ -299,12 +299,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let soak = if soak_seconds == 0 && section_range(&old, SOAK_SECTION).is_some() {
         None
     } else {
-        let commit = command_text("git", &["rev-parse", "--short", "HEAD"]);
-        let date = command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"]);
-        Some(soak_section(
-            &browser,
-            &format!("{date}, commit {commit}, by `cargo xtask bench`"),
-        )?)
+        Some(soak_section(&browser, &soak_stamp("cargo xtask bench"))?)
     };
     let report = assemble(
         report(runs, &paths, &browser, &native)?,
@@ -357,12 +352,7 @@ fn soak_only_command(soak_seconds: u32) -> anyhow::Result<()> {
     crate::test::npm_install(&root.join("tests"))?;
     let url = crate::serve::spawn(dist)?;
     let browser = run_bench_mjs(&url, 0, soak_seconds)?;
-    let commit = command_text("git", &["rev-parse", "--short", "HEAD"]);
-    let date = command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"]);
-    let section = soak_section(
-        &browser,
-        &format!("{date}, commit {commit}, by `cargo xtask bench --soak-only`"),
-    )?;
+    let section = soak_section(&browser, &soak_stamp("cargo xtask bench --soak-only"))?;
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
     let text = splice_section(&old, SOAK_SECTION, &section, KEPT_SECTION);
@@ -370,6 +360,21 @@ fn soak_only_command(soak_seconds: u32) -> anyhow::Result<()> {
     println!("\n{section}");
     println!("xtask bench: wrote the soak section of {}", file.display());
     Ok(())
+}
+
+/// The short hash of the checked-out commit ("unknown" without git).
+fn head_commit() -> String {
+    command_text("git", &["rev-parse", "--short", "HEAD"])
+}
+
+/// The date and time now, as BENCHMARKS.md writes it: `2026-12-18 18:18 UTC`.
+fn utc_now() -> String {
+    command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"])
+}
+
+/// What the soak's section says of its run: when, on which commit, by `command`.
+fn soak_stamp(command: &str) -> String {
+    format!("{}, commit {}, by `{command}`", utc_now(), head_commit())
 }
 
 /// Where the section that starts at `heading` is in `text`: up to the next `## `
@@ -692,9 +697,9 @@ fn report(
     native: &Value,
 ) -> anyhow::Result<String> {
     let mut s = String::new();
-    let commit = command_text("git", &["rev-parse", "--short", "HEAD"]);
+    let commit = head_commit();
     let dirty = command_text("git", &["status", "--porcelain", "--untracked-files=no"]);
-    let date = command_text("date", &["-u", "+%Y-%m-%d %H:%M UTC"]);
+    let date = utc_now();
     writeln!(s, "# Benchmarks\n")?;
     writeln!(
         s,
