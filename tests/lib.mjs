@@ -249,3 +249,38 @@ export async function perFrame(context, page) {
   const per = (a, b) => (frames > 0 ? ((b - a) * 1000) / frames : null);
   return { msPerFrame: per(m0.task, m1.task), cpuMsPerFrame: per(m0.thread, m1.thread), fps: frames / seconds };
 }
+
+/**
+ * An init script: counts the calls a page makes to WebGPU and WebGL2, by
+ * interface and method (`window.__gpuCalls`, e.g. "GPUQueue.writeBuffer"), and
+ * the bytes it hands them to upload (`window.__gpuBytes`: `writeBuffer`,
+ * `writeTexture`, `bufferData`, `bufferSubData`, `texImage2D`, `texSubImage2D`,
+ * `texImage3D`, `texSubImage3D`). The wrappers cost a little per call: do not time a page loaded with it.
+ */
+export const COUNT_GPU_CALLS = () => {
+  window.__gpuCalls = {};
+  window.__gpuBytes = 0;
+  const UPLOADS = new Set(["writeBuffer", "writeTexture", "bufferData", "bufferSubData", "texImage2D", "texSubImage2D", "texImage3D", "texSubImage3D"]);
+  const bytesOf = (args) => {
+    // The data is the first ArrayBuffer view (or ArrayBuffer) among the arguments; a
+    // length given after it (writeBuffer's size, bufferSubData's length) is not read.
+    const data = args.find((a) => ArrayBuffer.isView(a) || a instanceof ArrayBuffer);
+    return data ? data.byteLength : 0;
+  };
+  for (const name of ["GPUDevice", "GPUQueue", "GPUCommandEncoder", "GPURenderPassEncoder", "GPUCanvasContext", "GPUTexture", "GPUBuffer", "WebGL2RenderingContext"]) {
+    const proto = window[name]?.prototype;
+    if (!proto) continue;
+    for (const method of Object.getOwnPropertyNames(proto)) {
+      const d = Object.getOwnPropertyDescriptor(proto, method);
+      if (method === "constructor" || typeof d.value !== "function") continue;
+      const f = d.value;
+      const key = `${name}.${method}`;
+      const upload = UPLOADS.has(method);
+      proto[method] = function (...args) {
+        window.__gpuCalls[key] = (window.__gpuCalls[key] ?? 0) + 1;
+        if (upload) window.__gpuBytes += bytesOf(args);
+        return f.apply(this, args);
+      };
+    }
+  }
+};

@@ -7,13 +7,18 @@
 //                                                         animating page, per frame
 //   node profile.mjs trace <path> [seconds] [warm-up s]   Chrome trace of an animating page:
 //                                                         each busy thread's top slices
+//   node profile.mjs calls <path> [seconds] [warm-up s]   the page's WebGPU or WebGL2 calls and
+//                                                         bytes uploaded per frame (counted, not
+//                                                         timed), by method
 //   node profile.mjs start <path> [loads]                 cold loads: when the first WebGPU
 //                                                         adapter came, the widgets' starts
 //                                                         and first frames
 //   node profile.mjs coldtrace <path> [loads]             Chrome trace of cold loads, from
-//                                                         navigation to the first frame: each
-//                                                         busy thread's top slices, and when
-//                                                         the GPU process's main thread was busy
+//                                                         navigation to the first frame (with
+//                                                         PROFILE_UNTIL=every, to the last
+//                                                         widget's first frame): each busy
+//                                                         thread's top slices, and when the
+//                                                         GPU process's main thread was busy
 //   node profile.mjs coldcpu <path> [loads]               main-thread CPU profile of cold
 //                                                         loads, from navigation until every
 //                                                         widget has drawn (averaged)
@@ -32,11 +37,11 @@
 // target/bench-site/bench and bare copied in (such a build skips wasm-opt, so
 // do not take its times for the bench's).
 
-import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, perFrame } from "./lib.mjs";
+import { launch, BASE, GPU, COUNT_RAF, COUNT_GPU_CALLS, WARM_UP_MS, perFrame } from "./lib.mjs";
 
 const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
 const USAGE =
-  "usage: node profile.mjs cpu|trace <path> [seconds] [warm-up s] | start|coldtrace|coldcpu <path> [loads] | compare <rounds> <site URL> <site URL>...";
+  "usage: node profile.mjs cpu|trace|calls <path> [seconds] [warm-up s] | start|coldtrace|coldcpu <path> [loads] | compare <rounds> <site URL> <site URL>...";
 
 /**
  * In the page (a function, not a string: the demo pages' CSP forbids eval): the
@@ -132,6 +137,37 @@ function profileTimes(profile) {
   }
   for (const m of [self, total]) for (const k of ["(idle)", "(root)"]) m.delete(k);
   return { self, total };
+}
+
+/**
+ * `calls`: what an animating page asks of the GPU per frame, counted with
+ * COUNT_GPU_CALLS (the wrappers slow each call a little, so nothing is timed): each
+ * WebGPU or WebGL2 method's calls per frame and the bytes uploaded per frame.
+ * Frames are eframe's animation-frame requests (`COUNT_RAF`), one per frame
+ * for the widget and the bare app alike.
+ */
+async function calls(seconds = 3, warm = 3) {
+  const browser = await launch(GPU);
+  try {
+    const page = await openPage(browser, [COUNT_RAF, COUNT_GPU_CALLS]);
+    await page.goto(BASE + path);
+    await waitDrawn(page);
+    await page.waitForTimeout(warm * 1000);
+    const snapshot = () => page.evaluate(() => ({ calls: { ...window.__gpuCalls }, bytes: window.__gpuBytes, frames: window.__raf }));
+    const a = await snapshot();
+    await page.waitForTimeout(seconds * 1000);
+    const b = await snapshot();
+    const frames = b.frames - a.frames;
+    if (frames <= 0) throw new Error(`${path}: no frame in ${seconds} s (is it animating?)`);
+    const each = Object.entries(b.calls)
+      .map(([name, n]) => [name, (n - (a.calls[name] ?? 0)) / frames])
+      .filter(([, n]) => n > 0);
+    const total = each.reduce((sum, [, n]) => sum + n, 0);
+    console.log(`${path} on ${GPU}: ${frames} frames in ${seconds} s; ${total.toFixed(1)} calls and ${((b.bytes - a.bytes) / frames).toFixed(0)} bytes uploaded a frame`);
+    console.log("\n-- calls a frame\n" + table(each, rows(60), 2));
+  } finally {
+    await browser.close();
+  }
 }
 
 async function cpu(seconds = 4, warm = 7) {
@@ -257,6 +293,8 @@ async function start(loads = 5) {
  * page's first frame, and prints each busy thread's top slices up to that frame.
  */
 async function coldtrace(loads = 1) {
+  // PROFILE_UNTIL=every: until every widget has drawn (a page of several widgets).
+  const untilEvery = process.env.PROFILE_UNTIL === "every";
   for (let i = 0; i < loads; i++) {
     const browser = await launch(GPU);
     try {
@@ -268,9 +306,10 @@ async function coldtrace(loads = 1) {
       await cdp.send("Tracing.start", { traceConfig: { includedCategories: TRACE_CATEGORIES }, transferMode: "ReportEvents" });
       const t0 = Date.now();
       await page.goto(BASE + path);
-      await waitDrawn(page, "some", 10);
+      await waitDrawn(page, untilEvery ? "every" : "some", 10);
       const wallMs = Date.now() - t0;
       const firstFrame = await frameMs(page, "min");
+      const lastFrame = await frameMs(page, "max");
       await cdp.send("Tracing.end");
       await complete;
       // The trace began just before navigation: its earliest slice (any thread) stands
@@ -278,7 +317,8 @@ async function coldtrace(loads = 1) {
       const start = Math.min(...events.filter((e) => e.ph === "X" && e.ts > 0).map((e) => e.ts));
       const cut = start + wallMs * 1000;
       const before = events.filter((e) => e.ph !== "X" || e.ts < cut);
-      console.log(`${path} on ${GPU}, load ${i + 1}: first frame ${firstFrame?.toFixed(0)} ms from navigation; the trace's first ${wallMs} ms`);
+      const last = untilEvery ? `, the last widget's ${lastFrame?.toFixed(0)} ms` : "";
+      console.log(`${path} on ${GPU}, load ${i + 1}: first frame ${firstFrame?.toFixed(0)} ms from navigation${last}; the trace's first ${wallMs} ms`);
       for (const t of traceTimes(before).filter((t) => t.busy >= 20)) {
         console.log(`\n-- ${t.name}: busy ${t.busy.toFixed(0)} ms; self time of its slices (ms)\n${table(t.self, 12, 1)}`);
       }
@@ -382,6 +422,7 @@ if (numbers.some((n) => !Number.isFinite(n) || n <= 0)) {
   process.exit(2);
 }
 if (mode === "cpu") await cpu(...numbers);
+else if (mode === "calls") await calls(...numbers);
 else if (mode === "trace") await trace(...numbers);
 else if (mode === "start") await start(...numbers);
 else if (mode === "coldtrace") await coldtrace(...numbers);
