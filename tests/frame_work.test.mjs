@@ -14,7 +14,7 @@
 
 import { describe, it, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, watch, BASE, GPU, COUNT_GPU_CALLS } from "./lib.mjs";
+import { launch, watch, gpuWorkOver, BASE, GPU, COUNT_GPU_CALLS } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 120_000 };
 /** Let the lesson run before counting: its first frames upload the glyphs and build the targets. */
@@ -25,8 +25,8 @@ const WINDOW_MS = 3000;
 const MIN_FRAMES = 5;
 
 /**
- * Bounds per frame. Measured on 2026-12-20 (the names build of 99e09cd): WebGPU
- * 67 calls, WebGL2 about 470, both about 140,000 B uploaded (egui's vertices and
+ * Bounds per frame. Measured on 2026-12-20 (the bench's build of 2c8447f): WebGPU
+ * 67 calls, WebGL2 404, both about 140,700 B uploaded (egui's vertices and
  * indices, about 127,000 B, the scene's uniforms and its turning arc).
  */
 const MAX_CALLS = { webgpu: 80, webgl2: 560 };
@@ -74,22 +74,10 @@ async function perFrameWork(path) {
     await page.goto(BASE + path);
     await page.waitForFunction(() => document.querySelector("#mat4lab")?.mat4lab?.firstFrameMs !== undefined, null, TIMEOUT);
     await page.waitForTimeout(SETTLE_MS);
-    const snapshot = () =>
-      page.evaluate(() => {
-        const w = document.querySelector("#mat4lab").mat4lab;
-        return { calls: { ...window.__gpuCalls }, bytes: window.__gpuBytes, frames: w.stats.frames, backend: w.backend };
-      });
-    const a = await snapshot();
-    await page.waitForTimeout(WINDOW_MS);
-    const b = await snapshot();
+    const work = await gpuWorkOver(page, WINDOW_MS, "#mat4lab");
     assert.deepEqual(log.errors, [], "no console errors");
-    const frames = b.frames - a.frames;
-    const calls = new Map();
-    for (const [name, n] of Object.entries(b.calls)) {
-      const d = n - (a.calls[name] ?? 0);
-      if (d > 0) calls.set(name, d);
-    }
-    return { backend: b.backend, frames, calls, bytes: b.bytes - a.bytes };
+    const backend = await page.evaluate(() => document.querySelector("#mat4lab").mat4lab.backend);
+    return { backend, ...work };
   } finally {
     await page.close();
   }
@@ -123,10 +111,13 @@ describe(`one animating frame's GPU work (${GPU})`, () => {
     assert.deepEqual(uploads, [], "texture uploads in the window (the glyph atlas should be complete after the first frames)");
   });
 
-  it("waits for no answer from the GPU process (WebGL2)", () => {
-    const waits = WEBGL_ROUND_TRIPS.filter((name) => work.calls.has(name)).map((name) => [name, work.calls.get(name)]);
-    assert.deepEqual(waits, [], "round-trip queries in the window");
-  });
+  // A WebGL2 check only: WebGPU has no query that blocks (its waits are promises).
+  if (GPU === "webgl2") {
+    it("waits for no answer from the GPU process", () => {
+      const waits = WEBGL_ROUND_TRIPS.filter((name) => work.calls.has(name)).map((name) => [name, work.calls.get(name)]);
+      assert.deepEqual(waits, [], "round-trip queries in the window");
+    });
+  }
 
   it("stays within its calls and bytes a frame", () => {
     const total = [...work.calls.values()].reduce((s, n) => s + n, 0);

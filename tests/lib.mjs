@@ -284,3 +284,31 @@ export const COUNT_GPU_CALLS = () => {
     }
   }
 };
+
+/**
+ * The GPU work of a page loaded with COUNT_GPU_CALLS over the next `ms`: the calls
+ * made in that window by method (a Map, only those made), the bytes uploaded and
+ * the frames drawn. Frames are the UI passes of the widget `widget` (a selector),
+ * or, without one, the page's requestAnimationFrame calls (COUNT_RAF's, one a frame
+ * for eframe).
+ */
+export async function gpuWorkOver(page, ms, widget = null) {
+  const snapshot = () =>
+    page.evaluate(
+      (sel) => ({
+        calls: { ...window.__gpuCalls },
+        bytes: window.__gpuBytes,
+        frames: sel ? document.querySelector(sel).mat4lab.stats.frames : window.__raf,
+      }),
+      widget,
+    );
+  const a = await snapshot();
+  await page.waitForTimeout(ms);
+  const b = await snapshot();
+  const calls = new Map();
+  for (const [name, n] of Object.entries(b.calls)) {
+    const made = n - (a.calls[name] ?? 0);
+    if (made > 0) calls.set(name, made);
+  }
+  return { calls, bytes: b.bytes - a.bytes, frames: b.frames - a.frames };
+}

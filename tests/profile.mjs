@@ -37,7 +37,7 @@
 // target/bench-site/bench and bare copied in (such a build skips wasm-opt, so
 // do not take its times for the bench's).
 
-import { launch, BASE, GPU, COUNT_RAF, COUNT_GPU_CALLS, WARM_UP_MS, perFrame } from "./lib.mjs";
+import { launch, BASE, GPU, COUNT_RAF, COUNT_GPU_CALLS, WARM_UP_MS, perFrame, gpuWorkOver } from "./lib.mjs";
 
 const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
 const USAGE =
@@ -153,17 +153,12 @@ async function calls(seconds = 3, warm = 3) {
     await page.goto(BASE + path);
     await waitDrawn(page);
     await page.waitForTimeout(warm * 1000);
-    const snapshot = () => page.evaluate(() => ({ calls: { ...window.__gpuCalls }, bytes: window.__gpuBytes, frames: window.__raf }));
-    const a = await snapshot();
-    await page.waitForTimeout(seconds * 1000);
-    const b = await snapshot();
-    const frames = b.frames - a.frames;
+    const work = await gpuWorkOver(page, seconds * 1000);
+    const frames = work.frames;
     if (frames <= 0) throw new Error(`${path}: no frame in ${seconds} s (is it animating?)`);
-    const each = Object.entries(b.calls)
-      .map(([name, n]) => [name, (n - (a.calls[name] ?? 0)) / frames])
-      .filter(([, n]) => n > 0);
+    const each = [...work.calls].map(([name, n]) => [name, n / frames]);
     const total = each.reduce((sum, [, n]) => sum + n, 0);
-    console.log(`${path} on ${GPU}: ${frames} frames in ${seconds} s; ${total.toFixed(1)} calls and ${((b.bytes - a.bytes) / frames).toFixed(0)} bytes uploaded a frame`);
+    console.log(`${path} on ${GPU}: ${frames} frames in ${seconds} s; ${total.toFixed(1)} calls and ${(work.bytes / frames).toFixed(0)} bytes uploaded a frame`);
     console.log("\n-- calls a frame\n" + table(each, rows(60), 2));
   } finally {
     await browser.close();
@@ -309,7 +304,7 @@ async function coldtrace(loads = 1) {
       await waitDrawn(page, untilEvery ? "every" : "some", 10);
       const wallMs = Date.now() - t0;
       const firstFrame = await frameMs(page, "min");
-      const lastFrame = await frameMs(page, "max");
+      const last = untilEvery ? `, the last widget's ${(await frameMs(page, "max"))?.toFixed(0)} ms` : "";
       await cdp.send("Tracing.end");
       await complete;
       // The trace began just before navigation: its earliest slice (any thread) stands
@@ -317,7 +312,6 @@ async function coldtrace(loads = 1) {
       const start = Math.min(...events.filter((e) => e.ph === "X" && e.ts > 0).map((e) => e.ts));
       const cut = start + wallMs * 1000;
       const before = events.filter((e) => e.ph !== "X" || e.ts < cut);
-      const last = untilEvery ? `, the last widget's ${lastFrame?.toFixed(0)} ms` : "";
       console.log(`${path} on ${GPU}, load ${i + 1}: first frame ${firstFrame?.toFixed(0)} ms from navigation${last}; the trace's first ${wallMs} ms`);
       for (const t of traceTimes(before).filter((t) => t.busy >= 20)) {
         console.log(`\n-- ${t.name}: busy ${t.busy.toFixed(0)} ms; self time of its slices (ms)\n${table(t.self, 12, 1)}`);
