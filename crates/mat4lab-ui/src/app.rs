@@ -88,6 +88,7 @@ impl Mat4LabApp {
         rejected: Vec<OptionError>,
     ) -> Self {
         crate::fonts::install(&cc.egui_ctx);
+        round_corners_lightly(&cc.egui_ctx);
         cc.egui_ctx.add_plugin(crate::batch::MergeClips);
         let has_gpu = crate::view3d::install_renderer(cc.wgpu_render_state.as_ref());
         for e in &rejected {
@@ -519,6 +520,28 @@ fn crop_rgba(image: &egui::ColorImage, rect: egui::Rect, ppp: f32) -> Option<(u3
     let w = u32::try_from(x1 - x0).ok()?;
     let h = u32::try_from(y1 - y0).ok()?;
     Some((w, h, rgba))
+}
+
+/// The corner radius of the widgets (buttons, fields, sliders, menus' buttons),
+/// in points: egui's own, 4, for grids and frames.
+const WIDGET_CORNER_RADIUS: u8 = 4;
+
+/// Gives the widgets the corner radius of egui's frames ([`WIDGET_CORNER_RADIUS`])
+/// in both themes, instead of egui's 6.
+///
+/// egui draws a corner of a radius over 5 pixels (counting the half pixel of
+/// anti-aliasing) with 9 points, and one of 4 with 5: the widgets' corners were
+/// about a third of the vertices of an animating frame, all of which are
+/// tessellated and uploaded every frame. Pinned by a UI test (the bytes of the
+/// animating frame's meshes).
+fn round_corners_lightly(ctx: &egui::Context) {
+    ctx.all_styles_mut(|style| {
+        let radius = egui::CornerRadius::same(WIDGET_CORNER_RADIUS);
+        let w = &mut style.visuals.widgets;
+        for visuals in [&mut w.inactive, &mut w.hovered, &mut w.active, &mut w.open] {
+            visuals.corner_radius = radius;
+        }
+    });
 }
 
 /// Whether animating makes sense for this lesson.

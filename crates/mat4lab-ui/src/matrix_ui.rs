@@ -115,40 +115,132 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
             None => frame,
         };
         frame.show(ui, |ui| {
-            let numbers = numbers_text(ui, rows);
-            // Every column as wide as its widest number, at least 44 points.
-            let widths: Vec<f32> = (0..C)
-                .map(|j| numbers.iter().fold(44.0_f32, |w, row| w.max(row[j].size.x)))
-                .collect();
-            fixed_rows(ui, egui::vec2(10.0, 2.0), numbers, |ui, i, row| {
-                for (j, number) in row.iter().enumerate() {
-                    // Reserve the background's place before the text, so it is painted below.
-                    let background = ui.painter().add(egui::Shape::Noop);
-                    let (response, text_rect) = number_cell(ui, number, widths[j]);
-                    if marks.marks(i, j) {
-                        ui.painter().set(
-                            background,
-                            egui::Shape::rect_filled(
-                                text_rect.expand2(egui::vec2(4.0, 1.0)),
-                                2.0,
-                                fill,
-                            ),
-                        );
-                    }
-                    if response.hovered() || response.contains_pointer() {
-                        hovered = Some((i, j));
-                    }
-                    response.widget_info(|| {
-                        egui::WidgetInfo::labeled(
-                            egui::Role::Label,
-                            true,
-                            format!("{}: {}", entry_label(name, i, j), number.text),
-                        )
-                    });
-                }
-            });
+            hovered = numbers_block(ui, name, &numbers_text(ui, rows), marks, fill);
         });
     });
+    hovered
+}
+
+/// Space between the columns and between the rows of a read-only grid (points).
+const NUMBER_SPACING: egui::Vec2 = egui::vec2(10.0, 2.0);
+
+/// The entries of a read-only grid, laid out as [`fixed_rows`] would lay out
+/// one cell per entry (each column as wide as its widest number, at least 44
+/// points; each number right-aligned and centred in a button-high row), but as
+/// one widget painting one galley.
+///
+/// A widget per entry, each in a row of its own, was a third of an animating
+/// frame's UI time in the browser (a child `Ui` and a copy of the style per
+/// row, a widget per entry): one allocation does the layout, the pointer's
+/// entry is found from its position, and the entries get widgets of their own
+/// only when an accessibility tree is being built (each is a node there, with
+/// its accessible label `"<name> row i column j: <value>"`). Returns the entry
+/// `(i, j)` the pointer is over, if any.
+fn numbers_block(
+    ui: &mut Ui,
+    name: &str,
+    numbers: &[Vec<JoinedText>],
+    marks: Marks,
+    fill: Color32,
+) -> Option<(usize, usize)> {
+    let columns = numbers.iter().map(Vec::len).max().unwrap_or(0);
+    let widths: Vec<f32> = (0..columns)
+        .map(|j| {
+            numbers.iter().fold(44.0_f32, |w, row| {
+                row.get(j).map_or(w, |number| w.max(number.size.x))
+            })
+        })
+        .collect();
+    let row_height = numbers
+        .iter()
+        .flatten()
+        .fold(ui.spacing().interact_size.y, |h, number| {
+            h.max(number.size.y)
+        });
+    let count = |n: usize| n as f32;
+    let size = egui::vec2(
+        widths.iter().sum::<f32>() + NUMBER_SPACING.x * count(columns.saturating_sub(1)),
+        row_height * count(numbers.len())
+            + NUMBER_SPACING.y * count(numbers.len().saturating_sub(1)),
+    );
+    let (rect, response) = ui.allocate_exact_size(size, Sense::hover());
+    // Where each entry's text is, row by row.
+    let mut lefts = Vec::with_capacity(columns);
+    let mut x = rect.left();
+    for w in &widths {
+        lefts.push(x);
+        x += w + NUMBER_SPACING.x;
+    }
+    let text_rect = |i: usize, j: usize, number: &JoinedText| {
+        let top = rect.top() + count(i) * (row_height + NUMBER_SPACING.y);
+        let right =
+            lefts.get(j).copied().unwrap_or(rect.left()) + widths.get(j).copied().unwrap_or(0.0);
+        egui::Rect::from_min_size(
+            egui::pos2(
+                right - number.size.x,
+                top + (row_height - number.size.y) / 2.0,
+            ),
+            number.size,
+        )
+    };
+    // An entry's cell: its column's width, its text's height.
+    let cell_rect = |i: usize, j: usize, number: &JoinedText| {
+        let text = text_rect(i, j, number);
+        egui::Rect::from_x_y_ranges(
+            lefts.get(j).copied().unwrap_or(rect.left())..=text.right(),
+            text.y_range(),
+        )
+    };
+    let hovered = response.hover_pos().and_then(|pos| {
+        numbers.iter().enumerate().find_map(|(i, row)| {
+            row.iter()
+                .enumerate()
+                .find_map(|(j, number)| cell_rect(i, j, number).contains(pos).then_some((i, j)))
+        })
+    });
+    if ui.is_rect_visible(rect) {
+        let painter = ui.painter();
+        for (i, row) in numbers.iter().enumerate() {
+            for (j, number) in row.iter().enumerate() {
+                if marks.marks(i, j) {
+                    painter.rect_filled(
+                        text_rect(i, j, number).expand2(egui::vec2(4.0, 1.0)),
+                        2.0,
+                        fill,
+                    );
+                }
+            }
+        }
+        let placed = numbers.iter().enumerate().flat_map(|(i, row)| {
+            row.iter()
+                .enumerate()
+                .map(move |(j, number)| (number, text_rect(i, j, number).left_top()))
+        });
+        if let Some(galley) = placed_galley(placed, rect.left_top(), ui.pixels_per_point()) {
+            painter.galley(rect.left_top(), galley, ui.visuals().text_color());
+        }
+    }
+    // Only a listening accessibility tree gets a node per entry: when the first
+    // entry's widget got none, no tree is being built this pass.
+    'entries: for (i, row) in numbers.iter().enumerate() {
+        for (j, number) in row.iter().enumerate() {
+            let cell = ui.interact(
+                cell_rect(i, j, number),
+                response.id.with((i, j)),
+                Sense::hover(),
+            );
+            cell.widget_info(|| {
+                egui::WidgetInfo::labeled(
+                    egui::Role::Label,
+                    true,
+                    format!("{}: {}", entry_label(name, i, j), number.text),
+                )
+            });
+            if !ui.ctx().has_accesskit_node(cell.id) {
+                break 'entries;
+            }
+        }
+    }
     hovered
 }
 
@@ -233,67 +325,60 @@ fn numbers_text<const R: usize, const C: usize>(
     })
 }
 
-/// One cell `width` wide holding `number`, right-aligned; returns the cell's
-/// response (sensing hover) and where the text is.
-fn number_cell(ui: &mut Ui, number: &JoinedText, width: f32) -> (egui::Response, egui::Rect) {
-    let color = ui.visuals().text_color();
-    let text_size = number.size;
-    let cell = egui::vec2(width.max(text_size.x), text_size.y);
-    let (rect, response) = ui.allocate_exact_size(cell, Sense::hover());
-    let text_rect = egui::Rect::from_min_size(
-        egui::pos2(
-            rect.right() - text_size.x,
-            rect.center().y - text_size.y / 2.0,
-        ),
-        text_size,
-    );
-    if ui.is_rect_visible(rect)
-        && let Some(galley) = joined_galley(number, text_rect.left(), ui.pixels_per_point())
-    {
-        ui.painter().galley(text_rect.left_top(), galley, color);
-    }
-    (response, text_rect)
-}
-
 /// The pieces of `text` as one galley to paint at x = `left`: one shape
 /// instead of one per piece, each of which egui tessellates, counts and clips
 /// on its own.
+fn joined_galley(text: &JoinedText, left: f32, ppp: f32) -> Option<std::sync::Arc<egui::Galley>> {
+    if let [only] = text.pieces.as_slice() {
+        return Some(only.clone());
+    }
+    let at = egui::pos2(left, 0.0);
+    placed_galley(std::iter::once((text, at)), at, ppp)
+}
+
+/// Texts, each at its own place, as one galley to paint at `origin`.
 ///
 /// Each piece lands where painting its own galley at its place would put it:
 /// epaint rounds a galley's position to a pixel, so each piece's offset is its
-/// rounded position minus the rounded `left`. `Galley` has a field private to
+/// rounded position minus the rounded `origin`. `Galley` has a field private to
 /// epaint, so the joined galley starts as a copy of the first piece's; its text
 /// (the first piece) is only used to say whether it is empty.
-fn joined_galley(text: &JoinedText, left: f32, ppp: f32) -> Option<std::sync::Arc<egui::Galley>> {
-    let (first, rest) = text.pieces.split_first()?;
-    if rest.is_empty() {
-        return Some(first.clone());
-    }
-    let round = |x: f32| (x * ppp).round() / ppp;
-    let mut joined = egui::Galley::clone(first);
-    joined.rows.clear();
-    joined.num_vertices = 0;
-    joined.num_indices = 0;
+fn placed_galley<'a>(
+    placed: impl IntoIterator<Item = (&'a JoinedText, egui::Pos2)>,
+    origin: egui::Pos2,
+    ppp: f32,
+) -> Option<std::sync::Arc<egui::Galley>> {
+    let round = |v: f32| (v * ppp).round() / ppp;
+    let mut joined: Option<egui::Galley> = None;
     let mut mesh_bounds = egui::Rect::NOTHING;
-    let mut x = left;
-    for piece in &text.pieces {
-        let offset = egui::vec2(round(x) - round(left), 0.0);
-        joined.rows.extend(
-            piece
+    let mut extent = egui::Rect::NOTHING;
+    for (text, at) in placed {
+        let mut x = at.x;
+        for piece in &text.pieces {
+            let galley = joined.get_or_insert_with(|| {
+                let mut g = egui::Galley::clone(piece);
+                g.rows.clear();
+                g.num_vertices = 0;
+                g.num_indices = 0;
+                g
+            });
+            let offset = egui::vec2(round(x) - round(origin.x), round(at.y) - round(origin.y));
+            galley
                 .rows
-                .iter()
-                .map(|placed| egui::epaint::text::PlacedRow {
-                    pos: placed.pos + offset,
-                    row: placed.row.clone(),
+                .extend(piece.rows.iter().map(|row| egui::epaint::text::PlacedRow {
+                    pos: row.pos + offset,
+                    row: row.row.clone(),
                     ends_with_newline: false,
-                }),
-        );
-        mesh_bounds = mesh_bounds.union(piece.mesh_bounds.translate(offset));
-        joined.num_vertices += piece.num_vertices;
-        joined.num_indices += piece.num_indices;
-        x += piece.size().x;
+                }));
+            mesh_bounds = mesh_bounds.union(piece.mesh_bounds.translate(offset));
+            extent = extent.union(piece.rect.translate(offset));
+            galley.num_vertices += piece.num_vertices;
+            galley.num_indices += piece.num_indices;
+            x += piece.size().x;
+        }
     }
-    joined.rect = egui::Rect::from_min_size(first.rect.min, text.size);
+    let mut joined = joined?;
+    joined.rect = extent;
     joined.mesh_bounds = mesh_bounds;
     Some(std::sync::Arc::new(joined))
 }

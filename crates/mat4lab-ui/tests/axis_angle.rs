@@ -136,15 +136,32 @@ fn small_layout_still_shows_view_and_matrix() {
 
 /// Meshes (each costs five GPU calls in egui-wgpu) and paint callbacks in the harness's last frame.
 fn meshes_per_frame(h: &egui_kittest::Harness<'_, mat4lab_ui::Mat4LabApp>) -> (usize, usize) {
-    let output = h.output();
-    let primitives = h
-        .ctx
-        .tessellate(output.shapes.clone(), output.pixels_per_point);
+    let primitives = last_frame_primitives(h);
     let meshes = primitives
         .iter()
         .filter(|p| matches!(p.primitive, egui::epaint::Primitive::Mesh(_)))
         .count();
     (meshes, primitives.len() - meshes)
+}
+
+/// The harness's last frame, tessellated as eframe would before painting it.
+fn last_frame_primitives(
+    h: &egui_kittest::Harness<'_, mat4lab_ui::Mat4LabApp>,
+) -> Vec<egui::ClippedPrimitive> {
+    let output = h.output();
+    h.ctx
+        .tessellate(output.shapes.clone(), output.pixels_per_point)
+}
+
+/// The animating lesson at the bench's widget size, a few frames in.
+fn animating_at_bench_size() -> egui_kittest::Harness<'static, mat4lab_ui::Mat4LabApp> {
+    let mut options = still([1.0, 1.0, 1.0], "120deg");
+    options
+        .set_all([("animate", &serde_json::json!(true))])
+        .unwrap_or_else(|e| panic!("bad test options: {e}"));
+    let mut h = harness(options, [960.0, 540.0]);
+    h.run_steps(5);
+    h
 }
 
 #[test]
@@ -153,13 +170,29 @@ fn the_animating_lesson_paints_in_few_meshes() {
     // fields' clip rects no longer split the panel into a mesh per field
     // (15 meshes without the clip merging of src/batch.rs, 6 with it: the top
     // bar, the panels' backgrounds and separators, the controls, the view).
-    let mut options = still([1.0, 1.0, 1.0], "120deg");
-    options
-        .set_all([("animate", &serde_json::json!(true))])
-        .unwrap_or_else(|e| panic!("bad test options: {e}"));
-    let mut h = harness(options, [960.0, 540.0]);
-    h.run_steps(5);
+    let h = animating_at_bench_size();
     let (meshes, callbacks) = meshes_per_frame(&h);
     assert_eq!(callbacks, 1, "the 3D view is one paint callback");
     assert!(meshes <= 7, "{meshes} meshes in one frame (6 expected)");
+}
+
+#[test]
+fn the_animating_frame_uploads_few_mesh_bytes() {
+    // Every frame of an animation tessellates and uploads all of egui's meshes
+    // (20 bytes a vertex, 4 an index). With egui's 6-point widget corners this
+    // frame was 127,088 bytes; with 4-point ones (9 points a corner down to 5),
+    // 107,768. The bound fails if the corners, or text that stopped being culled
+    // off screen, come back.
+    let h = animating_at_bench_size();
+    let bytes: usize = last_frame_primitives(&h)
+        .iter()
+        .map(|p| match &p.primitive {
+            egui::epaint::Primitive::Mesh(m) => m.vertices.len() * 20 + m.indices.len() * 4,
+            egui::epaint::Primitive::Callback(_) => 0,
+        })
+        .sum();
+    assert!(
+        bytes <= 112_000,
+        "{bytes} bytes of vertices and indices in one animating frame (107,768 expected)"
+    );
 }
