@@ -293,36 +293,82 @@ impl JoinedText {
 /// number changes, which is every frame while a lesson animates: with a dozen
 /// grids that was the largest part of a frame's UI time in the browser. The
 /// font is monospace, so placing the characters side by side is what shaping
-/// would do. A grid asks egui's galley cache once per distinct character (a
-/// dozen: digits, sign, point), not once per character shown.
+/// would do. The characters' galleys come from the pass's [`CharGalleys`].
 fn numbers_text<const R: usize, const C: usize>(
     ui: &Ui,
     rows: &[[f64; C]; R],
 ) -> Vec<Vec<JoinedText>> {
-    let font_id = egui::TextStyle::Monospace.resolve(ui.style());
-    let color = ui.visuals().text_color();
-    let mut table: Vec<(char, std::sync::Arc<egui::Galley>)> = Vec::new();
-    ui.ctx().fonts_mut(|fonts| {
-        let mut glyph = |c: char| {
-            if let Some((_, g)) = table.iter().find(|(k, _)| *k == c) {
-                return g.clone();
-            }
-            let g = fonts.layout_no_wrap(c.to_string(), font_id.clone(), color);
-            table.push((c, g.clone()));
-            g
-        };
+    let format = egui::TextFormat::simple(
+        egui::TextStyle::Monospace.resolve(ui.style()),
+        ui.visuals().text_color(),
+    );
+    with_char_galleys(ui.ctx(), |chars, fonts| {
         rows.iter()
             .map(|row| {
                 row.iter()
                     .map(|v| {
                         let text = format_entry(*v);
-                        let glyphs = text.chars().map(&mut glyph).collect();
+                        let glyphs = text.chars().map(|c| chars.get(fonts, c, &format)).collect();
                         JoinedText::new(text, glyphs)
                     })
                     .collect()
             })
             .collect()
     })
+}
+
+/// Galleys of single characters (digits, signs, points) laid out in this pass,
+/// shared by every grid and live label of the pass.
+///
+/// Each is asked of egui's galley cache once a pass, not once per grid or label:
+/// a cache lookup hashes the whole text format, and the entries and live numbers
+/// of an animating frame asked it about 150 times for a dozen characters. The
+/// table lives for one pass only (egui may lay fonts out anew between passes,
+/// which its own cache follows).
+#[derive(Clone, Default)]
+struct CharGalleys {
+    /// The pass the galleys were laid out in.
+    pass: u64,
+    entries: Vec<(char, egui::TextFormat, std::sync::Arc<egui::Galley>)>,
+}
+
+impl CharGalleys {
+    /// The galley of `c` in `format`.
+    fn get(
+        &mut self,
+        fonts: &mut egui::epaint::text::FontsView<'_>,
+        c: char,
+        format: &egui::TextFormat,
+    ) -> std::sync::Arc<egui::Galley> {
+        if let Some((_, _, g)) = self.entries.iter().find(|(k, f, _)| *k == c && f == format) {
+            return g.clone();
+        }
+        let g = fonts.layout_job(egui::text::LayoutJob::single_section(
+            c.to_string(),
+            format.clone(),
+        ));
+        self.entries.push((c, format.clone(), g.clone()));
+        g
+    }
+}
+
+/// Calls `f` with this pass's [`CharGalleys`] and egui's fonts.
+fn with_char_galleys<R>(
+    ctx: &egui::Context,
+    f: impl FnOnce(&mut CharGalleys, &mut egui::epaint::text::FontsView<'_>) -> R,
+) -> R {
+    let id = egui::Id::unique("mat4lab_char_galleys");
+    let pass = ctx.cumulative_pass_nr();
+    let mut table = ctx
+        .data_mut(|d| d.remove_temp::<CharGalleys>(id))
+        .filter(|t| t.pass == pass)
+        .unwrap_or(CharGalleys {
+            pass,
+            entries: Vec::new(),
+        });
+    let out = ctx.fonts_mut(|fonts| f(&mut table, fonts));
+    ctx.data_mut(|d| d.insert_temp(id, table));
+    out
 }
 
 /// The pieces of `text` as one galley to paint at x = `left`: one shape
@@ -428,14 +474,19 @@ pub fn live_label(ui: &mut Ui, text: impl Into<RichText>) -> egui::Response {
         .first()
         .map(|section| section.format.clone())
         .unwrap_or_default();
-    let pieces = ui.ctx().fonts_mut(|fonts| {
+    let pieces = with_char_galleys(ui.ctx(), |chars, fonts| {
         live_pieces(&plain)
             .into_iter()
             .map(|piece| {
-                fonts.layout_job(egui::text::LayoutJob::single_section(
-                    piece.to_owned(),
-                    format.clone(),
-                ))
+                let mut it = piece.chars();
+                match (it.next(), it.next()) {
+                    // A digit or point: shared by the pass's grids and labels.
+                    (Some(c), None) => chars.get(fonts, c, &format),
+                    _ => fonts.layout_job(egui::text::LayoutJob::single_section(
+                        piece.to_owned(),
+                        format.clone(),
+                    )),
+                }
             })
             .collect()
     });
