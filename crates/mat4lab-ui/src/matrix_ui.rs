@@ -322,7 +322,9 @@ fn numbers_text<const R: usize, const C: usize>(
 ///
 /// Each is asked of egui's galley cache once a pass, not once per grid or label:
 /// a cache lookup hashes the whole text format, and the entries and live numbers
-/// of an animating frame asked it about 150 times for a dozen characters. The
+/// of an animating axis-angle frame asked it for each grid's distinct characters
+/// and each live digit (by count of the code, not measured: over a hundred
+/// lookups for a dozen characters). The
 /// table lives for one pass only (egui may lay fonts out anew between passes,
 /// which its own cache follows).
 #[derive(Clone, Default)]
