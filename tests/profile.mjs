@@ -79,11 +79,39 @@ const TIME_ADAPTER = () => {
     });
 };
 
+/**
+ * An init script (with its argument, frames per second): holds each
+ * `requestAnimationFrame` callback until at least 1/fps s after the previous one
+ * ran, with a timer, so two apps can be measured at the same frame rate (for
+ * `compare` with `PROFILE_FPS`). Below an app's own rate, a frame's share of the
+ * main thread's per-second costs is then the same for both.
+ */
+const THROTTLE_RAF = (fps) => {
+  const raf = window.requestAnimationFrame.bind(window);
+  const interval = 1000 / fps;
+  let last = -Infinity;
+  window.requestAnimationFrame = (cb) => {
+    const wait = Math.max(0, last + interval - performance.now());
+    setTimeout(
+      () =>
+        raf((t) => {
+          last = performance.now();
+          cb(t);
+        }),
+      wait,
+    );
+    return 0;
+  };
+};
+
 async function openPage(browser, initScripts = []) {
   const page = await browser.context.newPage();
   // The bench's viewport: every widget of bench/ten.html is on screen.
   await page.setViewportSize({ width: 1240, height: 2200 });
-  for (const script of initScripts) await page.addInitScript(script);
+  for (const script of initScripts) {
+    if (Array.isArray(script)) await page.addInitScript(...script);
+    else await page.addInitScript(script);
+  }
   return page;
 }
 
@@ -359,6 +387,13 @@ async function coldcpu(loads = 1) {
   console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), rows(50), 1));
 }
 
+/** `PROFILE_FPS` for `compare`: run both apps at this frame rate (see THROTTLE_RAF); unset, at their own. */
+const FPS = process.env.PROFILE_FPS === undefined ? null : Number(process.env.PROFILE_FPS);
+if (FPS !== null && !(FPS > 0)) {
+  console.error(`PROFILE_FPS must be a positive number of frames per second, got: ${process.env.PROFILE_FPS}`);
+  process.exit(2);
+}
+
 /** `compare`: per frame, heavy and bare, each round on every site (fresh browsers, alternating order): task time and CPU time. */
 async function compare(rounds, sites) {
   const median = (a) => [...a].sort((x, y) => x - y)[(a.length - 1) >> 1];
@@ -372,7 +407,7 @@ async function compare(rounds, sites) {
       const browser = await launch(GPU);
       try {
         for (const [key, page_path] of [["heavy", "bench/heavy.html"], ["bare", "bare/index.html?animate"]]) {
-          const page = await openPage(browser, [COUNT_RAF]);
+          const page = await openPage(browser, FPS ? [[THROTTLE_RAF, FPS], COUNT_RAF] : [COUNT_RAF]);
           await page.goto(new URL(page_path, site).href);
           await waitDrawn(page);
           await page.waitForTimeout(WARM_UP_MS);
@@ -394,7 +429,7 @@ async function compare(rounds, sites) {
       const rounds_ratio = median(heavy.map((h, i) => h / bare[i]));
       console.log(
         `${site}: ${median(heavy).toFixed(2)} / ${median(bare).toFixed(2)} ms; ${(median(heavy) / median(bare)).toFixed(2)} x; ` +
-          `${rounds_ratio.toFixed(2)} x  (heavy ${heavy.map((v) => v.toFixed(2)).join(" ")}; bare ${bare.map((v) => v.toFixed(2)).join(" ")})`,
+          `${rounds_ratio.toFixed(2)} x; ${median(runs.heavy.map((r) => r.fps)).toFixed(1)} / ${median(runs.bare.map((r) => r.fps)).toFixed(1)} frames/s  (heavy ${heavy.map((v) => v.toFixed(2)).join(" ")}; bare ${bare.map((v) => v.toFixed(2)).join(" ")})`,
       );
     }
   }
