@@ -317,24 +317,65 @@ fn numbers_text<const R: usize, const C: usize>(
     })
 }
 
-/// Galleys of single characters (digits, signs, points) laid out in this pass,
-/// shared by every grid and live label of the pass.
+/// Galleys of single characters (digits, signs, points), shared by every grid
+/// and live label of a pass, and kept from pass to pass.
 ///
 /// Each is asked of egui's galley cache once a pass, not once per grid or label:
 /// a cache lookup hashes the whole text format, and the entries and live numbers
 /// of an animating axis-angle frame asked it for each grid's distinct characters
 /// and each live digit (by count of the code, not measured: over a hundred
-/// lookups for a dozen characters). The
-/// table lives for one pass only (egui may lay fonts out anew between passes,
-/// which its own cache follows).
+/// lookups for a dozen characters).
+///
+/// The table also keeps egui's cache from forgetting a character. egui drops a
+/// galley that a pass did not ask for, and while a lesson animates a digit often
+/// leaves every number for a frame or two and comes back: it was then shaped
+/// again, about 3 characters a frame of the animating lesson at 960 × 540
+/// (counted in a kittest harness, 60 frames). So at the start of each pass the
+/// table asks egui's cache again for every character it used in the last
+/// [`CharGalleys::KEEP_PASSES`] passes. The galleys stay egui's: when egui lays
+/// its fonts out anew (a new atlas, another scale), that lookup lays them out
+/// anew too, and a table carried over is never used in a pass before it has been
+/// asked again.
 #[derive(Clone, Default)]
 struct CharGalleys {
-    /// The pass the galleys were laid out in.
-    pass: u64,
-    entries: Vec<(char, egui::TextFormat, std::sync::Arc<egui::Galley>)>,
+    /// The pass, and its pixels per point, the galleys were last asked for.
+    pass: (u64, f32),
+    entries: Vec<CharGalley>,
+}
+
+/// One character of a [`CharGalleys`] table.
+#[derive(Clone)]
+struct CharGalley {
+    c: char,
+    format: egui::TextFormat,
+    galley: std::sync::Arc<egui::Galley>,
+    /// The last pass that drew it.
+    used: u64,
 }
 
 impl CharGalleys {
+    /// How many passes a character not drawn is kept (about 6 s of animation at
+    /// SwiftShader's 10 frames a second): long enough to span a digit's absence,
+    /// short enough that a theme's old text color does not stay.
+    const KEEP_PASSES: u64 = 60;
+
+    /// Makes the table this pass's: drops the characters not drawn for
+    /// [`Self::KEEP_PASSES`] passes and asks egui's cache again for the others.
+    fn begin_pass(&mut self, fonts: &mut egui::epaint::text::FontsView<'_>, pass: (u64, f32)) {
+        if self.pass == pass {
+            return;
+        }
+        self.pass = pass;
+        self.entries
+            .retain(|e| pass.0.saturating_sub(e.used) <= Self::KEEP_PASSES);
+        for e in &mut self.entries {
+            e.galley = fonts.layout_job(egui::text::LayoutJob::single_section(
+                e.c.to_string(),
+                e.format.clone(),
+            ));
+        }
+    }
+
     /// The galley of `c` in `format`.
     fn get(
         &mut self,
@@ -342,15 +383,26 @@ impl CharGalleys {
         c: char,
         format: &egui::TextFormat,
     ) -> std::sync::Arc<egui::Galley> {
-        if let Some((_, _, g)) = self.entries.iter().find(|(k, f, _)| *k == c && f == format) {
-            return g.clone();
+        let pass = self.pass.0;
+        if let Some(e) = self
+            .entries
+            .iter_mut()
+            .find(|e| e.c == c && e.format == *format)
+        {
+            e.used = pass;
+            return e.galley.clone();
         }
-        let g = fonts.layout_job(egui::text::LayoutJob::single_section(
+        let galley = fonts.layout_job(egui::text::LayoutJob::single_section(
             c.to_string(),
             format.clone(),
         ));
-        self.entries.push((c, format.clone(), g.clone()));
-        g
+        self.entries.push(CharGalley {
+            c,
+            format: format.clone(),
+            galley: galley.clone(),
+            used: pass,
+        });
+        galley
     }
 }
 
@@ -360,15 +412,14 @@ fn with_char_galleys<R>(
     f: impl FnOnce(&mut CharGalleys, &mut egui::epaint::text::FontsView<'_>) -> R,
 ) -> R {
     let id = egui::Id::unique("mat4lab_char_galleys");
-    let pass = ctx.cumulative_pass_nr();
+    let pass = (ctx.cumulative_pass_nr(), ctx.pixels_per_point());
     let mut table = ctx
         .data_mut(|d| d.remove_temp::<CharGalleys>(id))
-        .filter(|t| t.pass == pass)
-        .unwrap_or(CharGalleys {
-            pass,
-            entries: Vec::new(),
-        });
-    let out = ctx.fonts_mut(|fonts| f(&mut table, fonts));
+        .unwrap_or_default();
+    let out = ctx.fonts_mut(|fonts| {
+        table.begin_pass(fonts, pass);
+        f(&mut table, fonts)
+    });
     ctx.data_mut(|d| d.insert_temp(id, table));
     out
 }
@@ -690,8 +741,79 @@ fn copy_menu_ui<const R: usize, const C: usize>(ui: &mut Ui, name: &str, rows: &
 }
 
 #[cfg(test)]
+#[allow(clippy::expect_used)] // A test's failure message.
 mod tests {
-    use super::live_pieces;
+    use super::{CharGalleys, live_pieces, with_char_galleys};
+    use std::sync::Arc;
+
+    /// Runs one pass that asks the glyph table for each character of `text`.
+    fn pass(ctx: &egui::Context, text: &str) -> Vec<Arc<egui::Galley>> {
+        let format = egui::TextFormat::simple(egui::FontId::monospace(13.0), egui::Color32::WHITE);
+        let mut galleys = Vec::new();
+        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+            galleys = with_char_galleys(ui.ctx(), |table, fonts| {
+                text.chars().map(|c| table.get(fonts, c, &format)).collect()
+            });
+        });
+        // No painter takes the font atlas's updates here.
+        output.textures_delta.clear();
+        galleys
+    }
+
+    #[test]
+    fn a_digit_that_leaves_the_numbers_for_a_while_is_not_laid_out_again() {
+        // egui's cache drops a galley a pass did not ask for; the table asks
+        // for its characters every pass, so '1' comes back as the same galley.
+        let ctx = egui::Context::default();
+        let first = pass(&ctx, "15");
+        for _ in 0..10 {
+            pass(&ctx, "20");
+        }
+        let back = pass(&ctx, "15");
+        assert!(Arc::ptr_eq(&first[0], &back[0]), "'1' was laid out again");
+        assert!(Arc::ptr_eq(&first[1], &back[1]), "'5' was laid out again");
+        // And egui's own cache still holds it (the table did not just keep an
+        // old galley of its own).
+        let mut cached = None;
+        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+            cached = Some(ui.ctx().fonts_mut(|fonts| {
+                fonts.layout_job(egui::text::LayoutJob::single_section(
+                    "1".to_owned(),
+                    egui::TextFormat::simple(egui::FontId::monospace(13.0), egui::Color32::WHITE),
+                ))
+            }));
+        });
+        output.textures_delta.clear();
+        let cached = cached.expect("the pass ran");
+        assert!(
+            Arc::ptr_eq(&first[0], &cached),
+            "egui's cache laid '1' out again"
+        );
+    }
+
+    #[test]
+    fn a_character_not_drawn_for_long_leaves_the_table() {
+        let ctx = egui::Context::default();
+        pass(&ctx, "15");
+        for _ in 0..=CharGalleys::KEEP_PASSES {
+            pass(&ctx, "2");
+        }
+        let id = egui::Id::unique("mat4lab_char_galleys");
+        let table = ctx
+            .data_mut(|d| d.get_temp::<CharGalleys>(id))
+            .expect("the table is kept between passes");
+        let kept: String = table.entries.iter().map(|e| e.c).collect();
+        assert_eq!(kept, "2");
+    }
+
+    #[test]
+    fn a_new_scale_lays_the_characters_out_at_that_scale() {
+        let ctx = egui::Context::default();
+        mat4lab_core::assert_approx_eq!(f64::from(pass(&ctx, "1")[0].pixels_per_point), 1.0);
+        ctx.set_pixels_per_point(2.0);
+        pass(&ctx, "1"); // egui takes the new scale at the start of a pass.
+        mat4lab_core::assert_approx_eq!(f64::from(pass(&ctx, "1")[0].pixels_per_point), 2.0);
+    }
 
     #[test]
     fn live_pieces_split_digits_and_points_alone_and_keep_the_words_whole() {
