@@ -27,7 +27,9 @@
 //                                                         animating bare app, as the bench
 //                                                         measures them, on each served site in
 //                                                         turn (a fresh browser each, the order
-//                                                         alternating): two builds of the same commit
+//                                                         alternating): two builds of the same commit;
+//                                                         PROFILE_FPS=n holds both apps to n frames a
+//                                                         second
 //
 // MAT4LAB_GPU picks the backend (webgpu, webgl2) and MAT4LAB_URL the site, as
 // for the tests. The bench pages (bench/heavy.html, bench/ten.html, bare/) are
