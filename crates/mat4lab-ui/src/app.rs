@@ -523,7 +523,7 @@ fn crop_rgba(image: &egui::ColorImage, rect: egui::Rect, ppp: f32) -> Option<(u3
 }
 
 /// The corner radius of the widgets (buttons, fields, sliders, menus' buttons),
-/// in points: egui's own, 4, for grids and frames.
+/// in points: egui's own for its frames, 4.
 const WIDGET_CORNER_RADIUS: u8 = 4;
 
 /// Gives the widgets the corner radius of egui's frames ([`WIDGET_CORNER_RADIUS`])

@@ -109,16 +109,58 @@ pub fn matrix_grid_marked<const R: usize, const C: usize>(
     let fill = mark_color(ui);
     ui.vertical(|ui| {
         caption_ui(ui, name, caption, rows);
-        let frame = egui::Frame::group(ui.style()).inner_margin(egui::Margin::symmetric(6, 4));
-        let frame = match highlight {
-            Some(c) => frame.stroke(egui::Stroke::new(2.0, c)),
-            None => frame,
+        let stroke = match highlight {
+            Some(c) => egui::Stroke::new(2.0, c),
+            None => bracket_stroke(ui),
         };
-        frame.show(ui, |ui| {
+        bracketed(ui, stroke, |ui| {
             hovered = numbers_block(ui, name, &numbers_text(ui, rows), marks, fill);
         });
     });
     hovered
+}
+
+/// The brackets' stroke: as thin as egui's frames, in the color of the
+/// labels, so the brackets read as part of the matrix.
+fn bracket_stroke(ui: &Ui) -> egui::Stroke {
+    egui::Stroke::new(1.0, ui.visuals().widgets.noninteractive.fg_stroke.color)
+}
+
+/// How far a bracket's top and bottom arms reach in (points).
+const BRACKET_ARM: f32 = 4.0;
+
+/// Shows `add_contents` between square brackets, the way the tutorial writes a
+/// matrix (`bmatrix`), in `stroke`.
+///
+/// This replaced egui's group frame, a rounded rectangle: each such frame was
+/// 80 vertices (5 points a corner, 4 vertices a point for a thin anti-aliased
+/// stroke), 3,040 bytes tessellated and uploaded every frame, and the two
+/// brackets are 32 vertices. The margin is the frame's plus its 1-point stroke,
+/// so a grid takes the room it took in a frame, highlighted or not.
+fn bracketed(ui: &mut Ui, stroke: egui::Stroke, add_contents: impl FnOnce(&mut Ui)) {
+    let rect = egui::Frame::new()
+        .inner_margin(egui::Margin::symmetric(7, 5))
+        .show(ui, add_contents)
+        .response
+        .rect;
+    if !ui.is_rect_visible(rect) {
+        return;
+    }
+    let painter = ui.painter();
+    let top = painter.round_to_pixel_center(rect.top());
+    let bottom = painter.round_to_pixel_center(rect.bottom());
+    for (x, inward) in [(rect.left(), BRACKET_ARM), (rect.right(), -BRACKET_ARM)] {
+        let x = painter.round_to_pixel_center(x);
+        painter.add(egui::Shape::line(
+            vec![
+                egui::pos2(x + inward, top),
+                egui::pos2(x, top),
+                egui::pos2(x, bottom),
+                egui::pos2(x + inward, bottom),
+            ],
+            stroke,
+        ));
+    }
 }
 
 /// Space between the columns and between the rows of a read-only grid (points).
@@ -578,8 +620,7 @@ pub fn editable_grid<const R: usize, const C: usize>(
     let stroke = egui::Stroke::new(2.0, Color32::from_rgb(230, 160, 20));
     ui.vertical(|ui| {
         caption_ui(ui, name, caption, values);
-        let frame = egui::Frame::group(ui.style()).inner_margin(egui::Margin::symmetric(6, 4));
-        frame.show(ui, |ui| {
+        bracketed(ui, bracket_stroke(ui), |ui| {
             fixed_rows(ui, egui::vec2(4.0, 2.0), fields.iter_mut(), |ui, i, row| {
                 for (j, field) in row.iter_mut().enumerate() {
                     let label = entry_label(name, i, j);

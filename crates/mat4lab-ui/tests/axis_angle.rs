@@ -181,8 +181,9 @@ fn the_animating_frame_uploads_few_mesh_bytes() {
     // Every frame of an animation tessellates and uploads all of egui's meshes
     // (20 bytes a vertex, 4 an index). With egui's 6-point widget corners this
     // frame was 127,088 bytes; with 4-point ones (9 points a corner down to 5),
-    // 107,768. The bound fails if the corners, or text that stopped being culled
-    // off screen, come back.
+    // 107,768; with brackets instead of a rounded frame around each grid,
+    // 98,408. The bound fails if the frames, the corners, or text that stopped
+    // being culled off screen, come back.
     let h = animating_at_bench_size();
     let bytes: usize = last_frame_primitives(&h)
         .iter()
@@ -192,7 +193,7 @@ fn the_animating_frame_uploads_few_mesh_bytes() {
         })
         .sum();
     assert!(
-        bytes <= 112_000,
-        "{bytes} bytes of vertices and indices in one animating frame (107,768 expected)"
+        bytes <= 102_000,
+        "{bytes} bytes of vertices and indices in one animating frame (98,408 expected)"
     );
 }
