@@ -396,9 +396,9 @@ struct CharGalley {
 }
 
 impl CharGalleys {
-    /// How many passes a character not drawn is kept (about 6 s of animation at
-    /// SwiftShader's 10 frames a second): long enough to span a digit's absence,
-    /// short enough that a theme's old text color does not stay.
+    /// How many passes a character not drawn is kept (1 s of animation at 60
+    /// frames a second, about 6 s at SwiftShader's 10): long enough to span a
+    /// digit's absence, short enough that a theme's old text color does not stay.
     const KEEP_PASSES: u64 = 60;
 
     /// Makes the table this pass's: drops the characters not drawn for
