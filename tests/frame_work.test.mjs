@@ -29,11 +29,12 @@ const MIN_FRAMES = 5;
  * 67 calls, WebGL2 404, both about 140,700 B uploaded (egui's vertices and
  * indices, about 127,000 B, the scene's uniforms and its turning arc). On
  * 2026-12-21 (92b2fc5, 4-point widget corners) the same calls and about 120,400 B
- * on bench/heavy.html (`node profile.mjs calls`): the byte bound fails if egui's
- * 6-point corners come back.
+ * on bench/heavy.html (`node profile.mjs calls`); with the grids between
+ * brackets (35a9be4) about 111,500 B: the byte bound fails if the grids' rounded
+ * frames (120,400) or egui's 6-point corners come back.
  */
 const MAX_CALLS = { webgpu: 80, webgl2: 560 };
-const MAX_BYTES = 150_000;
+const MAX_BYTES = 116_000;
 
 /** The only objects a steady WebGPU frame may create: its command encoder and the canvas texture's view. */
 const WEBGPU_PER_FRAME_OBJECTS = new Set(["GPUDevice.createCommandEncoder", "GPUTexture.createView"]);
