@@ -86,7 +86,9 @@ const TIME_ADAPTER = () => {
  * `requestAnimationFrame` callback until at least 1/fps s after the previous one
  * ran, with a timer, so two apps can be measured at the same frame rate (for
  * `compare` with `PROFILE_FPS`). Below an app's own rate, a frame's share of the
- * main thread's per-second costs is then the same for both.
+ * main thread's per-second costs is then the same for both. The id it returns is
+ * 0, so `cancelAnimationFrame` cancels nothing: eframe cancels only when its
+ * runner is dropped, which a measured page never does.
  */
 const THROTTLE_RAF = (fps) => {
   const raf = window.requestAnimationFrame.bind(window);

@@ -411,10 +411,7 @@ impl CharGalleys {
         self.entries
             .retain(|e| pass.0.saturating_sub(e.used) <= Self::KEEP_PASSES);
         for e in &mut self.entries {
-            e.galley = fonts.layout_job(egui::text::LayoutJob::single_section(
-                e.c.to_string(),
-                e.format.clone(),
-            ));
+            e.galley = char_galley(fonts, e.c, &e.format);
         }
     }
 
@@ -434,10 +431,7 @@ impl CharGalleys {
             e.used = pass;
             return e.galley.clone();
         }
-        let galley = fonts.layout_job(egui::text::LayoutJob::single_section(
-            c.to_string(),
-            format.clone(),
-        ));
+        let galley = char_galley(fonts, c, format);
         self.entries.push(CharGalley {
             c,
             format: format.clone(),
@@ -446,6 +440,18 @@ impl CharGalleys {
         });
         galley
     }
+}
+
+/// The galley of `c` in `format`, from egui's galley cache.
+fn char_galley(
+    fonts: &mut egui::epaint::text::FontsView<'_>,
+    c: char,
+    format: &egui::TextFormat,
+) -> std::sync::Arc<egui::Galley> {
+    fonts.layout_job(egui::text::LayoutJob::single_section(
+        c.to_string(),
+        format.clone(),
+    ))
 }
 
 /// Calls `f` with this pass's [`CharGalleys`] and egui's fonts.
@@ -784,12 +790,17 @@ fn copy_menu_ui<const R: usize, const C: usize>(ui: &mut Ui, name: &str, rows: &
 #[cfg(test)]
 #[allow(clippy::expect_used)] // A test's failure message.
 mod tests {
-    use super::{CharGalleys, live_pieces, with_char_galleys};
+    use super::{CharGalleys, char_galley, live_pieces, with_char_galleys};
     use std::sync::Arc;
+
+    /// The text format the glyph-table tests draw in.
+    fn format() -> egui::TextFormat {
+        egui::TextFormat::simple(egui::FontId::monospace(13.0), egui::Color32::WHITE)
+    }
 
     /// Runs one pass that asks the glyph table for each character of `text`.
     fn pass(ctx: &egui::Context, text: &str) -> Vec<Arc<egui::Galley>> {
-        let format = egui::TextFormat::simple(egui::FontId::monospace(13.0), egui::Color32::WHITE);
+        let format = format();
         let mut galleys = Vec::new();
         let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
             galleys = with_char_galleys(ui.ctx(), |table, fonts| {
@@ -817,12 +828,10 @@ mod tests {
         // old galley of its own).
         let mut cached = None;
         let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
-            cached = Some(ui.ctx().fonts_mut(|fonts| {
-                fonts.layout_job(egui::text::LayoutJob::single_section(
-                    "1".to_owned(),
-                    egui::TextFormat::simple(egui::FontId::monospace(13.0), egui::Color32::WHITE),
-                ))
-            }));
+            cached = Some(
+                ui.ctx()
+                    .fonts_mut(|fonts| char_galley(fonts, '1', &format())),
+            );
         });
         output.textures_delta.clear();
         let cached = cached.expect("the pass ran");
