@@ -9,8 +9,49 @@ use wgpu::util::DeviceExt as _;
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// Depth format of the offscreen target; `Depth24Plus` multisamples on WebGL2 too.
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
-/// Samples per pixel of the offscreen target (4× MSAA, always supported by these formats).
-pub const SAMPLE_COUNT: u32 = 4;
+
+/// How the 3D view smooths the edges of what it draws.
+///
+/// A GPU draws 4 samples a pixel at little cost. A software renderer
+/// (SwiftShader in a browser without GPU acceleration, Mesa's llvmpipe) draws
+/// every sample on the CPU, and pays for it on the cores the page runs on.
+/// Measured in headless Chromium on SwiftShader WebGPU (2 cores, the animating
+/// axis-angle widget at 960 × 540): 8.7 frames a second with `Msaa4`, 56.8 with
+/// one sample (`node tests/profile.mjs compare 8` over two builds).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Antialiasing {
+    /// 4× multisampling, resolved before the blit (always supported by these formats).
+    Msaa4,
+    /// One sample a pixel, smoothed by FXAA (fast approximate anti-aliasing) in
+    /// the blit: a full-screen filter that softens the steps along an edge.
+    Fxaa,
+}
+
+impl Antialiasing {
+    /// What suits `adapter`: [`Antialiasing::Fxaa`] on a software adapter
+    /// ([`wgpu::DeviceType::Cpu`]: SwiftShader on WebGPU or WebGL2, llvmpipe),
+    /// [`Antialiasing::Msaa4`] on any other.
+    pub fn for_adapter(adapter: &wgpu::AdapterInfo) -> Self {
+        Self::for_device_type(adapter.device_type)
+    }
+
+    /// What suits an adapter of `device_type` (see [`Antialiasing::for_adapter`]).
+    pub fn for_device_type(device_type: wgpu::DeviceType) -> Self {
+        if device_type == wgpu::DeviceType::Cpu {
+            Self::Fxaa
+        } else {
+            Self::Msaa4
+        }
+    }
+
+    /// Samples per pixel of the offscreen color and depth targets.
+    pub fn sample_count(self) -> u32 {
+        match self {
+            Self::Msaa4 => 4,
+            Self::Fxaa => 1,
+        }
+    }
+}
 
 /// How faint the ghost is: its alpha, and how much of its colors' saturation stays.
 const GHOST_ALPHA: f32 = 0.38;
@@ -267,7 +308,9 @@ impl Uniforms {
 /// The offscreen targets at one size, and the blit's bind group reading them.
 struct Targets {
     size_px: [u32; 2],
-    msaa_view: wgpu::TextureView,
+    /// The multisampled color target, resolved into `resolved` (`None` with one sample:
+    /// the pass draws into `resolved` itself).
+    msaa_view: Option<wgpu::TextureView>,
     depth_view: wgpu::TextureView,
     resolved: wgpu::Texture,
     resolved_view: wgpu::TextureView,
@@ -277,9 +320,11 @@ struct Targets {
 /// GPU resources of the scene; created once per device.
 ///
 /// Each frame: [`SceneRenderer::render`] (in egui-wgpu's `prepare`) draws into the
-/// renderer's own 4× MSAA target, resolved to an `Rgba8Unorm` texture; then
-/// [`SceneRenderer::paint`] (in `paint`) copies that texture into egui's pass.
+/// renderer's own target (4× MSAA resolved to an `Rgba8Unorm` texture, or that
+/// texture alone, see [`Antialiasing`]); then [`SceneRenderer::paint`] (in
+/// `paint`) copies that texture into egui's pass (through FXAA with one sample).
 pub struct SceneRenderer {
+    antialiasing: Antialiasing,
     blit_layout: wgpu::BindGroupLayout,
     opaque_pipeline: wgpu::RenderPipeline,
     ghost_pipeline: wgpu::RenderPipeline,
@@ -303,17 +348,27 @@ pub struct SceneRenderer {
 }
 
 impl SceneRenderer {
-    /// Creates the pipelines and buffers.
+    /// Creates the pipelines and buffers, with [`Antialiasing::Msaa4`].
     ///
     /// `output_format`: the format of the render pass that [`SceneRenderer::paint`]
     /// draws into (egui's target format, may be `*Srgb` or not), with 1 sample and
-    /// no depth attachment. For other passes use [`SceneRenderer::for_paint_target`].
+    /// no depth attachment. For other passes, or another [`Antialiasing`], use
+    /// [`SceneRenderer::for_paint_target`].
     pub fn new(device: &wgpu::Device, output_format: wgpu::TextureFormat) -> Self {
-        Self::for_paint_target(device, PaintTarget::color_only(output_format))
+        Self::for_paint_target(
+            device,
+            PaintTarget::color_only(output_format),
+            Antialiasing::Msaa4,
+        )
     }
 
-    /// Like [`SceneRenderer::new`], for a paint pass with any sample count and depth attachment.
-    pub fn for_paint_target(device: &wgpu::Device, paint_target: PaintTarget) -> Self {
+    /// Like [`SceneRenderer::new`], for a paint pass with any sample count and
+    /// depth attachment, smoothing edges as `antialiasing` says.
+    pub fn for_paint_target(
+        device: &wgpu::Device,
+        paint_target: PaintTarget,
+        antialiasing: Antialiasing,
+    ) -> Self {
         let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("mat4lab scene.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("scene.wgsl").into()),
@@ -373,7 +428,7 @@ impl SceneRenderer {
                         bias: wgpu::DepthBiasState::default(),
                     }),
                     multisample: wgpu::MultisampleState {
-                        count: SAMPLE_COUNT,
+                        count: antialiasing.sample_count(),
                         ..Default::default()
                     },
                     fragment: Some(wgpu::FragmentState {
@@ -430,10 +485,11 @@ impl SceneRenderer {
         });
         // The offscreen image holds display values; an sRGB target would encode
         // them again on write, so its entry point decodes them first.
-        let blit_fragment_entry = if paint_target.format.is_srgb() {
-            "fs_to_srgb_target"
-        } else {
-            "fs_to_unorm_target"
+        let blit_fragment_entry = match (antialiasing, paint_target.format.is_srgb()) {
+            (Antialiasing::Msaa4, true) => "fs_to_srgb_target",
+            (Antialiasing::Msaa4, false) => "fs_to_unorm_target",
+            (Antialiasing::Fxaa, true) => "fs_fxaa_to_srgb_target",
+            (Antialiasing::Fxaa, false) => "fs_fxaa_to_unorm_target",
         };
         let blit_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("mat4lab blit pipeline"),
@@ -491,6 +547,7 @@ impl SceneRenderer {
             dark_background: true,
         };
         Self {
+            antialiasing,
             uniforms: Uniforms::new(
                 device,
                 &scene_layout,
@@ -516,8 +573,8 @@ impl SceneRenderer {
 
     /// Renders the scene at `size_px` (physical pixels; a zero side counts as 1,
     /// and sides are capped at the device's texture limit) into the renderer's own
-    /// 4× multisampled color and depth target, resolved to an `Rgba8Unorm` texture,
-    /// recording into `encoder`. Recreates the targets when the size changes.
+    /// color and depth target (4× multisampled and resolved, or one sample; see
+    /// [`Antialiasing`]), an `Rgba8Unorm` texture in the end, recording into `encoder`. Recreates the targets when the size changes.
     ///
     /// Uniforms and changed meshes are written with `queue.write_buffer`, so call
     /// this once per submission of `encoder` (as egui-wgpu's `prepare` does).
@@ -558,14 +615,18 @@ impl SceneRenderer {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("mat4lab scene pass"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &targets.msaa_view,
+                view: targets.msaa_view.as_ref().unwrap_or(&targets.resolved_view),
                 depth_slice: None,
-                resolve_target: Some(&targets.resolved_view),
+                resolve_target: targets.msaa_view.as_ref().map(|_| &targets.resolved_view),
                 ops: wgpu::Operations {
                     // Rgba8Unorm: the clear color is stored as given, a display value.
                     load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
                     // Only the resolved image is kept.
-                    store: wgpu::StoreOp::Discard,
+                    store: if targets.msaa_view.is_some() {
+                        wgpu::StoreOp::Discard
+                    } else {
+                        wgpu::StoreOp::Store
+                    },
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
@@ -621,6 +682,11 @@ impl SceneRenderer {
     /// `TEXTURE_BINDING`), for readback; `None` before the first render.
     pub fn color_texture(&self) -> Option<&wgpu::Texture> {
         self.targets.as_ref().map(|targets| &targets.resolved)
+    }
+
+    /// How this renderer smooths edges (chosen at creation).
+    pub fn antialiasing(&self) -> Antialiasing {
+        self.antialiasing
     }
 
     /// The size in pixels of the last render, if any.
@@ -689,16 +755,19 @@ impl SceneRenderer {
                 ..Default::default()
             })
         };
-        let msaa = texture(
-            "mat4lab scene msaa color",
-            OFFSCREEN_FORMAT,
-            SAMPLE_COUNT,
-            wgpu::TextureUsages::RENDER_ATTACHMENT,
-        );
+        let samples = self.antialiasing.sample_count();
+        let msaa = (samples > 1).then(|| {
+            texture(
+                "mat4lab scene msaa color",
+                OFFSCREEN_FORMAT,
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            )
+        });
         let depth = texture(
-            "mat4lab scene msaa depth",
+            "mat4lab scene depth",
             DEPTH_FORMAT,
-            SAMPLE_COUNT,
+            samples,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
         );
         let resolved = texture(
@@ -726,8 +795,10 @@ impl SceneRenderer {
         });
         self.targets = Some(Targets {
             size_px,
-            msaa_view: view(&msaa, "mat4lab scene msaa color view"),
-            depth_view: view(&depth, "mat4lab scene msaa depth view"),
+            msaa_view: msaa
+                .as_ref()
+                .map(|msaa| view(msaa, "mat4lab scene msaa color view")),
+            depth_view: view(&depth, "mat4lab scene depth view"),
             resolved,
             resolved_view,
             blit_bind_group,
@@ -738,6 +809,7 @@ impl SceneRenderer {
 impl std::fmt::Debug for SceneRenderer {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("SceneRenderer")
+            .field("antialiasing", &self.antialiasing)
             .field("size_px", &self.size_px())
             .field("model_highlight", &self.model_highlight)
             .finish_non_exhaustive()

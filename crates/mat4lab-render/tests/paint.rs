@@ -8,7 +8,7 @@
 
 mod common;
 
-use mat4lab_render::{SceneParams, SceneRenderer};
+use mat4lab_render::{Antialiasing, PaintTarget, SceneParams, SceneRenderer};
 
 const SCENE_SIZE: [u32; 2] = [64, 48];
 const TARGET_SIZE: [u32; 2] = [100, 80];
@@ -25,9 +25,19 @@ const CLEAR: wgpu::Color = wgpu::Color {
 /// Renders the scene and paints it into a target of `format`, as egui would; returns
 /// (the offscreen image, the painted target), both as RGBA8 bytes as stored.
 fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImage) {
+    paint_with(format, Antialiasing::Msaa4)
+}
+
+/// [`paint_into`] with a renderer smoothing edges as `antialiasing` says.
+fn paint_with(
+    format: wgpu::TextureFormat,
+    antialiasing: Antialiasing,
+) -> (image::RgbaImage, image::RgbaImage) {
     let headless = common::lavapipe();
     let (device, queue) = (&headless.device, &headless.queue);
-    let mut renderer = SceneRenderer::new(device, format);
+    let mut renderer =
+        SceneRenderer::for_paint_target(device, PaintTarget::color_only(format), antialiasing);
+    assert_eq!(renderer.antialiasing(), antialiasing);
     let target = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("test paint target"),
         size: wgpu::Extent3d {
@@ -161,4 +171,108 @@ fn resizing_recreates_the_targets() {
         assert_eq!(texture.format(), wgpu::TextureFormat::Rgba8Unorm);
         assert!(texture.usage().contains(wgpu::TextureUsages::COPY_SRC));
     }
+}
+
+#[test]
+fn software_adapters_get_fxaa_and_gpus_msaa() {
+    use wgpu::DeviceType;
+    assert_eq!(
+        Antialiasing::for_device_type(DeviceType::Cpu),
+        Antialiasing::Fxaa
+    );
+    for gpu in [
+        DeviceType::DiscreteGpu,
+        DeviceType::IntegratedGpu,
+        DeviceType::VirtualGpu,
+        DeviceType::Other,
+    ] {
+        assert_eq!(
+            Antialiasing::for_device_type(gpu),
+            Antialiasing::Msaa4,
+            "{gpu:?}"
+        );
+    }
+    assert_eq!(Antialiasing::Fxaa.sample_count(), 1);
+    assert_eq!(Antialiasing::Msaa4.sample_count(), 4);
+    // lavapipe (llvmpipe) says it is a CPU: the UI tests draw the FXAA path.
+    let headless = common::lavapipe();
+    assert_eq!(
+        Antialiasing::for_adapter(&headless.adapter_info),
+        Antialiasing::Fxaa,
+        "{:?}",
+        headless.adapter_info
+    );
+}
+
+/// The offscreen pixel at (x, y), clamped to the image as the blit's sampler clamps.
+fn clamped(image: &image::RgbaImage, x: i64, y: i64) -> [u8; 4] {
+    let cx = x.clamp(0, i64::from(image.width()) - 1);
+    let cy = y.clamp(0, i64::from(image.height()) - 1);
+    image
+        .get_pixel(
+            u32::try_from(cx).expect("clamped"),
+            u32::try_from(cy).expect("clamped"),
+        )
+        .0
+}
+
+#[test]
+fn fxaa_keeps_flat_areas_exact_and_smooths_edges() {
+    let (offscreen, painted) = paint_with(wgpu::TextureFormat::Rgba8Unorm, Antialiasing::Fxaa);
+    assert_eq!([offscreen.width(), offscreen.height()], SCENE_SIZE);
+    let [ox, oy] = VIEWPORT_ORIGIN;
+    let mut smoothed = 0;
+    let mut flat = 0;
+    for (x, y, pixel) in painted.enumerate_pixels() {
+        let inside = (ox..ox + SCENE_SIZE[0]).contains(&x) && (oy..oy + SCENE_SIZE[1]).contains(&y);
+        if !inside {
+            assert_eq!(
+                pixel.0,
+                [255, 0, 255, 255],
+                "pixel ({x}, {y}) is outside the viewport"
+            );
+            continue;
+        }
+        let (sx, sy) = (i64::from(x - ox), i64::from(y - oy));
+        let own = clamped(&offscreen, sx, sy);
+        // FXAA looks at the pixel and its four diagonal neighbours first: where
+        // they are all alike there is no edge, and the pixel is copied exactly.
+        let alike = [(-1, -1), (1, -1), (-1, 1), (1, 1)]
+            .iter()
+            .all(|(dx, dy)| clamped(&offscreen, sx + dx, sy + dy) == own);
+        if alike {
+            flat += 1;
+            assert_eq!(pixel.0, own, "flat pixel ({sx}, {sy}) changed");
+        } else if pixel.0 != own {
+            smoothed += 1;
+        }
+    }
+    let total = SCENE_SIZE[0] * SCENE_SIZE[1];
+    assert!(
+        flat > total / 3,
+        "{flat} of {total} pixels flat: the scene should have open background"
+    );
+    assert!(smoothed >= 20, "only {smoothed} edge pixels were smoothed");
+}
+
+#[test]
+fn one_sample_draws_the_scene_msaa_draws() {
+    // Away from edges (where 4 samples blend), a pixel fully inside one
+    // surface has the same color with one sample as with four.
+    let (msaa, _) = paint_with(wgpu::TextureFormat::Rgba8Unorm, Antialiasing::Msaa4);
+    let (single, _) = paint_with(wgpu::TextureFormat::Rgba8Unorm, Antialiasing::Fxaa);
+    let total = msaa.pixels().len();
+    let same = msaa
+        .pixels()
+        .zip(single.pixels())
+        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).all(|(p, q)| p.abs_diff(*q) <= 2))
+        .count();
+    assert!(
+        same * 100 >= total * 85,
+        "only {same} of {total} pixels alike with one sample and with four"
+    );
+    assert!(
+        same < total,
+        "the one-sample image should differ at some edges"
+    );
 }

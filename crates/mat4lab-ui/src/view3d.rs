@@ -2,16 +2,36 @@
 //! [`mat4lab_render::SceneRenderer`], plus orbit and zoom input.
 
 use egui_wgpu::wgpu;
-use mat4lab_render::{OrbitCamera, SceneParams, SceneRenderer};
+use mat4lab_render::{Antialiasing, OrbitCamera, PaintTarget, SceneParams, SceneRenderer};
 
-/// Puts a [`SceneRenderer`] into egui-wgpu's callback resources, once per device.
+/// Puts a [`SceneRenderer`] into egui-wgpu's callback resources, once per device,
+/// smoothing edges as suits the adapter ([`Antialiasing::for_adapter`]: FXAA
+/// on a software renderer, 4× MSAA on a GPU).
 ///
 /// Returns false when there is no wgpu render state (the view then shows a note).
 pub fn install_renderer(render_state: Option<&egui_wgpu::RenderState>) -> bool {
     let Some(rs) = render_state else {
         return false;
     };
-    let renderer = SceneRenderer::new(&rs.device, rs.target_format);
+    let adapter = rs.adapter.get_info();
+    let antialiasing = Antialiasing::for_adapter(&adapter);
+    if antialiasing == Antialiasing::Fxaa {
+        // A warning, not info: the wasm build keeps only warnings and errors, and a
+        // course author who wonders why the page is slow on some machine should see it.
+        log::warn!(
+            "Mat4 Lab: drawing on a software renderer ({}), so the 3D view draws one sample a pixel, smoothed by FXAA, instead of 4× MSAA",
+            if adapter.name.is_empty() {
+                "no name given"
+            } else {
+                adapter.name.as_str()
+            }
+        );
+    }
+    let renderer = SceneRenderer::for_paint_target(
+        &rs.device,
+        PaintTarget::color_only(rs.target_format),
+        antialiasing,
+    );
     rs.renderer.write().callback_resources.insert(renderer);
     true
 }
