@@ -25,13 +25,15 @@ const CLEAR: wgpu::Color = wgpu::Color {
 /// Renders the scene and paints it into a target of `format`, as egui would; returns
 /// (the offscreen image, the painted target), both as RGBA8 bytes as stored.
 fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImage) {
-    paint_with(format, Antialiasing::Msaa4)
+    paint_with(format, Antialiasing::Msaa4, false)
 }
 
-/// [`paint_into`] with a renderer smoothing edges as `antialiasing` says.
+/// [`paint_into`] with a renderer smoothing edges as `antialiasing` says, of a
+/// view that moves (`moving`) or not.
 fn paint_with(
     format: wgpu::TextureFormat,
     antialiasing: Antialiasing,
+    moving: bool,
 ) -> (image::RgbaImage, image::RgbaImage) {
     let headless = common::lavapipe();
     let (device, queue) = (&headless.device, &headless.queue);
@@ -61,7 +63,10 @@ fn paint_with(
         queue,
         &mut encoder,
         SCENE_SIZE,
-        &SceneParams::default(),
+        &SceneParams {
+            moving,
+            ..SceneParams::default()
+        },
     );
     {
         // egui hands the callback a RenderPass<'static>.
@@ -133,6 +138,19 @@ fn paint_into_rgba8_unorm_shows_the_offscreen_colors() {
 }
 
 #[test]
+fn a_moving_one_sample_frame_is_painted_as_it_was_drawn() {
+    let (offscreen, painted) = paint_with(
+        wgpu::TextureFormat::Rgba8Unorm,
+        Antialiasing::Msaa4WhenStill,
+        true,
+    );
+    let [ox, oy] = VIEWPORT_ORIGIN;
+    for (x, y, pixel) in offscreen.enumerate_pixels() {
+        assert_eq!(painted.get_pixel(x + ox, y + oy), pixel, "pixel ({x}, {y})");
+    }
+}
+
+#[test]
 fn paint_into_rgba8_srgb_shows_the_offscreen_colors() {
     assert_painted_equals_offscreen(wgpu::TextureFormat::Rgba8UnormSrgb);
 }
@@ -174,11 +192,11 @@ fn resizing_recreates_the_targets() {
 }
 
 #[test]
-fn software_adapters_get_fxaa_and_gpus_msaa() {
+fn software_adapters_draw_one_sample_while_moving_and_gpus_always_four() {
     use wgpu::DeviceType;
     assert_eq!(
         Antialiasing::for_device_type(DeviceType::Cpu),
-        Antialiasing::Fxaa
+        Antialiasing::Msaa4WhenStill
     );
     for gpu in [
         DeviceType::DiscreteGpu,
@@ -192,87 +210,81 @@ fn software_adapters_get_fxaa_and_gpus_msaa() {
             "{gpu:?}"
         );
     }
-    assert_eq!(Antialiasing::Fxaa.sample_count(), 1);
-    assert_eq!(Antialiasing::Msaa4.sample_count(), 4);
-    // lavapipe (llvmpipe) says it is a CPU: the UI tests draw the FXAA path.
+    assert_eq!(Antialiasing::Msaa4WhenStill.sample_count(true), 1);
+    assert_eq!(Antialiasing::Msaa4WhenStill.sample_count(false), 4);
+    assert_eq!(Antialiasing::Msaa4.sample_count(true), 4);
+    assert_eq!(Antialiasing::Msaa4.sample_count(false), 4);
+    // lavapipe (llvmpipe) says it is a CPU: the UI tests draw as a software renderer does.
     let headless = common::lavapipe();
     assert_eq!(
         Antialiasing::for_adapter(&headless.adapter_info),
-        Antialiasing::Fxaa,
+        Antialiasing::Msaa4WhenStill,
         "{:?}",
         headless.adapter_info
     );
 }
 
-/// The offscreen pixel at (x, y), clamped to the image as the blit's sampler clamps.
-fn clamped(image: &image::RgbaImage, x: i64, y: i64) -> [u8; 4] {
-    let cx = x.clamp(0, i64::from(image.width()) - 1);
-    let cy = y.clamp(0, i64::from(image.height()) - 1);
-    image
-        .get_pixel(
-            u32::try_from(cx).expect("clamped"),
-            u32::try_from(cy).expect("clamped"),
-        )
-        .0
-}
-
-#[test]
-fn fxaa_keeps_flat_areas_exact_and_smooths_edges() {
-    let (offscreen, painted) = paint_with(wgpu::TextureFormat::Rgba8Unorm, Antialiasing::Fxaa);
-    assert_eq!([offscreen.width(), offscreen.height()], SCENE_SIZE);
-    let [ox, oy] = VIEWPORT_ORIGIN;
-    let mut smoothed = 0;
-    let mut flat = 0;
-    for (x, y, pixel) in painted.enumerate_pixels() {
-        let inside = (ox..ox + SCENE_SIZE[0]).contains(&x) && (oy..oy + SCENE_SIZE[1]).contains(&y);
-        if !inside {
-            assert_eq!(
-                pixel.0,
-                [255, 0, 255, 255],
-                "pixel ({x}, {y}) is outside the viewport"
-            );
-            continue;
-        }
-        let (sx, sy) = (i64::from(x - ox), i64::from(y - oy));
-        let own = clamped(&offscreen, sx, sy);
-        // FXAA looks at the pixel and its four diagonal neighbours first: where
-        // they are all alike there is no edge, and the pixel is copied exactly.
-        let alike = [(-1, -1), (1, -1), (-1, 1), (1, 1)]
-            .iter()
-            .all(|(dx, dy)| clamped(&offscreen, sx + dx, sy + dy) == own);
-        if alike {
-            flat += 1;
-            assert_eq!(pixel.0, own, "flat pixel ({sx}, {sy}) changed");
-        } else if pixel.0 != own {
-            smoothed += 1;
-        }
-    }
-    let total = SCENE_SIZE[0] * SCENE_SIZE[1];
-    assert!(
-        flat > total / 3,
-        "{flat} of {total} pixels flat: the scene should have open background"
+/// Renders `params` with `renderer` and reads its offscreen image back.
+fn render_offscreen(
+    headless: &mat4lab_render::Headless,
+    renderer: &mut SceneRenderer,
+    params: &SceneParams,
+) -> image::RgbaImage {
+    let mut encoder = headless
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("test offscreen"),
+        });
+    renderer.render(
+        &headless.device,
+        &headless.queue,
+        &mut encoder,
+        SCENE_SIZE,
+        params,
     );
-    assert!(smoothed >= 20, "only {smoothed} edge pixels were smoothed");
+    headless.queue.submit([encoder.finish()]);
+    headless
+        .read_texture(renderer.color_texture().expect("rendered"))
+        .expect("read offscreen")
 }
 
 #[test]
-fn one_sample_draws_the_scene_msaa_draws() {
-    // Away from edges (where 4 samples blend), a pixel fully inside one
-    // surface has the same color with one sample as with four.
-    let (msaa, _) = paint_with(wgpu::TextureFormat::Rgba8Unorm, Antialiasing::Msaa4);
-    let (single, _) = paint_with(wgpu::TextureFormat::Rgba8Unorm, Antialiasing::Fxaa);
-    let total = msaa.pixels().len();
-    let same = msaa
+fn a_software_renderer_draws_one_sample_while_moving_and_four_when_still() {
+    let headless = common::lavapipe();
+    let target = PaintTarget::color_only(wgpu::TextureFormat::Rgba8Unorm);
+    let still = SceneParams::default();
+    let moving = SceneParams {
+        moving: true,
+        ..SceneParams::default()
+    };
+    let mut gpu = SceneRenderer::for_paint_target(&headless.device, target, Antialiasing::Msaa4);
+    let reference = render_offscreen(headless, &mut gpu, &still);
+    // A GPU draws 4 samples whether the view moves or not.
+    assert_eq!(render_offscreen(headless, &mut gpu, &moving), reference);
+
+    let mut software =
+        SceneRenderer::for_paint_target(&headless.device, target, Antialiasing::Msaa4WhenStill);
+    assert_eq!(software.antialiasing(), Antialiasing::Msaa4WhenStill);
+    // Still, moving, still again: the targets and pipelines of both sample
+    // counts live side by side, and a still frame is the GPU's image exactly.
+    assert_eq!(render_offscreen(headless, &mut software, &still), reference);
+    let single = render_offscreen(headless, &mut software, &moving);
+    assert_eq!(render_offscreen(headless, &mut software, &still), reference);
+
+    // Away from edges (where 4 samples blend), a pixel fully inside one surface
+    // has the same color with one sample as with four.
+    let total = reference.pixels().len();
+    let alike = reference
         .pixels()
         .zip(single.pixels())
         .filter(|(a, b)| a.0.iter().zip(b.0.iter()).all(|(p, q)| p.abs_diff(*q) <= 2))
         .count();
     assert!(
-        same * 100 >= total * 85,
-        "only {same} of {total} pixels alike with one sample and with four"
+        alike * 100 >= total * 85,
+        "only {alike} of {total} pixels alike with one sample and with four"
     );
     assert!(
-        same < total,
+        alike < total,
         "the one-sample image should differ at some edges"
     );
 }

@@ -2,8 +2,6 @@
 //! blit copies the renderer's `Rgba8Unorm` texture into egui's pass over the
 //! view's rect, one texel per pixel, at an integer and a fractional scale (the
 //! render crate's `paint.rs` checks the blit alone, for each target format).
-//! With 4× MSAA the copy is exact; with FXAA (what lavapipe, a software
-//! renderer, gets) the flat areas are, and edges are smoothed.
 
 #![allow(
     clippy::expect_used,
@@ -14,10 +12,10 @@ mod common;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use mat4lab_render::{Antialiasing, PaintTarget, SceneRenderer};
+use mat4lab_render::SceneRenderer;
 use mat4lab_ui::Mat4LabApp;
 
-fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32, antialiasing: Antialiasing) {
+fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32) {
     let render_state = egui_kittest::wgpu::create_render_state(
         common::lavapipe_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
@@ -30,28 +28,6 @@ fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32, antialiasing: An
             render_state.clone(),
         ))
         .build_eframe(move |cc| Mat4LabApp::new(cc, options, Vec::new()));
-    h.run();
-    // The app picked its renderer for lavapipe; this test picks its own.
-    let installed = render_state
-        .renderer
-        .read()
-        .callback_resources
-        .get::<SceneRenderer>()
-        .map(SceneRenderer::antialiasing);
-    assert_eq!(
-        installed,
-        Some(Antialiasing::Fxaa),
-        "lavapipe is a software renderer"
-    );
-    render_state
-        .renderer
-        .write()
-        .callback_resources
-        .insert(SceneRenderer::for_paint_target(
-            &render_state.device,
-            PaintTarget::color_only(render_state.target_format),
-            antialiasing,
-        ));
     h.run();
     let screen = h.render().expect("render the harness");
     let view = h.get_by_label_contains("3D view").rect();
@@ -76,27 +52,9 @@ fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32, antialiasing: An
         "the scene is rendered at the size in pixels of the view's viewport"
     );
     let (x0, y0) = (px(viewport.left_px), px(viewport.top_px));
-    // Whether the 3 × 3 pixels around (x, y) (clamped to the image, as the
-    // blit's sampler clamps) are all alike: no edge there for FXAA to blend.
-    let flat_around = |x: u32, y: u32| {
-        let own = image.get_pixel(x, y);
-        let (w, h) = (image.width(), image.height());
-        (x.saturating_sub(1)..=(x + 1).min(w - 1)).all(|nx| {
-            (y.saturating_sub(1)..=(y + 1).min(h - 1)).all(|ny| image.get_pixel(nx, ny) == own)
-        })
-    };
     let mut worst = 0;
-    let mut smoothed = 0;
     for (x, y, expected) in image.enumerate_pixels() {
         let shown = screen.get_pixel(x0 + x, y0 + y);
-        if antialiasing == Antialiasing::Fxaa && !flat_around(x, y) {
-            // An edge: FXAA blends it. (A blit shifted by a pixel would still
-            // show up in the flat areas' borders, which are edges' neighbours.)
-            if shown != expected {
-                smoothed += 1;
-            }
-            continue;
-        }
         let diff = expected
             .0
             .iter()
@@ -116,30 +74,49 @@ fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32, antialiasing: An
         image.pixels().any(|p| p != first),
         "the scene image is uniform: nothing was drawn"
     );
-    if antialiasing == Antialiasing::Fxaa {
-        assert!(
-            smoothed >= 20,
-            "{ppp}x: only {smoothed} edge pixels smoothed by FXAA"
-        );
-    }
-    println!(
-        "{ppp}x {antialiasing:?}: largest difference {worst}, {smoothed} edge pixels smoothed"
-    );
+    println!("{ppp}x: largest difference {worst}");
 }
 
 #[test]
 fn the_view_shows_the_scene_image_pixel_for_pixel() {
-    shows_the_scene_image([600.0, 400.0], 1.0, Antialiasing::Msaa4);
+    shows_the_scene_image([600.0, 400.0], 1.0);
 }
 
 #[test]
 fn the_view_shows_the_scene_image_pixel_for_pixel_at_a_fractional_scale() {
     // A projector's 1.5× scale: the view's rect falls between pixels.
-    shows_the_scene_image([600.0, 400.0], 1.5, Antialiasing::Msaa4);
+    shows_the_scene_image([600.0, 400.0], 1.5);
 }
 
 #[test]
-fn with_fxaa_the_view_shows_the_scene_image_smoothed_at_edges() {
-    shows_the_scene_image([600.0, 400.0], 1.0, Antialiasing::Fxaa);
-    shows_the_scene_image([600.0, 400.0], 1.5, Antialiasing::Fxaa);
+fn on_lavapipe_the_view_draws_one_sample_while_it_animates_and_four_when_still() {
+    // lavapipe is a software renderer (mat4lab-render's Antialiasing::Msaa4WhenStill).
+    for (animate, samples) in [(false, 4), (true, 1)] {
+        let render_state = egui_kittest::wgpu::create_render_state(
+            common::lavapipe_setup(),
+            egui_wgpu::RendererOptions::PREDICTABLE,
+        );
+        let mut options = common::still([1.0, 1.0, 1.0], "120deg");
+        options
+            .set_all([("animate", &serde_json::json!(animate))])
+            .expect("good test options");
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(600.0, 400.0))
+            .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
+                render_state.clone(),
+            ))
+            .build_eframe(move |cc| Mat4LabApp::new(cc, options, Vec::new()));
+        h.run_steps(3);
+        h.render().expect("render the harness");
+        let renderer = render_state.renderer.read();
+        let scene = renderer
+            .callback_resources
+            .get::<SceneRenderer>()
+            .expect("the app installed its scene renderer");
+        assert_eq!(
+            scene.last_sample_count(),
+            Some(samples),
+            "animate = {animate}: samples a pixel"
+        );
+    }
 }
