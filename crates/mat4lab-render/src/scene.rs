@@ -14,12 +14,15 @@ const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 ///
 /// A GPU draws 4 samples a pixel at little cost. A software renderer
 /// (SwiftShader in a browser without GPU acceleration, Mesa's llvmpipe) draws
-/// every sample on the CPU, on the cores the page runs on. Measured in headless
-/// Chromium on SwiftShader WebGPU (2 cores, the animating axis-angle widget at
-/// 960 × 540): 8.7 frames a second with 4 samples, 56.8 with one (`node
-/// tests/profile.mjs compare 8` over two builds). FXAA in the blit instead (one
-/// sample, 9 taps a pixel) was tried and dropped: SwiftShader ran it no faster
-/// than the 4 samples (9.3 frames a second in the 19:02 bench run).
+/// every sample on the CPU, on the cores the page runs on. `cargo xtask bench`
+/// on SwiftShader WebGL2 (2 cores, the animating widget), main thread per frame
+/// against the bare app: 1.23 × with one sample while moving (19:44 run of
+/// 2026-12-21), 1.63 × with 4 (16:09 run); on WebGPU no change beyond the
+/// noise. (An earlier A/B that read 8.7 → 56.8 frames a second on WebGPU was
+/// wrong: its one-sample pass kept a resolve target, which WebGPU rejects, so
+/// it drew nothing.) FXAA in the blit (one sample, 9 taps a pixel) was tried
+/// and dropped: no faster on SwiftShader than 4 samples, and still images lost
+/// their thin lines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Antialiasing {
     /// 4× multisampling, resolved before the blit, for every frame (always
