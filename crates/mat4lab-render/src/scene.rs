@@ -20,7 +20,7 @@ const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// 2026-12-21), 1.63 × with 4 (16:09 run); on WebGPU no change beyond the
 /// noise. (An earlier A/B that read 8.7 → 56.8 frames a second on WebGPU was
 /// wrong: its one-sample pass kept a resolve target, which WebGPU rejects, so
-/// it drew nothing.) FXAA in the blit (one sample, 9 taps a pixel) was tried
+/// most likely it drew nothing.) FXAA in the blit (one sample, 9 taps a pixel) was tried
 /// and dropped: no faster on SwiftShader than 4 samples, and still images lost
 /// their thin lines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
