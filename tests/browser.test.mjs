@@ -142,12 +142,6 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
     const startedBeforeIt = starts.filter((t) => t < firstDrawn).length;
     assert.equal(startedBeforeIt, 1, `widgets whose start began before the page's first frame: ${startedBeforeIt}, expected only the first one`);
 
-    // SwiftShader (both backends here) is a software renderer: the 3D view draws
-    // one sample a pixel while it moves, 4 when still (mat4lab-render's
-    // Antialiasing::for_adapter), and the console says so once per document
-    // (the page's widgets share a wasm instance, the iframe has its own).
-    const software = log.warnings.filter((w) => /software renderer.*one sample a pixel while it moves/.test(w));
-    assert.ok(software.length >= 1 && software.length <= 2, `one console warning about the software renderer per document: ${log.warnings}`);
     timings.demo_page_first_frame_ms = Math.round(info[0].firstFrameMs);
     timings.demo_page_last_first_frame_ms = Math.round(Math.max(...info.map((w) => w.firstFrameMs)));
     assert.deepEqual(log.foreign, [], "requests that left the origin");

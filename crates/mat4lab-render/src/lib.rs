@@ -39,7 +39,7 @@ pub use camera::{OrbitCamera, project_to_screen};
 #[cfg(not(target_arch = "wasm32"))]
 pub use headless::{Headless, read_texture};
 pub use mesh::{ARROW_COLORS, MARKER_RADIUS, MODEL_MARKERS, ROTATION_AXIS_COLOR, background_color};
-pub use scene::{Antialiasing, OFFSCREEN_FORMAT, PaintTarget, SceneParams, SceneRenderer};
+pub use scene::{OFFSCREEN_FORMAT, PaintTarget, SAMPLE_COUNT, SceneParams, SceneRenderer};
 
 /// Errors of the headless device and of reading renders back.
 ///

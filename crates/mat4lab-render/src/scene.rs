@@ -9,57 +9,8 @@ use wgpu::util::DeviceExt as _;
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// Depth format of the offscreen target; `Depth24Plus` multisamples on WebGL2 too.
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
-
-/// How many samples a pixel the 3D view draws, which smooths its edges.
-///
-/// A GPU draws 4 samples a pixel at little cost. A software renderer
-/// (SwiftShader in a browser without GPU acceleration, Mesa's llvmpipe) draws
-/// every sample on the CPU, on the cores the page runs on. `cargo xtask bench`
-/// on SwiftShader WebGL2 (2 cores, the animating widget), main thread per frame
-/// against the bare app: 1.23 × with one sample while moving (19:44 run of
-/// 2026-12-21), 1.63 × with 4 (16:09 run); on WebGPU no change beyond the
-/// noise. (An earlier A/B that read 8.7 → 56.8 frames a second on WebGPU was
-/// wrong: its one-sample pass kept a resolve target, which WebGPU rejects, so
-/// most likely it drew nothing.) FXAA in the blit (one sample, 9 taps a pixel) was tried
-/// and dropped: no faster on SwiftShader than 4 samples, and still images lost
-/// their thin lines.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Antialiasing {
-    /// 4× multisampling, resolved before the blit, for every frame (always
-    /// supported by these formats).
-    Msaa4,
-    /// 4× multisampling while the view is still, one sample while it moves
-    /// ([`SceneParams::moving`]: an animation, an orbit): motion hides the
-    /// steps along edges, and the frame the motion stops in is drawn smooth.
-    Msaa4WhenStill,
-}
-
-impl Antialiasing {
-    /// What suits `adapter`: [`Antialiasing::Msaa4WhenStill`] on a software
-    /// adapter ([`wgpu::DeviceType::Cpu`]: SwiftShader on WebGPU, where wgpu reads
-    /// `isFallbackAdapter`, and on WebGL2, where it reads the renderer string;
-    /// llvmpipe natively), [`Antialiasing::Msaa4`] on any other.
-    pub fn for_adapter(adapter: &wgpu::AdapterInfo) -> Self {
-        Self::for_device_type(adapter.device_type)
-    }
-
-    /// What suits an adapter of `device_type` (see [`Antialiasing::for_adapter`]).
-    pub fn for_device_type(device_type: wgpu::DeviceType) -> Self {
-        if device_type == wgpu::DeviceType::Cpu {
-            Self::Msaa4WhenStill
-        } else {
-            Self::Msaa4
-        }
-    }
-
-    /// Samples per pixel of a frame whose view moves (`moving`) or not.
-    pub fn sample_count(self, moving: bool) -> u32 {
-        match (self, moving) {
-            (Self::Msaa4WhenStill, true) => 1,
-            _ => 4,
-        }
-    }
-}
+/// Samples per pixel of the offscreen target (4× MSAA, always supported by these formats).
+pub const SAMPLE_COUNT: u32 = 4;
 
 /// How faint the ghost is: its alpha, and how much of its colors' saturation stays.
 const GHOST_ALPHA: f32 = 0.38;
@@ -85,10 +36,6 @@ pub struct SceneParams {
     pub camera: OrbitCamera,
     /// Dark (`true`) or light background, for the dark and light themes.
     pub dark_background: bool,
-    /// The view moves this frame (an animation plays, the camera is being
-    /// orbited or zoomed): with [`Antialiasing::Msaa4WhenStill`] it is drawn with
-    /// one sample a pixel.
-    pub moving: bool,
 }
 
 impl Default for SceneParams {
@@ -102,7 +49,6 @@ impl Default for SceneParams {
             highlight_column: None,
             camera: OrbitCamera::default(),
             dark_background: true,
-            moving: false,
         }
     }
 }
@@ -321,111 +267,22 @@ impl Uniforms {
 /// The offscreen targets at one size, and the blit's bind group reading them.
 struct Targets {
     size_px: [u32; 2],
-    /// The 4× color and depth targets (the color resolved into `resolved`), made
-    /// when a frame first needs them.
-    msaa: Option<(wgpu::TextureView, wgpu::TextureView)>,
-    /// The depth target of a one-sample frame (which draws into `resolved`).
-    single_depth: Option<wgpu::TextureView>,
+    msaa_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
     resolved: wgpu::Texture,
     resolved_view: wgpu::TextureView,
     blit_bind_group: wgpu::BindGroup,
 }
 
-/// The scene's two pipelines for one sample count.
-struct ScenePipelines {
-    /// The world and the model: depth written, nothing culled.
-    opaque: wgpu::RenderPipeline,
-    /// The translucent ghost: depth tested, not written, back faces culled.
-    ghost: wgpu::RenderPipeline,
-}
-
-impl ScenePipelines {
-    fn new(
-        device: &wgpu::Device,
-        shader: &wgpu::ShaderModule,
-        layout: &wgpu::PipelineLayout,
-        samples: u32,
-    ) -> Self {
-        let vertex_layout = wgpu::VertexBufferLayout {
-            array_stride: size_of::<Vertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &Vertex::ATTRIBUTES,
-        };
-        let pipeline =
-            |label: &str, depth_write: bool, blend: Option<wgpu::BlendState>, cull_mode| {
-                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                    label: Some(label),
-                    layout: Some(layout),
-                    vertex: wgpu::VertexState {
-                        module: shader,
-                        entry_point: Some("vs_main"),
-                        compilation_options: wgpu::PipelineCompilationOptions::default(),
-                        buffers: &[Some(vertex_layout.clone())],
-                    },
-                    primitive: wgpu::PrimitiveState {
-                        topology: wgpu::PrimitiveTopology::TriangleList,
-                        front_face: wgpu::FrontFace::Ccw,
-                        cull_mode,
-                        ..Default::default()
-                    },
-                    depth_stencil: Some(wgpu::DepthStencilState {
-                        format: DEPTH_FORMAT,
-                        depth_write_enabled: Some(depth_write),
-                        depth_compare: Some(wgpu::CompareFunction::Less),
-                        stencil: wgpu::StencilState::default(),
-                        bias: wgpu::DepthBiasState::default(),
-                    }),
-                    multisample: wgpu::MultisampleState {
-                        count: samples,
-                        ..Default::default()
-                    },
-                    fragment: Some(wgpu::FragmentState {
-                        module: shader,
-                        entry_point: Some("fs_main"),
-                        compilation_options: wgpu::PipelineCompilationOptions::default(),
-                        targets: &[Some(wgpu::ColorTargetState {
-                            format: OFFSCREEN_FORMAT,
-                            blend,
-                            write_mask: wgpu::ColorWrites::ALL,
-                        })],
-                    }),
-                    multiview_mask: None,
-                    cache: None,
-                })
-            };
-        Self {
-            // Opaque geometry culls nothing: a matrix with negative determinant (a
-            // reflection) turns the winding around, and the model must still show.
-            opaque: pipeline("mat4lab scene opaque pipeline", true, None, None),
-            // The ghost is always at the identity, so culling back faces is safe, and it
-            // keeps the translucent F from showing its far side through its near side.
-            ghost: pipeline(
-                "mat4lab scene ghost pipeline",
-                false,
-                Some(wgpu::BlendState::ALPHA_BLENDING),
-                Some(wgpu::Face::Back),
-            ),
-        }
-    }
-}
-
 /// GPU resources of the scene; created once per device.
 ///
 /// Each frame: [`SceneRenderer::render`] (in egui-wgpu's `prepare`) draws into the
-/// renderer's own target (4× MSAA resolved to an `Rgba8Unorm` texture, or that
-/// texture alone, see [`Antialiasing`]); then [`SceneRenderer::paint`] (in
-/// `paint`) copies that texture into egui's pass.
+/// renderer's own 4× MSAA target, resolved to an `Rgba8Unorm` texture; then
+/// [`SceneRenderer::paint`] (in `paint`) copies that texture into egui's pass.
 pub struct SceneRenderer {
-    antialiasing: Antialiasing,
     blit_layout: wgpu::BindGroupLayout,
-    scene_shader: wgpu::ShaderModule,
-    scene_pipeline_layout: wgpu::PipelineLayout,
-    /// The opaque and ghost pipelines for 4 samples and for 1, made when a frame
-    /// first needs them (a GPU never draws with one).
-    msaa_pipelines: Option<ScenePipelines>,
-    single_pipelines: Option<ScenePipelines>,
-    /// Samples a pixel of the last render (`None` before the first).
-    last_sample_count: Option<u32>,
+    opaque_pipeline: wgpu::RenderPipeline,
+    ghost_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
     sampler: wgpu::Sampler,
     uniforms: Uniforms,
@@ -446,27 +303,17 @@ pub struct SceneRenderer {
 }
 
 impl SceneRenderer {
-    /// Creates the pipelines and buffers, with [`Antialiasing::Msaa4`].
+    /// Creates the pipelines and buffers.
     ///
     /// `output_format`: the format of the render pass that [`SceneRenderer::paint`]
     /// draws into (egui's target format, may be `*Srgb` or not), with 1 sample and
-    /// no depth attachment. For other passes, or another [`Antialiasing`], use
-    /// [`SceneRenderer::for_paint_target`].
+    /// no depth attachment. For other passes use [`SceneRenderer::for_paint_target`].
     pub fn new(device: &wgpu::Device, output_format: wgpu::TextureFormat) -> Self {
-        Self::for_paint_target(
-            device,
-            PaintTarget::color_only(output_format),
-            Antialiasing::Msaa4,
-        )
+        Self::for_paint_target(device, PaintTarget::color_only(output_format))
     }
 
-    /// Like [`SceneRenderer::new`], for a paint pass with any sample count and
-    /// depth attachment, smoothing edges as `antialiasing` says.
-    pub fn for_paint_target(
-        device: &wgpu::Device,
-        paint_target: PaintTarget,
-        antialiasing: Antialiasing,
-    ) -> Self {
+    /// Like [`SceneRenderer::new`], for a paint pass with any sample count and depth attachment.
+    pub fn for_paint_target(device: &wgpu::Device, paint_target: PaintTarget) -> Self {
         let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("mat4lab scene.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("scene.wgsl").into()),
@@ -496,6 +343,65 @@ impl SceneRenderer {
                 bind_group_layouts: &[Some(&scene_layout)],
                 immediate_size: 0,
             });
+        let vertex_layout = wgpu::VertexBufferLayout {
+            array_stride: size_of::<Vertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &Vertex::ATTRIBUTES,
+        };
+        let scene_pipeline =
+            |label: &str, depth_write: bool, blend: Option<wgpu::BlendState>, cull_mode| {
+                device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(label),
+                    layout: Some(&scene_pipeline_layout),
+                    vertex: wgpu::VertexState {
+                        module: &scene_shader,
+                        entry_point: Some("vs_main"),
+                        compilation_options: wgpu::PipelineCompilationOptions::default(),
+                        buffers: &[Some(vertex_layout.clone())],
+                    },
+                    primitive: wgpu::PrimitiveState {
+                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        front_face: wgpu::FrontFace::Ccw,
+                        cull_mode,
+                        ..Default::default()
+                    },
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: DEPTH_FORMAT,
+                        depth_write_enabled: Some(depth_write),
+                        depth_compare: Some(wgpu::CompareFunction::Less),
+                        stencil: wgpu::StencilState::default(),
+                        bias: wgpu::DepthBiasState::default(),
+                    }),
+                    multisample: wgpu::MultisampleState {
+                        count: SAMPLE_COUNT,
+                        ..Default::default()
+                    },
+                    fragment: Some(wgpu::FragmentState {
+                        module: &scene_shader,
+                        entry_point: Some("fs_main"),
+                        compilation_options: wgpu::PipelineCompilationOptions::default(),
+                        targets: &[Some(wgpu::ColorTargetState {
+                            format: OFFSCREEN_FORMAT,
+                            blend,
+                            write_mask: wgpu::ColorWrites::ALL,
+                        })],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
+                })
+            };
+        // Opaque geometry culls nothing: a matrix with negative determinant (a
+        // reflection) turns the winding around, and the model must still show.
+        let opaque_pipeline = scene_pipeline("mat4lab scene opaque pipeline", true, None, None);
+        // The ghost is always at the identity, so culling back faces is safe, and it
+        // keeps the translucent F from showing its far side through its near side.
+        let ghost_pipeline = scene_pipeline(
+            "mat4lab scene ghost pipeline",
+            false,
+            Some(wgpu::BlendState::ALPHA_BLENDING),
+            Some(wgpu::Face::Back),
+        );
+
         let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("mat4lab blit layout"),
             entries: &[
@@ -585,7 +491,6 @@ impl SceneRenderer {
             dark_background: true,
         };
         Self {
-            antialiasing,
             uniforms: Uniforms::new(
                 device,
                 &scene_layout,
@@ -600,11 +505,8 @@ impl SceneRenderer {
             arc_key: world_key,
             arc_start: mesh::arc_start_mesh(&world_key),
             blit_layout,
-            scene_shader,
-            scene_pipeline_layout,
-            msaa_pipelines: None,
-            single_pipelines: None,
-            last_sample_count: None,
+            opaque_pipeline,
+            ghost_pipeline,
             blit_pipeline,
             sampler,
             targets: None,
@@ -614,8 +516,8 @@ impl SceneRenderer {
 
     /// Renders the scene at `size_px` (physical pixels; a zero side counts as 1,
     /// and sides are capped at the device's texture limit) into the renderer's own
-    /// color and depth target (4× multisampled and resolved, or one sample; see
-    /// [`Antialiasing`]), an `Rgba8Unorm` texture in the end, recording into `encoder`. Recreates the targets when the size changes.
+    /// 4× multisampled color and depth target, resolved to an `Rgba8Unorm` texture,
+    /// recording into `encoder`. Recreates the targets when the size changes.
     ///
     /// Uniforms and changed meshes are written with `queue.write_buffer`, so call
     /// this once per submission of `encoder` (as egui-wgpu's `prepare` does).
@@ -629,23 +531,8 @@ impl SceneRenderer {
     ) {
         let max_side = self.max_texture_side;
         let size_px = size_px.map(|side| side.clamp(1, max_side));
-        let samples = self.antialiasing.sample_count(params.moving);
-        self.last_sample_count = Some(samples);
-        self.ensure_targets(device, size_px, samples);
+        self.ensure_targets(device, size_px);
         self.update_meshes(device, queue, params);
-        let slot = if samples > 1 {
-            &mut self.msaa_pipelines
-        } else {
-            &mut self.single_pipelines
-        };
-        if slot.is_none() {
-            *slot = Some(ScenePipelines::new(
-                device,
-                &self.scene_shader,
-                &self.scene_pipeline_layout,
-                samples,
-            ));
-        }
 
         let [width, height] = size_px;
         let camera = &params.camera;
@@ -664,43 +551,25 @@ impl SceneRenderer {
             ],
         );
 
-        let pipelines = if samples > 1 {
-            &self.msaa_pipelines
-        } else {
-            &self.single_pipelines
-        };
-        let (Some(targets), Some(pipelines)) = (&self.targets, pipelines) else {
+        let Some(targets) = &self.targets else {
             return;
-        };
-        // The multisampled targets resolve into `resolved`; one sample draws into it.
-        let (color_view, resolve_target, depth_view) = match (&targets.msaa, &targets.single_depth)
-        {
-            (Some((color, depth)), _) if samples > 1 => {
-                (color, Some(&targets.resolved_view), depth)
-            }
-            (_, Some(depth)) if samples == 1 => (&targets.resolved_view, None, depth),
-            _ => return,
         };
         let [r, g, b] = mesh::background_color(params.dark_background).map(f64::from);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("mat4lab scene pass"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: color_view,
+                view: &targets.msaa_view,
                 depth_slice: None,
-                resolve_target,
+                resolve_target: Some(&targets.resolved_view),
                 ops: wgpu::Operations {
                     // Rgba8Unorm: the clear color is stored as given, a display value.
                     load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
                     // Only the resolved image is kept.
-                    store: if resolve_target.is_some() {
-                        wgpu::StoreOp::Discard
-                    } else {
-                        wgpu::StoreOp::Store
-                    },
+                    store: wgpu::StoreOp::Discard,
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: depth_view,
+                view: &targets.depth_view,
                 depth_ops: Some(wgpu::Operations {
                     load: wgpu::LoadOp::Clear(1.0),
                     store: wgpu::StoreOp::Discard,
@@ -712,7 +581,7 @@ impl SceneRenderer {
             multiview_mask: None,
         });
         // Opaque first: the world (grid, axes, rotation axis), then the model.
-        pass.set_pipeline(&pipelines.opaque);
+        pass.set_pipeline(&self.opaque_pipeline);
         self.uniforms.bind(&mut pass, Slot::World);
         self.world_mesh
             .draw(&mut pass, 0..self.world_mesh.index_count());
@@ -727,7 +596,7 @@ impl SceneRenderer {
         }
         // Then the translucent ghost: depth-tested against the opaque scene, not writing depth.
         if params.show_ghost && self.model_body_index_count > 0 {
-            pass.set_pipeline(&pipelines.ghost);
+            pass.set_pipeline(&self.ghost_pipeline);
             self.uniforms.bind(&mut pass, Slot::Ghost);
             pass.draw_indexed(0..self.model_body_index_count, 0, 0..1);
         }
@@ -752,16 +621,6 @@ impl SceneRenderer {
     /// `TEXTURE_BINDING`), for readback; `None` before the first render.
     pub fn color_texture(&self) -> Option<&wgpu::Texture> {
         self.targets.as_ref().map(|targets| &targets.resolved)
-    }
-
-    /// How this renderer smooths edges (chosen at creation).
-    pub fn antialiasing(&self) -> Antialiasing {
-        self.antialiasing
-    }
-
-    /// Samples a pixel of the last render (1 or 4), if any.
-    pub fn last_sample_count(&self) -> Option<u32> {
-        self.last_sample_count
     }
 
     /// The size in pixels of the last render, if any.
@@ -803,9 +662,10 @@ impl SceneRenderer {
         }
     }
 
-    /// Makes the targets of `size_px` (anew when the size changed) with those a
-    /// frame of `samples` samples a pixel draws into.
-    fn ensure_targets(&mut self, device: &wgpu::Device, size_px: [u32; 2], samples: u32) {
+    fn ensure_targets(&mut self, device: &wgpu::Device, size_px: [u32; 2]) {
+        if self.targets.as_ref().is_some_and(|t| t.size_px == size_px) {
+            return;
+        }
         let size = wgpu::Extent3d {
             width: size_px[0],
             height: size_px[1],
@@ -829,76 +689,55 @@ impl SceneRenderer {
                 ..Default::default()
             })
         };
-        if self.targets.as_ref().is_none_or(|t| t.size_px != size_px) {
-            let resolved = texture(
-                "mat4lab scene resolved color",
-                OFFSCREEN_FORMAT,
-                1,
-                wgpu::TextureUsages::RENDER_ATTACHMENT
-                    | wgpu::TextureUsages::TEXTURE_BINDING
-                    | wgpu::TextureUsages::COPY_SRC,
-            );
-            let resolved_view = view(&resolved, "mat4lab scene resolved color view");
-            let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("mat4lab blit bind group"),
-                layout: &self.blit_layout,
-                entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: wgpu::BindingResource::TextureView(&resolved_view),
-                    },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::Sampler(&self.sampler),
-                    },
-                ],
-            });
-            self.targets = Some(Targets {
-                size_px,
-                msaa: None,
-                single_depth: None,
-                resolved,
-                resolved_view,
-                blit_bind_group,
-            });
-        }
-        let Some(targets) = self.targets.as_mut() else {
-            return;
-        };
-        if samples > 1 && targets.msaa.is_none() {
-            let color = texture(
-                "mat4lab scene msaa color",
-                OFFSCREEN_FORMAT,
-                samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            );
-            let depth = texture(
-                "mat4lab scene msaa depth",
-                DEPTH_FORMAT,
-                samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            );
-            targets.msaa = Some((
-                view(&color, "mat4lab scene msaa color view"),
-                view(&depth, "mat4lab scene msaa depth view"),
-            ));
-        }
-        if samples == 1 && targets.single_depth.is_none() {
-            let depth = texture(
-                "mat4lab scene depth",
-                DEPTH_FORMAT,
-                1,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            );
-            targets.single_depth = Some(view(&depth, "mat4lab scene depth view"));
-        }
+        let msaa = texture(
+            "mat4lab scene msaa color",
+            OFFSCREEN_FORMAT,
+            SAMPLE_COUNT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let depth = texture(
+            "mat4lab scene msaa depth",
+            DEPTH_FORMAT,
+            SAMPLE_COUNT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let resolved = texture(
+            "mat4lab scene resolved color",
+            OFFSCREEN_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
+        );
+        let resolved_view = view(&resolved, "mat4lab scene resolved color view");
+        let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("mat4lab blit bind group"),
+            layout: &self.blit_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&resolved_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        });
+        self.targets = Some(Targets {
+            size_px,
+            msaa_view: view(&msaa, "mat4lab scene msaa color view"),
+            depth_view: view(&depth, "mat4lab scene msaa depth view"),
+            resolved,
+            resolved_view,
+            blit_bind_group,
+        });
     }
 }
 
 impl std::fmt::Debug for SceneRenderer {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("SceneRenderer")
-            .field("antialiasing", &self.antialiasing)
             .field("size_px", &self.size_px())
             .field("model_highlight", &self.model_highlight)
             .finish_non_exhaustive()

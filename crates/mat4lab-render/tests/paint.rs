@@ -8,7 +8,7 @@
 
 mod common;
 
-use mat4lab_render::{Antialiasing, PaintTarget, SceneParams, SceneRenderer};
+use mat4lab_render::{SceneParams, SceneRenderer};
 
 const SCENE_SIZE: [u32; 2] = [64, 48];
 const TARGET_SIZE: [u32; 2] = [100, 80];
@@ -25,21 +25,9 @@ const CLEAR: wgpu::Color = wgpu::Color {
 /// Renders the scene and paints it into a target of `format`, as egui would; returns
 /// (the offscreen image, the painted target), both as RGBA8 bytes as stored.
 fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImage) {
-    paint_with(format, Antialiasing::Msaa4, false)
-}
-
-/// [`paint_into`] with a renderer smoothing edges as `antialiasing` says, of a
-/// view that moves (`moving`) or not.
-fn paint_with(
-    format: wgpu::TextureFormat,
-    antialiasing: Antialiasing,
-    moving: bool,
-) -> (image::RgbaImage, image::RgbaImage) {
     let headless = common::lavapipe();
     let (device, queue) = (&headless.device, &headless.queue);
-    let mut renderer =
-        SceneRenderer::for_paint_target(device, PaintTarget::color_only(format), antialiasing);
-    assert_eq!(renderer.antialiasing(), antialiasing);
+    let mut renderer = SceneRenderer::new(device, format);
     let target = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("test paint target"),
         size: wgpu::Extent3d {
@@ -63,10 +51,7 @@ fn paint_with(
         queue,
         &mut encoder,
         SCENE_SIZE,
-        &SceneParams {
-            moving,
-            ..SceneParams::default()
-        },
+        &SceneParams::default(),
     );
     {
         // egui hands the callback a RenderPass<'static>.
@@ -138,19 +123,6 @@ fn paint_into_rgba8_unorm_shows_the_offscreen_colors() {
 }
 
 #[test]
-fn a_moving_one_sample_frame_is_painted_as_it_was_drawn() {
-    let (offscreen, painted) = paint_with(
-        wgpu::TextureFormat::Rgba8Unorm,
-        Antialiasing::Msaa4WhenStill,
-        true,
-    );
-    let [ox, oy] = VIEWPORT_ORIGIN;
-    for (x, y, pixel) in offscreen.enumerate_pixels() {
-        assert_eq!(painted.get_pixel(x + ox, y + oy), pixel, "pixel ({x}, {y})");
-    }
-}
-
-#[test]
 fn paint_into_rgba8_srgb_shows_the_offscreen_colors() {
     assert_painted_equals_offscreen(wgpu::TextureFormat::Rgba8UnormSrgb);
 }
@@ -189,102 +161,4 @@ fn resizing_recreates_the_targets() {
         assert_eq!(texture.format(), wgpu::TextureFormat::Rgba8Unorm);
         assert!(texture.usage().contains(wgpu::TextureUsages::COPY_SRC));
     }
-}
-
-#[test]
-fn software_adapters_draw_one_sample_while_moving_and_gpus_always_four() {
-    use wgpu::DeviceType;
-    assert_eq!(
-        Antialiasing::for_device_type(DeviceType::Cpu),
-        Antialiasing::Msaa4WhenStill
-    );
-    for gpu in [
-        DeviceType::DiscreteGpu,
-        DeviceType::IntegratedGpu,
-        DeviceType::VirtualGpu,
-        DeviceType::Other,
-    ] {
-        assert_eq!(
-            Antialiasing::for_device_type(gpu),
-            Antialiasing::Msaa4,
-            "{gpu:?}"
-        );
-    }
-    assert_eq!(Antialiasing::Msaa4WhenStill.sample_count(true), 1);
-    assert_eq!(Antialiasing::Msaa4WhenStill.sample_count(false), 4);
-    assert_eq!(Antialiasing::Msaa4.sample_count(true), 4);
-    assert_eq!(Antialiasing::Msaa4.sample_count(false), 4);
-    // lavapipe (llvmpipe) says it is a CPU: the UI tests draw as a software renderer does.
-    let headless = common::lavapipe();
-    assert_eq!(
-        Antialiasing::for_adapter(&headless.adapter_info),
-        Antialiasing::Msaa4WhenStill,
-        "{:?}",
-        headless.adapter_info
-    );
-}
-
-/// Renders `params` with `renderer` and reads its offscreen image back.
-fn render_offscreen(
-    headless: &mat4lab_render::Headless,
-    renderer: &mut SceneRenderer,
-    params: &SceneParams,
-) -> image::RgbaImage {
-    let mut encoder = headless
-        .device
-        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("test offscreen"),
-        });
-    renderer.render(
-        &headless.device,
-        &headless.queue,
-        &mut encoder,
-        SCENE_SIZE,
-        params,
-    );
-    headless.queue.submit([encoder.finish()]);
-    headless
-        .read_texture(renderer.color_texture().expect("rendered"))
-        .expect("read offscreen")
-}
-
-#[test]
-fn a_software_renderer_draws_one_sample_while_moving_and_four_when_still() {
-    let headless = common::lavapipe();
-    let target = PaintTarget::color_only(wgpu::TextureFormat::Rgba8Unorm);
-    let still = SceneParams::default();
-    let moving = SceneParams {
-        moving: true,
-        ..SceneParams::default()
-    };
-    let mut gpu = SceneRenderer::for_paint_target(&headless.device, target, Antialiasing::Msaa4);
-    let reference = render_offscreen(headless, &mut gpu, &still);
-    // A GPU draws 4 samples whether the view moves or not.
-    assert_eq!(render_offscreen(headless, &mut gpu, &moving), reference);
-
-    let mut software =
-        SceneRenderer::for_paint_target(&headless.device, target, Antialiasing::Msaa4WhenStill);
-    assert_eq!(software.antialiasing(), Antialiasing::Msaa4WhenStill);
-    // Still, moving, still again: the targets and pipelines of both sample
-    // counts live side by side, and a still frame is the GPU's image exactly.
-    assert_eq!(render_offscreen(headless, &mut software, &still), reference);
-    let single = render_offscreen(headless, &mut software, &moving);
-    assert_eq!(render_offscreen(headless, &mut software, &still), reference);
-
-    // Away from edges (where 4 samples blend), a pixel fully inside one surface
-    // has the same color with one sample as with four.
-    let total = reference.pixels().len();
-    let alike = reference
-        .pixels()
-        .zip(single.pixels())
-        .filter(|(a, b)| a.0.iter().zip(b.0.iter()).all(|(p, q)| p.abs_diff(*q) <= 2))
-        .count();
-    assert!(
-        alike * 100 >= total * 85,
-        "only {alike} of {total} pixels alike with one sample and with four"
-    );
-    assert!(
-        alike < total,
-        "the one-sample image should differ at some edges"
-    );
 }

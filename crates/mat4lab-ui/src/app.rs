@@ -483,7 +483,6 @@ impl Mat4LabApp {
             camera: self.camera,
             highlight_column: self.hovered_column,
             show_ghost: true,
-            moving: self.is_animating(),
             ..SceneParams::default()
         };
         let o = &self.options;

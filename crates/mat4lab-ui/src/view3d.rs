@@ -2,36 +2,16 @@
 //! [`mat4lab_render::SceneRenderer`], plus orbit and zoom input.
 
 use egui_wgpu::wgpu;
-use mat4lab_render::{Antialiasing, OrbitCamera, PaintTarget, SceneParams, SceneRenderer};
+use mat4lab_render::{OrbitCamera, SceneParams, SceneRenderer};
 
-/// Puts a [`SceneRenderer`] into egui-wgpu's callback resources, once per device,
-/// smoothing edges as suits the adapter ([`Antialiasing::for_adapter`]: 4× MSAA
-/// on a GPU; on a software renderer, 4× only while the view is still).
+/// Puts a [`SceneRenderer`] into egui-wgpu's callback resources, once per device.
 ///
 /// Returns false when there is no wgpu render state (the view then shows a note).
 pub fn install_renderer(render_state: Option<&egui_wgpu::RenderState>) -> bool {
     let Some(rs) = render_state else {
         return false;
     };
-    let adapter = rs.adapter.get_info();
-    let antialiasing = Antialiasing::for_adapter(&adapter);
-    if antialiasing == Antialiasing::Msaa4WhenStill {
-        // A warning, not info: the wasm build keeps only warnings and errors, and a
-        // course author who wonders why the page is slow on some machine should see it.
-        log::warn!(
-            "Mat4 Lab: drawing on a software renderer ({}), so the 3D view draws one sample a pixel while it moves, and 4 (smooth edges) when it is still",
-            if adapter.name.is_empty() {
-                "no name given"
-            } else {
-                adapter.name.as_str()
-            }
-        );
-    }
-    let renderer = SceneRenderer::for_paint_target(
-        &rs.device,
-        PaintTarget::color_only(rs.target_format),
-        antialiasing,
-    );
+    let renderer = SceneRenderer::new(&rs.device, rs.target_format);
     rs.renderer.write().callback_resources.insert(renderer);
     true
 }
@@ -167,24 +147,6 @@ pub fn view_ui(
     ];
     let mut params = params.clone();
     params.camera = *camera;
-    // The camera moves: a drag, held arrow keys, the wheel's smooth scroll, a pinch.
-    let keys_orbit = response.has_focus()
-        && ui.input(|i| {
-            [
-                egui::Key::ArrowLeft,
-                egui::Key::ArrowRight,
-                egui::Key::ArrowUp,
-                egui::Key::ArrowDown,
-            ]
-            .iter()
-            .any(|&k| i.key_down(k))
-        });
-    let zooming = response.hovered()
-        && ui.input(|i| {
-            i.smooth_scroll_delta.y.abs() > f32::EPSILON
-                || (i.zoom_delta() - 1.0).abs() > f32::EPSILON
-        });
-    params.moving |= response.dragged() || keys_orbit || zooming;
 
     // Hover linking: the pointer over an axis tip of the model.
     if let Some(pointer) = response.hover_pos() {

@@ -87,36 +87,3 @@ fn the_view_shows_the_scene_image_pixel_for_pixel_at_a_fractional_scale() {
     // A projector's 1.5× scale: the view's rect falls between pixels.
     shows_the_scene_image([600.0, 400.0], 1.5);
 }
-
-#[test]
-fn on_lavapipe_the_view_draws_one_sample_while_it_animates_and_four_when_still() {
-    // lavapipe is a software renderer (mat4lab-render's Antialiasing::Msaa4WhenStill).
-    for (animate, samples) in [(false, 4), (true, 1)] {
-        let render_state = egui_kittest::wgpu::create_render_state(
-            common::lavapipe_setup(),
-            egui_wgpu::RendererOptions::PREDICTABLE,
-        );
-        let mut options = common::still([1.0, 1.0, 1.0], "120deg");
-        options
-            .set_all([("animate", &serde_json::json!(animate))])
-            .expect("good test options");
-        let mut h = Harness::builder()
-            .with_size(egui::vec2(600.0, 400.0))
-            .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
-                render_state.clone(),
-            ))
-            .build_eframe(move |cc| Mat4LabApp::new(cc, options, Vec::new()));
-        h.run_steps(3);
-        h.render().expect("render the harness");
-        let renderer = render_state.renderer.read();
-        let scene = renderer
-            .callback_resources
-            .get::<SceneRenderer>()
-            .expect("the app installed its scene renderer");
-        assert_eq!(
-            scene.last_sample_count(),
-            Some(samples),
-            "animate = {animate}: samples a pixel"
-        );
-    }
-}
