@@ -68,8 +68,8 @@ after(async () => {
   await browser?.close();
 });
 
-/** The calls (by name) and bytes per frame of `path`'s widget while it animates, over WINDOW_MS. */
-async function perFrameWork(path) {
+/** The calls (by name) and bytes per frame of `path`'s widget over WINDOW_MS, while `during(page)` runs. */
+async function perFrameWork(path, during = async () => {}) {
   const page = await browser.context.newPage();
   try {
     await page.setViewportSize({ width: 960, height: 540 });
@@ -78,7 +78,7 @@ async function perFrameWork(path) {
     await page.goto(BASE + path);
     await page.waitForFunction(() => document.querySelector("#mat4lab")?.mat4lab?.firstFrameMs !== undefined, null, TIMEOUT);
     await page.waitForTimeout(SETTLE_MS);
-    const work = await gpuWorkOver(page, WINDOW_MS, "#mat4lab");
+    const [work] = await Promise.all([gpuWorkOver(page, WINDOW_MS, "#mat4lab"), during(page)]);
     assert.deepEqual(log.errors, [], "no console errors");
     const backend = await page.evaluate(() => document.querySelector("#mat4lab").mat4lab.backend);
     return { backend, ...work };
@@ -135,5 +135,37 @@ describe(`one animating frame's GPU work (${GPU})`, () => {
     assert.ok(callsPerFrame <= MAX_CALLS[GPU], `${callsPerFrame.toFixed(1)} calls a frame (at most ${MAX_CALLS[GPU]}): ${top}`);
     assert.ok(bytesPerFrame > 0, "a frame uploads its vertices");
     assert.ok(bytesPerFrame <= MAX_BYTES, `${bytesPerFrame.toFixed(0)} bytes uploaded a frame (at most ${MAX_BYTES})`);
+  });
+});
+
+// A still widget repaints for its UI alone: the pointer over its controls, a
+// typed digit, egui's settling passes after the start. The 3D view's image is
+// the same, so such a frame draws no scene pass (4x multisampled, on a software
+// renderer most of a frame) and shows the image it has.
+describe(`a still widget's frames for its UI alone (${GPU})`, () => {
+  let work;
+  before(async () => {
+    // The pointer moves over the lesson's controls (left half), each step a frame.
+    const hover = async (page) => {
+      for (let i = 0; i < 40; i++) {
+        await page.mouse.move(30 + (i % 20) * 18, 120 + (i % 7) * 45);
+        await page.waitForTimeout(WINDOW_MS / 50);
+      }
+    };
+    work = await perFrameWork("embed.html?lesson=axis-angle&animate=false", hover);
+  }, TIMEOUT);
+
+  it("repaints as the pointer moves", () => {
+    assert.equal(work.backend, GPU);
+    assert.ok(work.frames >= MIN_FRAMES, `${work.frames} frames in ${WINDOW_MS} ms (at least ${MIN_FRAMES} expected)`);
+  });
+
+  it("draws one pass a frame: egui's, not the scene's", () => {
+    // WebGPU: a render pass each; WebGL2: wgpu resolves the scene's samples and
+    // presents the canvas with a blit each.
+    const name = GPU === "webgpu" ? "GPUCommandEncoder.beginRenderPass" : "WebGL2RenderingContext.blitFramebuffer";
+    const n = work.calls.get(name) ?? 0;
+    assert.ok(n > 0, `${name}: none in ${work.frames} frames`);
+    assert.ok(n <= work.frames, `${name}: ${n} calls in ${work.frames} frames (one a frame expected; two mean the scene was drawn again)`);
   });
 });

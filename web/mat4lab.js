@@ -1431,6 +1431,7 @@ class Mat4LabWidget {
   }
 
   _onScreen(onScreen) {
+    const changed = onScreen !== this.#frames.onScreen;
     this.#frames.onScreen = onScreen;
     // Off screen, its frames are held: the other widgets need not wait.
     if (!onScreen) this.#firstFrameDone();
@@ -1438,7 +1439,10 @@ class Mat4LabWidget {
       if (onScreen) resumePaused();
       return;
     }
-    this._visibilityChanged();
+    // A widget starts as on screen, so the observer's first report of one that
+    // is changes nothing: waking it would cost two more UI passes and paints
+    // (egui runs one more after each request) while the page's other widgets start.
+    if (changed) this._visibilityChanged();
   }
 
   _visibilityChanged() {

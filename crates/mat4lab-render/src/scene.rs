@@ -3,6 +3,7 @@
 use crate::camera::OrbitCamera;
 use crate::mesh::{self, Mesh, Vertex, WorldKey};
 use glam::{DMat3, DMat4, DVec3, Vec3};
+use std::sync::atomic::{AtomicBool, Ordering};
 use wgpu::util::DeviceExt as _;
 
 /// The format of the offscreen color target (and of [`SceneRenderer::color_texture`]).
@@ -128,20 +129,39 @@ struct GpuMesh {
 
 impl GpuMesh {
     fn new(device: &wgpu::Device, label: &'static str, mesh: &Mesh) -> Self {
-        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(label),
-            contents: bytemuck::cast_slice(&mesh.vertices),
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-        });
-        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(label),
-            contents: bytemuck::cast_slice(&mesh.indices),
-            usage: wgpu::BufferUsages::INDEX | wgpu::BufferUsages::COPY_DST,
-        });
+        Self::with_capacity(device, label, mesh, [0, 0])
+    }
+
+    /// Buffers holding `mesh`, with room for at least `min_bytes` (vertices,
+    /// indices): a mesh that grows within that room is written in place.
+    fn with_capacity(
+        device: &wgpu::Device,
+        label: &'static str,
+        mesh: &Mesh,
+        min_bytes: [u64; 2],
+    ) -> Self {
+        let buffer = |contents: &[u8], min: u64, usage: wgpu::BufferUsages| {
+            // The mesh, then zeros up to the room asked for.
+            let mut bytes = contents.to_vec();
+            bytes.resize(contents.len().max(usize::try_from(min).unwrap_or(0)), 0);
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents: &bytes,
+                usage: usage | wgpu::BufferUsages::COPY_DST,
+            })
+        };
         Self {
             label,
-            vertex_buffer,
-            index_buffer,
+            vertex_buffer: buffer(
+                bytemuck::cast_slice(&mesh.vertices),
+                min_bytes[0],
+                wgpu::BufferUsages::VERTEX,
+            ),
+            index_buffer: buffer(
+                bytemuck::cast_slice(&mesh.indices),
+                min_bytes[1],
+                wgpu::BufferUsages::INDEX,
+            ),
             indices: mesh.indices.clone(),
         }
     }
@@ -149,10 +169,10 @@ impl GpuMesh {
     fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) {
         let vertices: &[u8] = bytemuck::cast_slice(&mesh.vertices);
         let indices: &[u8] = bytemuck::cast_slice(&mesh.indices);
-        if vertices.len() as u64 > self.vertex_buffer.size()
-            || indices.len() as u64 > self.index_buffer.size()
-        {
-            *self = Self::new(device, self.label, mesh);
+        let room = [self.vertex_buffer.size(), self.index_buffer.size()];
+        if vertices.len() as u64 > room[0] || indices.len() as u64 > room[1] {
+            // Twice the room: a mesh that keeps growing makes new buffers rarely.
+            *self = Self::with_capacity(device, self.label, mesh, room.map(|r| r * 2));
             return;
         }
         queue.write_buffer(&self.vertex_buffer, 0, vertices);
@@ -297,6 +317,17 @@ pub struct SceneRenderer {
     /// The part of the arc that does not move with the angle, for `world_key`.
     arc_start: Mesh,
     targets: Option<Targets>,
+    /// The parameters and size of the last scene pass recorded. A frame that
+    /// asks for the same again (a hover, a typed digit, egui's settling passes)
+    /// records no pass and shows the image already in `targets.resolved`, once
+    /// `shown` confirms that the pass was submitted.
+    recorded: Option<(SceneParams, [u32; 2])>,
+    /// Set by [`SceneRenderer::paint`] after the pass `recorded` describes:
+    /// eframe paints only into a frame it then submits, and drops the whole
+    /// frame (our pass too) when the surface gives no texture.
+    shown: AtomicBool,
+    /// Scene passes recorded so far (see [`SceneRenderer::scene_passes`]).
+    scene_passes: u64,
     /// The device's largest 2D texture side, read once: on WebGPU each
     /// `device.limits()` reads every limit from JavaScript (tens of calls).
     max_texture_side: u32,
@@ -500,7 +531,12 @@ impl SceneRenderer {
             model_body_index_count: model.body_index_count,
             model_highlight: None,
             world_mesh: GpuMesh::new(device, "mat4lab world mesh", &mesh::world_mesh(&world_key)),
-            arc_mesh: GpuMesh::new(device, "mat4lab arc mesh", &mesh::arc_mesh(&world_key)),
+            arc_mesh: GpuMesh::with_capacity(
+                device,
+                "mat4lab arc mesh",
+                &mesh::arc_mesh(&world_key),
+                arc_capacity(),
+            ),
             world_key,
             arc_key: world_key,
             arc_start: mesh::arc_start_mesh(&world_key),
@@ -510,6 +546,9 @@ impl SceneRenderer {
             blit_pipeline,
             sampler,
             targets: None,
+            recorded: None,
+            shown: AtomicBool::new(false),
+            scene_passes: 0,
             max_texture_side: limits.max_texture_dimension_2d.max(1),
         }
     }
@@ -521,6 +560,10 @@ impl SceneRenderer {
     ///
     /// Uniforms and changed meshes are written with `queue.write_buffer`, so call
     /// this once per submission of `encoder` (as egui-wgpu's `prepare` does).
+    ///
+    /// When `params` and the size are those of the last pass, and that pass has
+    /// been painted (so it was submitted), nothing is recorded: the resolved
+    /// texture still holds the image (see [`SceneRenderer::scene_passes`]).
     pub fn render(
         &mut self,
         device: &wgpu::Device,
@@ -531,6 +574,17 @@ impl SceneRenderer {
     ) {
         let max_side = self.max_texture_side;
         let size_px = size_px.map(|side| side.clamp(1, max_side));
+        if self.shown.load(Ordering::Relaxed)
+            && self.targets.is_some()
+            && self
+                .recorded
+                .as_ref()
+                .is_some_and(|(p, size)| *size == size_px && p == params)
+        {
+            // The resolved texture already holds this frame's image. On a
+            // software renderer the 4x pass is most of a still widget's frame.
+            return;
+        }
         self.ensure_targets(device, size_px);
         self.update_meshes(device, queue, params);
 
@@ -580,6 +634,9 @@ impl SceneRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        self.recorded = Some((params.clone(), size_px));
+        self.shown.store(false, Ordering::Relaxed);
+        self.scene_passes += 1;
         // Opaque first: the world (grid, axes, rotation axis), then the model.
         pass.set_pipeline(&self.opaque_pipeline);
         self.uniforms.bind(&mut pass, Slot::World);
@@ -615,6 +672,7 @@ impl SceneRenderer {
         pass.set_pipeline(&self.blit_pipeline);
         pass.set_bind_group(0, &targets.blit_bind_group, &[]);
         pass.draw(0..3, 0..1);
+        self.shown.store(true, Ordering::Relaxed);
     }
 
     /// The resolved color texture of the last render (`Rgba8Unorm`, `COPY_SRC`,
@@ -626,6 +684,14 @@ impl SceneRenderer {
     /// The size in pixels of the last render, if any.
     pub fn size_px(&self) -> Option<[u32; 2]> {
         self.targets.as_ref().map(|targets| targets.size_px)
+    }
+
+    /// How many scene passes [`SceneRenderer::render`] has recorded. Once the
+    /// last pass has been painted ([`SceneRenderer::paint`]), a render with the
+    /// same parameters and size records none: the resolved texture still holds
+    /// that image, and `paint` shows it again.
+    pub fn scene_passes(&self) -> u64 {
+        self.scene_passes
     }
 
     fn update_meshes(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, params: &SceneParams) {
@@ -735,11 +801,64 @@ impl SceneRenderer {
     }
 }
 
+/// The bytes (vertices, indices) of the largest arc, a full turn: the arc's
+/// buffers are made this large at once, so an animation that sweeps the angle
+/// up (a segment more every few frames) writes them in place instead of making
+/// new ones each time the arc grows.
+fn arc_capacity() -> [u64; 2] {
+    let full_turn = mesh::arc_mesh(&WorldKey {
+        rotation_axis: Some(DVec3::Z),
+        arc_angle_rad: Some(std::f64::consts::TAU),
+        dark_background: true,
+    });
+    [
+        std::mem::size_of_val(full_turn.vertices.as_slice()) as u64,
+        std::mem::size_of_val(full_turn.indices.as_slice()) as u64,
+    ]
+}
+
 impl std::fmt::Debug for SceneRenderer {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("SceneRenderer")
             .field("size_px", &self.size_px())
             .field("model_highlight", &self.model_highlight)
             .finish_non_exhaustive()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sweeping_arc_keeps_its_buffers() {
+        let headless = crate::Headless::lavapipe().unwrap_or_else(|e| panic!("{e}"));
+        let (device, queue) = (&headless.device, &headless.queue);
+        let mut renderer = SceneRenderer::new(device, OFFSCREEN_FORMAT);
+        let mut params = SceneParams {
+            rotation_axis: Some(DVec3::new(1.0, 1.0, 1.0)),
+            ..SceneParams::default()
+        };
+        let mut sizes = Vec::new();
+        // An animation's sweep from nothing to a full turn (and past it).
+        for step in 0..=80 {
+            params.arc_angle_rad = Some(f64::from(step) * 0.1);
+            let mut encoder = device.create_command_encoder(&Default::default());
+            renderer.render(device, queue, &mut encoder, [32, 32], &params);
+            queue.submit([encoder.finish()]);
+            let arc = &renderer.arc_mesh;
+            assert!(
+                arc.index_count() == 0 || arc.index_count() as usize > 100,
+                "step {step}: the arc has {} indices",
+                arc.index_count()
+            );
+            sizes.push([arc.vertex_buffer.size(), arc.index_buffer.size()]);
+        }
+        sizes.dedup();
+        assert_eq!(
+            sizes.len(),
+            1,
+            "the arc's buffers were made anew: {sizes:?}"
+        );
     }
 }

@@ -162,3 +162,112 @@ fn resizing_recreates_the_targets() {
         assert!(texture.usage().contains(wgpu::TextureUsages::COPY_SRC));
     }
 }
+
+/// One frame as eframe draws it: the scene's `render`, then (when `submit`) the
+/// blit into egui's pass and the submission; without `submit` the frame is
+/// dropped before its paint, as eframe drops one whose surface gave no texture.
+/// Returns the painted target (`None` for a dropped frame).
+fn frame(
+    headless: &mat4lab_render::Headless,
+    renderer: &mut SceneRenderer,
+    params: &SceneParams,
+    submit: bool,
+) -> Option<image::RgbaImage> {
+    let (device, queue) = (&headless.device, &headless.queue);
+    let target = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("test frame target"),
+        size: wgpu::Extent3d {
+            width: SCENE_SIZE[0],
+            height: SCENE_SIZE[1],
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8Unorm,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = target.create_view(&wgpu::TextureViewDescriptor::default());
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("test frame encoder"),
+    });
+    renderer.render(device, queue, &mut encoder, SCENE_SIZE, params);
+    if !submit {
+        return None;
+    }
+    {
+        let mut pass = encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("test frame pass"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(CLEAR),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                ..Default::default()
+            })
+            .forget_lifetime();
+        renderer.paint(&mut pass);
+    }
+    queue.submit([encoder.finish()]);
+    Some(headless.read_texture(&target).expect("read frame target"))
+}
+
+#[test]
+fn a_frame_that_asks_for_the_same_image_draws_no_scene_pass() {
+    let headless = common::lavapipe();
+    let mut renderer = SceneRenderer::new(&headless.device, wgpu::TextureFormat::Rgba8Unorm);
+    let still = SceneParams::default();
+    let first = frame(headless, &mut renderer, &still, true).expect("submitted");
+    assert_eq!(renderer.scene_passes(), 1);
+    // egui's settling passes, a hover, a typed digit: the same scene again.
+    for _ in 0..3 {
+        let again = frame(headless, &mut renderer, &still, true).expect("submitted");
+        assert_eq!(
+            renderer.scene_passes(),
+            1,
+            "no scene pass for the same image"
+        );
+        assert!(again == first, "the image shown again is the one drawn");
+    }
+
+    // A turned camera is a new image.
+    let mut turned = still.clone();
+    turned.camera.orbit(0.4, 0.1);
+    let other = frame(headless, &mut renderer, &turned, true).expect("submitted");
+    assert_eq!(renderer.scene_passes(), 2);
+    assert!(other != first, "the turned camera shows another image");
+
+    // A frame dropped before its paint (its pass never ran) does not count as
+    // drawn: the next frame with the same scene draws it again.
+    assert!(frame(headless, &mut renderer, &still, false).is_none());
+    assert_eq!(renderer.scene_passes(), 3);
+    let back = frame(headless, &mut renderer, &still, true).expect("submitted");
+    assert_eq!(
+        renderer.scene_passes(),
+        4,
+        "drawn again after the dropped frame"
+    );
+    assert!(back == first, "the same scene, the same image");
+
+    // Another size is a new image too.
+    let mut encoder = headless
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("test resize"),
+        });
+    renderer.render(
+        &headless.device,
+        &headless.queue,
+        &mut encoder,
+        [40, 30],
+        &still,
+    );
+    headless.queue.submit([encoder.finish()]);
+    assert_eq!(renderer.scene_passes(), 5);
+}
