@@ -22,17 +22,17 @@ const CLEAR: wgpu::Color = wgpu::Color {
     a: 1.0,
 };
 
-/// Renders the scene and paints it into a target of `format`, as egui would; returns
-/// (the offscreen image, the painted target), both as RGBA8 bytes as stored.
-fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImage) {
-    let headless = common::lavapipe();
-    let (device, queue) = (&headless.device, &headless.queue);
-    let mut renderer = SceneRenderer::new(device, format);
-    let target = device.create_texture(&wgpu::TextureDescriptor {
+/// A render target of `size` and `format` that can be read back.
+fn target_texture(
+    device: &wgpu::Device,
+    size: [u32; 2],
+    format: wgpu::TextureFormat,
+) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
         label: Some("test paint target"),
         size: wgpu::Extent3d {
-            width: TARGET_SIZE[0],
-            height: TARGET_SIZE[1],
+            width: size[0],
+            height: size[1],
             depth_or_array_layers: 1,
         },
         mip_level_count: 1,
@@ -41,7 +41,39 @@ fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImag
         format,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
-    });
+    })
+}
+
+/// egui's pass into `view`, cleared to [`CLEAR`]: egui hands the callback a
+/// `RenderPass<'static>`.
+fn egui_pass(
+    encoder: &mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+) -> wgpu::RenderPass<'static> {
+    encoder
+        .begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("test paint pass"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(CLEAR),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            ..Default::default()
+        })
+        .forget_lifetime()
+}
+
+/// Renders the scene and paints it into a target of `format`, as egui would; returns
+/// (the offscreen image, the painted target), both as RGBA8 bytes as stored.
+fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImage) {
+    let headless = common::lavapipe();
+    let (device, queue) = (&headless.device, &headless.queue);
+    let mut renderer = SceneRenderer::new(device, format);
+    let target = target_texture(device, TARGET_SIZE, format);
     let target_view = target.create_view(&wgpu::TextureViewDescriptor::default());
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
         label: Some("test paint encoder"),
@@ -54,22 +86,7 @@ fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImag
         &SceneParams::default(),
     );
     {
-        // egui hands the callback a RenderPass<'static>.
-        let mut pass = encoder
-            .begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("test paint pass"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &target_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(CLEAR),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                ..Default::default()
-            })
-            .forget_lifetime();
+        let mut pass = egui_pass(&mut encoder, &target_view);
         pass.set_viewport(
             VIEWPORT_ORIGIN[0] as f32,
             VIEWPORT_ORIGIN[1] as f32,
@@ -137,25 +154,35 @@ fn paint_into_bgra8_srgb_shows_the_offscreen_colors() {
     assert_painted_equals_offscreen(wgpu::TextureFormat::Bgra8UnormSrgb);
 }
 
+/// Renders `params` at `size` and submits, with no paint (as the headless renderer does).
+fn render_only(
+    headless: &mat4lab_render::Headless,
+    renderer: &mut SceneRenderer,
+    size: [u32; 2],
+    params: &SceneParams,
+) {
+    let mut encoder = headless
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("test render"),
+        });
+    renderer.render(
+        &headless.device,
+        &headless.queue,
+        &mut encoder,
+        size,
+        params,
+    );
+    headless.queue.submit([encoder.finish()]);
+}
+
 #[test]
 fn resizing_recreates_the_targets() {
     let headless = common::lavapipe();
     let mut renderer = SceneRenderer::new(&headless.device, wgpu::TextureFormat::Rgba8Unorm);
     assert!(renderer.color_texture().is_none());
     for size in [[32, 24], [50, 20], [50, 20]] {
-        let mut encoder = headless
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("test resize"),
-            });
-        renderer.render(
-            &headless.device,
-            &headless.queue,
-            &mut encoder,
-            size,
-            &SceneParams::default(),
-        );
-        headless.queue.submit([encoder.finish()]);
+        render_only(headless, &mut renderer, size, &SceneParams::default());
         let texture = renderer.color_texture().expect("rendered");
         assert_eq!([texture.width(), texture.height()], size);
         assert_eq!(texture.format(), wgpu::TextureFormat::Rgba8Unorm);
@@ -174,20 +201,7 @@ fn frame(
     submit: bool,
 ) -> Option<image::RgbaImage> {
     let (device, queue) = (&headless.device, &headless.queue);
-    let target = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("test frame target"),
-        size: wgpu::Extent3d {
-            width: SCENE_SIZE[0],
-            height: SCENE_SIZE[1],
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8Unorm,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
+    let target = target_texture(device, SCENE_SIZE, wgpu::TextureFormat::Rgba8Unorm);
     let view = target.create_view(&wgpu::TextureViewDescriptor::default());
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
         label: Some("test frame encoder"),
@@ -197,21 +211,7 @@ fn frame(
         return None;
     }
     {
-        let mut pass = encoder
-            .begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("test frame pass"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(CLEAR),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                ..Default::default()
-            })
-            .forget_lifetime();
+        let mut pass = egui_pass(&mut encoder, &view);
         renderer.paint(&mut pass);
     }
     queue.submit([encoder.finish()]);
@@ -256,18 +256,6 @@ fn a_frame_that_asks_for_the_same_image_draws_no_scene_pass() {
     assert!(back == first, "the same scene, the same image");
 
     // Another size is a new image too.
-    let mut encoder = headless
-        .device
-        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("test resize"),
-        });
-    renderer.render(
-        &headless.device,
-        &headless.queue,
-        &mut encoder,
-        [40, 30],
-        &still,
-    );
-    headless.queue.submit([encoder.finish()]);
+    render_only(headless, &mut renderer, [40, 30], &still);
     assert_eq!(renderer.scene_passes(), 5);
 }
