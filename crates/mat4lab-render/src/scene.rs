@@ -141,12 +141,18 @@ impl GpuMesh {
         min_bytes: [u64; 2],
     ) -> Self {
         let buffer = |contents: &[u8], min: u64, usage: wgpu::BufferUsages| {
-            // The mesh, then zeros up to the room asked for.
-            let mut bytes = contents.to_vec();
-            bytes.resize(contents.len().max(usize::try_from(min).unwrap_or(0)), 0);
+            // The mesh, then (only when more room is asked for) zeros up to it.
+            let room = usize::try_from(min).unwrap_or(0);
+            let contents: std::borrow::Cow<'_, [u8]> = if room > contents.len() {
+                let mut padded = contents.to_vec();
+                padded.resize(room, 0);
+                padded.into()
+            } else {
+                contents.into()
+            };
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some(label),
-                contents: &bytes,
+                contents: &contents,
                 usage: usage | wgpu::BufferUsages::COPY_DST,
             })
         };
@@ -574,8 +580,8 @@ impl SceneRenderer {
     ) {
         let max_side = self.max_texture_side;
         let size_px = size_px.map(|side| side.clamp(1, max_side));
+        // (`recorded` is only set with the targets of its size in place.)
         if self.shown.load(Ordering::Relaxed)
-            && self.targets.is_some()
             && self
                 .recorded
                 .as_ref()
@@ -804,17 +810,20 @@ impl SceneRenderer {
 /// The bytes (vertices, indices) of the largest arc, a full turn: the arc's
 /// buffers are made this large at once, so an animation that sweeps the angle
 /// up (a segment more every few frames) writes them in place instead of making
-/// new ones each time the arc grows.
+/// new ones each time the arc grows. Built once per process, not per widget.
 fn arc_capacity() -> [u64; 2] {
-    let full_turn = mesh::arc_mesh(&WorldKey {
-        rotation_axis: Some(DVec3::Z),
-        arc_angle_rad: Some(std::f64::consts::TAU),
-        dark_background: true,
-    });
-    [
-        std::mem::size_of_val(full_turn.vertices.as_slice()) as u64,
-        std::mem::size_of_val(full_turn.indices.as_slice()) as u64,
-    ]
+    static CAPACITY: std::sync::OnceLock<[u64; 2]> = std::sync::OnceLock::new();
+    *CAPACITY.get_or_init(|| {
+        let full_turn = mesh::arc_mesh(&WorldKey {
+            rotation_axis: Some(DVec3::Z),
+            arc_angle_rad: Some(std::f64::consts::TAU),
+            dark_background: true,
+        });
+        [
+            std::mem::size_of_val(full_turn.vertices.as_slice()) as u64,
+            std::mem::size_of_val(full_turn.indices.as_slice()) as u64,
+        ]
+    })
 }
 
 impl std::fmt::Debug for SceneRenderer {
