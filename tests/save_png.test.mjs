@@ -9,43 +9,68 @@ import { mkdir, readFile, writeFile } from "node:fs/promises";
 import { join } from "node:path";
 import { browserForTests, watch, waitForWidget, decodePng, pixelStats, BASE, GPU, OUTPUT } from "./lib.mjs";
 
-const TIMEOUT = { timeout: 300_000 };
+const TIMEOUT = { timeout: 420_000 };
 
 const browser = browserForTests();
 
 describe(`Save view as PNG in Chromium (${GPU})`, () => {
   it("the Settings menu's Save view as PNG downloads the 3D view as mat4lab-view.png", TIMEOUT, async () => {
-    const page = await browser.context.newPage();
-    const log = watch(page);
-    const open = async () => {
-      await page.goto(BASE + "embed.html?lesson=axis-angle&animate=false&axis=1,1,0&angle=40deg");
-      await waitForWidget(page, "#mat4lab");
-      await page.evaluate(() => document.querySelector("#mat4lab canvas").focus());
-    };
-    // egui handles one key per frame at worst: after each key wait for two UI passes.
-    const press = async (key) => {
+    // egui moves the focus once a frame at most: after each key wait for two UI passes.
+    const press = async (page, key) => {
       const frames = () => page.evaluate(() => document.getElementById("mat4lab").mat4lab.stats.frames);
       const before = await frames();
       await page.keyboard.press(key);
-      for (let t = 0; t < 30 && (await frames()) < before + 2; t++) await page.waitForTimeout(100);
+      for (let t = 0; t < 100 && (await frames()) < before + 2; t++) await page.waitForTimeout(100);
       await page.waitForTimeout(100);
     };
+    // Waits until a console line contains `text`; false after `ms`.
+    const logged = async (page, log, text, ms) => {
+      for (let t = 0; t < ms / 100; t++) {
+        if (log.all.some((l) => l.includes(text))) return true;
+        await page.waitForTimeout(100);
+      }
+      return log.all.some((l) => l.includes(text));
+    };
     // The top bar: lesson picker, Play, Reset view, Settings (the 4th control).
-    // In the menu: Auto, Light, Dark, Degrees, Radians, then Save view as PNG.
-    // Tried from a fresh page at a few positions, in case the order shifts by one.
-    let download;
-    for (const k of [4, 5, 3]) {
-      await open();
+    // In the menu: Auto, Light, Dark, Degrees, Radians, then Save view as PNG
+    // (the 6th). Each attempt starts from a fresh page; the later ones shift
+    // the counts by one, in case the order shifts. Each records what went
+    // wrong: Save never pressed (the app logs "saving the 3D view" when it
+    // is), the screenshot never read back, or no download after it.
+    let page, log, download;
+    const attempts = [];
+    const began = Date.now();
+    for (const [toSettings, toSave] of [[4, 6], [5, 6], [3, 6], [4, 5], [4, 7]]) {
+      // Within the test's time: 3 minutes of attempts, and one more may take 2.
+      if (Date.now() - began > 180_000) {
+        attempts.push("no time left for more attempts");
+        break;
+      }
+      await page?.close();
+      page = await browser.context.newPage();
+      log = watch(page);
+      await page.goto(BASE + "embed.html?lesson=axis-angle&animate=false&axis=1,1,0&angle=40deg");
+      await waitForWidget(page, "#mat4lab");
+      await page.evaluate(() => document.querySelector("#mat4lab canvas").focus());
+      const waiting = page.waitForEvent("download", { timeout: 90_000 }).catch(() => undefined);
+      for (let t = 0; t < toSettings; t++) await press(page, "Tab");
+      await press(page, "Enter");
+      for (let t = 0; t < toSave; t++) await press(page, "Tab");
+      await press(page, "Enter");
+      const tried = `${toSettings} Tabs to Settings, ${toSave} to Save`;
+      if (!(await logged(page, log, "saving the 3D view as PNG", 10_000))) {
+        const shot = join(OUTPUT, `save-png-missed-${GPU}-${toSettings}-${toSave}.png`);
+        await mkdir(OUTPUT, { recursive: true });
+        await page.screenshot({ path: shot });
+        attempts.push(`${tried}: Save view as PNG was not pressed (screenshot ${shot})`);
+        continue;
+      }
       // A software WebGL2 reads the frame back slowly on a loaded machine.
-      const waiting = page.waitForEvent("download", { timeout: 40_000 }).catch(() => undefined);
-      for (let t = 0; t < k; t++) await press("Tab");
-      await press("Enter");
-      for (let t = 0; t < 6; t++) await press("Tab");
-      await press("Enter");
       download = await waiting;
       if (download) break;
+      attempts.push(`${tried}: Save was pressed but no download came; console:\n${log.all.join("\n")}`);
     }
-    assert.ok(download, `a download started; console: ${log.all.join("\n")}`);
+    assert.ok(download, `a download started; the attempts:\n${attempts.join("\n")}`);
     assert.equal(download.suggestedFilename(), "mat4lab-view.png");
     const bytes = await readFile(await download.path());
     // Kept for a look: tests/output/saved-view-<backend>.png.

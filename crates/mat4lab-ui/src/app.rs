@@ -321,6 +321,7 @@ impl Mat4LabApp {
                 .clicked()
             {
                 self.shot = Shot::Queued;
+                log::info!("Mat4 Lab: saving the 3D view as PNG");
                 // A message floating over the view would be in the picture.
                 crate::flash::clear(ui.ctx());
                 ui.ctx().request_repaint();
@@ -342,6 +343,12 @@ impl Mat4LabApp {
                 false
             }
         }
+    }
+
+    /// Whether a "Save view as PNG" is under way: pressed, and its picture
+    /// not yet handed to the sink (nor given up on).
+    pub fn saving_view(&self) -> bool {
+        !matches!(self.shot, Shot::Idle)
     }
 
     /// Whether "Save view as PNG" applies: a sink, and a 3D view drawn by the GPU.

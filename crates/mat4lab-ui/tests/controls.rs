@@ -261,7 +261,17 @@ fn save_view_as_png_hands_the_view_to_the_sink() {
         sink.borrow_mut().push((w, h, rgba))
     }));
     let view = h.get_by_label_contains("3D view").rect();
-    settings(&mut h, "Save view as PNG");
+    assert!(
+        !h.state().saving_view(),
+        "nothing under way before the press"
+    );
+    if h.query_by_label("Save view as PNG").is_none() {
+        h.get_by_label("Settings ▾").click();
+        h.run();
+    }
+    h.get_by_label("Save view as PNG").click();
+    h.step();
+    assert!(h.state().saving_view(), "under way once pressed");
     for _ in 0..4 {
         if !saved.borrow().is_empty() {
             break;
@@ -290,6 +300,7 @@ fn save_view_as_png_hands_the_view_to_the_sink() {
     assert!(colors.len() > 50, "only {} colors", colors.len());
     assert!(rgba.chunks_exact(4).all(|p| p[3] == 255), "opaque");
     h.get_by_label_contains("Saved the view as PNG");
+    assert!(!h.state().saving_view(), "done once the sink has it");
 }
 
 #[test]

@@ -57,6 +57,8 @@ fn download(blob: Option<web_sys::Blob>) -> Result<(), JsValue> {
     link.set_href(&url);
     link.set_download(FILE_NAME);
     link.click();
+    // Info, so past `release_max_level_warn`: the tests wait for this line.
+    web_sys::console::info_1(&format!("Mat4 Lab: downloading the view as {FILE_NAME}").into());
     let revoke = Closure::once_into_js(move || {
         // Only frees memory; an error has nowhere better to go.
         let _ = web_sys::Url::revoke_object_url(&url);

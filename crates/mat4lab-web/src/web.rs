@@ -208,6 +208,8 @@ impl Shared {
 struct WebApp {
     app: Mat4LabApp,
     shared: Rc<Shared>,
+    /// Whether a "Save view as PNG" was under way at the end of the last frame.
+    saving: bool,
 }
 
 impl eframe::App for WebApp {
@@ -224,6 +226,13 @@ impl eframe::App for WebApp {
             panic!("a test panic, requested with __testPanic()");
         }
         self.app.ui(ui, frame);
+        let saving = self.app.saving_view();
+        if saving && !self.saving {
+            // Info, so past `release_max_level_warn`: says the press landed
+            // before the (maybe slow) readback; the tests wait for this line.
+            web_sys::console::info_1(&"Mat4 Lab: saving the 3D view as PNG".into());
+        }
+        self.saving = saving;
         let shared = &self.shared;
         shared.frames.set(shared.frames.get().saturating_add(1));
         shared.dark.set(ui.visuals().dark_mode);
@@ -398,7 +407,11 @@ async fn start_with(
             app.set_on_change(Box::new(move |o: &Options| notify.notify(o)));
             // "Save view as PNG": the browser encodes and downloads it.
             app.set_png_sink(crate::png_download::sink());
-            Ok(Box::new(WebApp { app, shared }))
+            Ok(Box::new(WebApp {
+                app,
+                shared,
+                saving: false,
+            }))
         }
     });
     if let Err(e) = runner
