@@ -5,7 +5,7 @@
 
 import { describe, it, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, watch, waitForWidget, decodePng, pixelStats, writeOutput, BASE, GPU } from "./lib.mjs";
+import { launch, watch, waitForWidget, pressKey, decodePng, pixelStats, writeOutput, BASE, GPU } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 120_000 };
 // A drawn widget has text, matrices and a shaded 3D model: a luma deviation of
@@ -248,19 +248,10 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
     // A student's edit, by keyboard as a student without a mouse would: the k-th
     // control after k Tabs, then Enter, until one changes an option (Play/Pause
     // is second today, after the lesson picker). Each try starts on a fresh page.
-    // egui handles one key per frame at worst, so after each key wait for two UI
-    // passes (software frames on a loaded machine can take hundreds of ms).
-    const press = async (key) => {
-      const frames = () => page.evaluate(() => document.getElementById("mat4lab").mat4lab.stats.frames);
-      const before = await frames();
-      await page.keyboard.press(key);
-      for (let t = 0; t < 30 && (await frames()) < before + 2; t++) await page.waitForTimeout(100);
-      await page.waitForTimeout(100);
-    };
     await prepare();
     for (const k of [2, 1, 3, 4, 5, 6]) {
-      for (let t = 0; t < k; t++) await press("Tab");
-      await press("Enter");
+      for (let t = 0; t < k; t++) await pressKey(page, "Tab");
+      await pressKey(page, "Enter");
       await page.waitForTimeout(500);
       if ((await page.evaluate(() => window.__changes.length)) > 0) break;
       await page.reload();

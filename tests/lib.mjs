@@ -108,6 +108,23 @@ export async function waitForWidget(page, selector, timeout = 60_000) {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 200)))));
 }
 
+/**
+ * Presses `key` in the page and waits for the widget `#id` to run two UI
+ * passes after it: egui moves the focus once a pass at most, so two keys in
+ * one pass would count as one. The passes are counted from when the press has
+ * been delivered, not from before it: frames that were already coming (a
+ * button's fade, say) would otherwise end the wait before the key was seen.
+ * Software frames on a loaded machine can take hundreds of ms (the wait ends
+ * after 10 s).
+ */
+export async function pressKey(page, key, id = "mat4lab") {
+  const frames = () => page.evaluate((i) => document.getElementById(i).mat4lab.stats.frames, id);
+  await page.keyboard.press(key);
+  const after = await frames();
+  for (let t = 0; t < 100 && (await frames()) < after + 2; t++) await page.waitForTimeout(50);
+  await page.waitForTimeout(50);
+}
+
 /** Decodes a PNG (8-bit RGB or RGBA, not interlaced, as Chromium writes them) to RGBA pixels. */
 export function decodePng(buf) {
   const sig = buf.subarray(0, 8).toString("hex");

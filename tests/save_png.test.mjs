@@ -7,22 +7,14 @@ import { describe, it } from "node:test";
 import assert from "node:assert/strict";
 import { mkdir, readFile, writeFile } from "node:fs/promises";
 import { join } from "node:path";
-import { browserForTests, watch, waitForWidget, decodePng, pixelStats, BASE, GPU, OUTPUT } from "./lib.mjs";
+import { browserForTests, watch, waitForWidget, pressKey, decodePng, pixelStats, BASE, GPU, OUTPUT } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 420_000 };
 
 const browser = browserForTests();
 
 describe(`Save view as PNG in Chromium (${GPU})`, () => {
-  it("the Settings menu's Save view as PNG downloads the 3D view as mat4lab-view.png", TIMEOUT, async () => {
-    // egui moves the focus once a frame at most: after each key wait for two UI passes.
-    const press = async (page, key) => {
-      const frames = () => page.evaluate(() => document.getElementById("mat4lab").mat4lab.stats.frames);
-      const before = await frames();
-      await page.keyboard.press(key);
-      for (let t = 0; t < 100 && (await frames()) < before + 2; t++) await page.waitForTimeout(100);
-      await page.waitForTimeout(100);
-    };
+  it("the Settings menu's Save view as PNG downloads the 3D view as mat4lab-view.png", TIMEOUT, async (t) => {
     // Waits until a console line contains `text`; false after `ms`.
     const logged = async (page, log, text, ms) => {
       for (let t = 0; t < ms / 100; t++) {
@@ -53,10 +45,10 @@ describe(`Save view as PNG in Chromium (${GPU})`, () => {
       await waitForWidget(page, "#mat4lab");
       await page.evaluate(() => document.querySelector("#mat4lab canvas").focus());
       const waiting = page.waitForEvent("download", { timeout: 90_000 }).catch(() => undefined);
-      for (let t = 0; t < toSettings; t++) await press(page, "Tab");
-      await press(page, "Enter");
-      for (let t = 0; t < toSave; t++) await press(page, "Tab");
-      await press(page, "Enter");
+      for (let t = 0; t < toSettings; t++) await pressKey(page, "Tab");
+      await pressKey(page, "Enter");
+      for (let t = 0; t < toSave; t++) await pressKey(page, "Tab");
+      await pressKey(page, "Enter");
       const tried = `${toSettings} Tabs to Settings, ${toSave} to Save`;
       if (!(await logged(page, log, "saving the 3D view as PNG", 10_000))) {
         const shot = join(OUTPUT, `save-png-missed-${GPU}-${toSettings}-${toSave}.png`);
@@ -70,6 +62,8 @@ describe(`Save view as PNG in Chromium (${GPU})`, () => {
       if (download) break;
       attempts.push(`${tried}: Save was pressed but no download came; console:\n${log.all.join("\n")}`);
     }
+    // Missed attempts before a download are shown too (node:test's diagnostics).
+    for (const a of attempts) t.diagnostic(a);
     assert.ok(download, `a download started; the attempts:\n${attempts.join("\n")}`);
     assert.equal(download.suggestedFilename(), "mat4lab-view.png");
     const bytes = await readFile(await download.path());
