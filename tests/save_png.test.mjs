@@ -14,21 +14,20 @@ const TIMEOUT = { timeout: 420_000 };
 const browser = browserForTests();
 
 describe(`Save view as PNG in Chromium (${GPU})`, () => {
-  it("the Settings menu's Save view as PNG downloads the 3D view as mat4lab-view.png", TIMEOUT, async (t) => {
+  it("the Settings menu's Save view as PNG downloads the 3D view as mat4lab-view.png", TIMEOUT, async (test) => {
+    const said = (log, text) => log.all.some((l) => l.includes(text));
     // Waits until a console line contains `text`; false after `ms`.
     const logged = async (page, log, text, ms) => {
-      for (let t = 0; t < ms / 100; t++) {
-        if (log.all.some((l) => l.includes(text))) return true;
-        await page.waitForTimeout(100);
-      }
-      return log.all.some((l) => l.includes(text));
+      for (let waited = 0; waited < ms && !said(log, text); waited += 100) await page.waitForTimeout(100);
+      return said(log, text);
     };
     // The top bar: lesson picker, Play, Reset view, Settings (the 4th control).
     // In the menu: Auto, Light, Dark, Degrees, Radians, then Save view as PNG
     // (the 6th). Each attempt starts from a fresh page; the later ones shift
     // the counts by one, in case the order shifts. Each records what went
-    // wrong: Save never pressed (the app logs "saving the 3D view" when it
-    // is), the screenshot never read back, or no download after it.
+    // wrong: Save never pressed (the app writes "saving the 3D view" to the
+    // console when it is), the screenshot never read back (no "downloading
+    // the view" line), or no download event after the app's link click.
     let page, log, download;
     const attempts = [];
     const began = Date.now();
@@ -60,10 +59,13 @@ describe(`Save view as PNG in Chromium (${GPU})`, () => {
       // A software WebGL2 reads the frame back slowly on a loaded machine.
       download = await waiting;
       if (download) break;
-      attempts.push(`${tried}: Save was pressed but no download came; console:\n${log.all.join("\n")}`);
+      const why = said(log, "downloading the view")
+        ? "the app clicked its download link, and the browser reported no download"
+        : "the app never had the picture to download (the readback did not come)";
+      attempts.push(`${tried}: Save was pressed but ${why}; console:\n${log.all.join("\n")}`);
     }
     // Missed attempts before a download are shown too (node:test's diagnostics).
-    for (const a of attempts) t.diagnostic(a);
+    for (const a of attempts) test.diagnostic(a);
     assert.ok(download, `a download started; the attempts:\n${attempts.join("\n")}`);
     assert.equal(download.suggestedFilename(), "mat4lab-view.png");
     const bytes = await readFile(await download.path());

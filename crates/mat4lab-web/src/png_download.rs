@@ -57,7 +57,7 @@ fn download(blob: Option<web_sys::Blob>) -> Result<(), JsValue> {
     link.set_href(&url);
     link.set_download(FILE_NAME);
     link.click();
-    // Info, so past `release_max_level_warn`: the tests wait for this line.
+    // Info, so past `release_max_level_warn`: the browser test reads this line.
     web_sys::console::info_1(&format!("Mat4 Lab: downloading the view as {FILE_NAME}").into());
     let revoke = Closure::once_into_js(move || {
         // Only frees memory; an error has nowhere better to go.
