@@ -121,7 +121,7 @@ export async function pressKey(page, key, id = "mat4lab") {
   const frames = () => page.evaluate((i) => document.getElementById(i).mat4lab.stats.frames, id);
   await page.keyboard.press(key);
   const after = await frames();
-  for (let t = 0; t < 100 && (await frames()) < after + 2; t++) await page.waitForTimeout(50);
+  for (let t = 0; t < 200 && (await frames()) < after + 2; t++) await page.waitForTimeout(50);
   await page.waitForTimeout(50);
 }
 

@@ -51,8 +51,7 @@ describe(`Save view as PNG in Chromium (${GPU})`, () => {
       const tried = `${toSettings} Tabs to Settings, ${toSave} to Save`;
       if (!(await logged(page, log, "saving the 3D view as PNG", 10_000))) {
         const shot = join(OUTPUT, `save-png-missed-${GPU}-${toSettings}-${toSave}.png`);
-        await mkdir(OUTPUT, { recursive: true });
-        await page.screenshot({ path: shot });
+        await page.screenshot({ path: shot }); // Playwright makes the directory.
         attempts.push(`${tried}: Save view as PNG was not pressed (screenshot ${shot})`);
         continue;
       }
