@@ -3,9 +3,9 @@
 // "webgl2" without them). `cargo xtask test` runs this file once per backend
 // against dist/ served on a free port (MAT4LAB_URL).
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { launch, watch, waitForWidget, pressKey, decodePng, pixelStats, writeOutput, BASE, GPU } from "./lib.mjs";
+import { browserForTests, rodrigues, waitForFirstFrames, watch, waitForWidget, pressKey, decodePng, pixelStats, BASE, GPU } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 120_000 };
 // A drawn widget has text, matrices and a shaded 3D model: a luma deviation of
@@ -15,23 +15,8 @@ const TIMEOUT = { timeout: 120_000 };
 const MIN_STD = 8;
 const MIN_COLOURS = 64;
 
-let browser;
 const timings = { backend: GPU };
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await writeOutput(`timings-${GPU}.json`, timings);
-  await browser?.close();
-});
-
-async function openPage(path) {
-  const page = await browser.context.newPage();
-  const log = watch(page);
-  await page.goto(BASE + path);
-  return { page, log };
-}
+const browser = browserForTests(GPU, { output: () => [`timings-${GPU}.json`, timings] });
 
 /** Mounts a fresh widget in a new element of `page` and waits for its first frame. */
 async function mountFresh(page, id, options) {
@@ -68,19 +53,6 @@ function assertDrawn(stats, what) {
   }
 }
 
-/** Rodrigues' formula (tutorial section 5), independently of the Rust code. */
-function rodrigues([x, y, z], angle) {
-  const n = Math.hypot(x, y, z);
-  [x, y, z] = [x / n, y / n, z / n];
-  const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
-  return [
-    [c + t * x * x, t * x * y - s * z, t * x * z + s * y, 0],
-    [t * x * y + s * z, c + t * y * y, t * y * z - s * x, 0],
-    [t * x * z - s * y, t * y * z + s * x, c + t * z * z, 0],
-    [0, 0, 0, 1],
-  ];
-}
-
 function assertMatrixClose(actual, expected, tol, what) {
   assert.equal(actual.length, 4, `${what}: 4 rows`);
   for (let i = 0; i < 4; i++) {
@@ -95,7 +67,7 @@ function assertMatrixClose(actual, expected, tol, what) {
 
 describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   it("the demo page draws every widget and the iframe, with the expected backend and no console errors", TIMEOUT, async () => {
-    const { page, log } = await openPage("index.html");
+    const { page, log } = await browser.open("index.html");
     await waitForWidget(page, "#widget-z");
     // The iframe, far below, starts only when it comes near the viewport.
     const embedFrame = page.frame({ url: /embed\.html/ });
@@ -104,7 +76,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
     await page.evaluate(() => document.getElementById("embed").scrollIntoView({ block: "center" }));
     const frame = page.frameLocator("#embed");
     await frame.locator("#mat4lab canvas").waitFor({ timeout: 60_000 });
-    await embedFrame.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await waitForFirstFrames(embedFrame);
     await page.waitForTimeout(300);
 
     const info = await page.evaluate(() =>
@@ -122,7 +94,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
     }
     assertDrawn(await drawnStats(page.locator("#embed")), "the embed.html iframe");
 
-    // Start turns (web/mat4lab.js, startTurn()): on both backends the page's
+    // Start turns (web/src/turns.ts, startTurn()): on both backends the page's
     // first widget starts alone, the iframe's included, and the others after its
     // first frame. Each start is a User Timing mark; times are made absolute with
     // each document's timeOrigin.
@@ -150,7 +122,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   });
 
   it("embed.html on its own fills the page from its query string", TIMEOUT, async () => {
-    const { page, log } = await openPage("embed.html?lesson=axis-angle&axis=0,0,1&angle=30deg");
+    const { page, log } = await browser.open("embed.html?lesson=axis-angle&axis=0,0,1&angle=30deg");
     await waitForWidget(page, "#mat4lab");
     const r = await page.evaluate(() => {
       const w = document.getElementById("mat4lab").mat4lab;
@@ -168,7 +140,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   });
 
   it("mount() + matrix() give Rodrigues' matrix, by rows, for axis (0,0,1) and 30deg", TIMEOUT, async () => {
-    const { page, log } = await openPage("index.html");
+    const { page, log } = await browser.open("index.html");
     await mountFresh(page, "t-rodrigues", { lesson: "axis-angle", axis: [0, 0, 1], angle: "30deg" });
     const [fresh, auto, tilted] = await page.evaluate(() =>
       ["t-rodrigues", "widget-z", "widget-tilted"].map((id) => document.getElementById(id).mat4lab?.matrix()),
@@ -192,7 +164,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   });
 
   it("set() with a bad angle throws an Error naming 'angle' and changes nothing", TIMEOUT, async () => {
-    const { page, log } = await openPage("index.html");
+    const { page, log } = await browser.open("index.html");
     await mountFresh(page, "t-set", { lesson: "axis-angle", axis: [0, 0, 1], angle: "30deg" });
     const r = await page.evaluate(() => {
       const w = document.getElementById("t-set").mat4lab;
@@ -232,7 +204,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
 
   it("on('change') fires for the student's edits (not for set()), and its unsubscribe works", TIMEOUT, async () => {
     // One still widget on its own page: frames come quickly even on a software rasterizer.
-    const { page, log } = await openPage("embed.html?lesson=axis-angle&animate=false");
+    const { page, log } = await browser.open("embed.html?lesson=axis-angle&animate=false");
     const prepare = async () => {
       await waitForWidget(page, "#mat4lab");
       await page.evaluate(() => {
@@ -270,7 +242,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   });
 
   it("a bad mount() option keeps its default, shows a message naming it, and warns in the console", TIMEOUT, async () => {
-    const { page, log } = await openPage("index.html");
+    const { page, log } = await browser.open("index.html");
     const messages = await mountFresh(page, "t-bad", { lesson: "axis-angle", angle: "45 furlongs", axis: "0 0 1" });
     assert.equal(messages.length, 1, `one message: ${messages}`);
     assert.match(messages[0], /'angle'/);
@@ -293,7 +265,7 @@ describe(`Mat4 Lab in Chromium (${GPU})`, () => {
   });
 
   it("state() reproduces the view bit for bit, and destroy() frees the canvas", TIMEOUT, async () => {
-    const { page, log } = await openPage("index.html");
+    const { page, log } = await browser.open("index.html");
     await mountFresh(page, "t-state", { lesson: "axis-angle" });
     await page.evaluate(() => document.getElementById("t-state").mat4lab.set({ angle: 0.1 + 0.2, axis: [1 / 3, 2 / 7, 1e-5] }));
     const state = await page.evaluate(() => document.getElementById("t-state").mat4lab.state());

@@ -4,48 +4,21 @@
 // mirror, themes, share links, persistence, loading, and the example course page.
 // One browser for the file; the independent groups run on their own pages.
 
-import { describe, it, before, after } from "node:test";
+import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { launch, watch, waitForWidget, decodePng, pixelStats, writeOutput, BASE, GPU } from "./lib.mjs";
+import { browserForTests, mountInSandbox, rodrigues, waitForFirstFrames, watch, waitForWidget, decodePng, pixelStats, BASE, GPU } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const DEG = Math.PI / 180;
-let browser;
 const measurements = { backend: GPU };
-
-before(async () => {
-  browser = await launch(GPU);
-});
-after(async () => {
-  await writeOutput(`embed-${GPU}.json`, measurements);
-  await browser?.close();
-});
-
-async function openPage(path, { init } = {}) {
-  const page = await browser.context.newPage();
-  if (init) await page.addInitScript(init);
-  const log = watch(page);
-  await page.goto(BASE + path);
-  return { page, log };
-}
+const browser = browserForTests(GPU, { output: () => [`embed-${GPU}.json`, measurements] });
 
 // --- Independent math (tutorial sections 1-5), by rows: m[i][j] is M_ij. ---
 
 const I4 = () => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => (i === j ? 1 : 0)));
 const mul = (a, b) => a.map((row, i) => b[0].map((_, j) => row.reduce((s, _, k) => s + a[i][k] * b[k][j], 0)));
 const transpose = (a) => a[0].map((_, j) => a.map((row) => row[j]));
-const norm = (v) => v.map((x) => x / Math.hypot(...v));
 const cross = ([a, b, c], [x, y, z]) => [b * z - c * y, c * x - a * z, a * y - b * x];
-function rotation(axis, angle) {
-  const [x, y, z] = norm(axis);
-  const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
-  return [
-    [c + t * x * x, t * x * y - s * z, t * x * z + s * y, 0],
-    [t * x * y + s * z, c + t * y * y, t * y * z - s * x, 0],
-    [t * x * z - s * y, t * y * z + s * x, c + t * z * z, 0],
-    [0, 0, 0, 1],
-  ];
-}
 function translation([x, y, z]) {
   const m = I4();
   [m[0][3], m[1][3], m[2][3]] = [x, y, z];
@@ -99,19 +72,19 @@ const LESSONS = {
     text: { axis: "1 2 2", angle: "20deg" },
     json: { axis: [1, 2, 2], angle: "20deg" },
     state: { axis: [1, 2, 2] },
-    expected: () => rotation([1, 2, 2], 20 * DEG),
+    expected: () => rodrigues([1, 2, 2], 20 * DEG),
   },
   homogeneous: {
     text: { axis: "0,1,0", angle: "pi/3", translation: "1 -2 0.5" },
     json: { axis: [0, 1, 0], angle: "pi/3", translation: [1, -2, 0.5] },
     state: { axis: [0, 1, 0], translation: [1, -2, 0.5] },
-    expected: () => mul(translation([1, -2, 0.5]), rotation([0, 1, 0], Math.PI / 3)),
+    expected: () => mul(translation([1, -2, 0.5]), rodrigues([0, 1, 0], Math.PI / 3)),
   },
   inverse: {
     text: { axis: "1 0 0", angle: "30°", translation: "0 3 -1" },
     json: { axis: [1, 0, 0], angle: "30°", translation: [0, 3, -1] },
     state: { axis: [1, 0, 0], translation: [0, 3, -1] },
-    expected: () => rigidInverse(mul(translation([0, 3, -1]), rotation([1, 0, 0], 30 * DEG))),
+    expected: () => rigidInverse(mul(translation([0, 3, -1]), rodrigues([1, 0, 0], 30 * DEG))),
   },
   basis: {
     text: { u: u.join(" "), v: v.join(","), a: a.join(" "), b: b.join(" ") },
@@ -131,7 +104,7 @@ const LESSONS = {
     state: {},
     expected: () =>
       [
-        rotation([0, 0, 1], Math.PI / 2),
+        rodrigues([0, 0, 1], Math.PI / 2),
         translation([1, 2, 3]),
         mat("2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1"),
         translation([0, -1, 0]),
@@ -202,7 +175,7 @@ function countFrames() {
 
 describe(`Mat4 Lab embedding (${GPU})`, () => {
   it("every option key of every lesson, through data-*, mount() and the query string, gives the same state() and the matrix computed here", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
+    const { page, log } = await browser.open("sandbox.html");
     let k = 0;
     for (const [lesson, c] of Object.entries(LESSONS)) {
       const ways = await threeWays(page, lesson, k);
@@ -243,7 +216,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("off-screen, idle and paused widgets request no animation frames; prefers-reduced-motion starts still", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html", { init: countFrames });
+    const { page, log } = await browser.open("sandbox.html", { init: countFrames });
     const frameCount = () => page.evaluate(() => window.__raf);
     // A lazy widget below the fold, and a still one on screen.
     await page.evaluate(async () => {
@@ -264,7 +237,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       autoMount(main);
       await mount(still, { lesson: "axis-angle", animate: false, persist: false });
     });
-    await page.waitForFunction(() => document.getElementById("still").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await waitForFirstFrames(page, "still");
     // Reserved before it starts: the lazy element has its height and a placeholder with a progress bar.
     const lazy = await page.evaluate(() => {
       const el = document.getElementById("later");
@@ -299,7 +272,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       document.getElementById("still").after(el);
       await mount(el, { lesson: "axis-angle", animate: true, persist: false });
     });
-    await page.waitForFunction(() => document.getElementById("spinning").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await waitForFirstFrames(page, "spinning");
     // A software rasterizer on a loaded machine can be slow: up to 10 s for 3 passes.
     const spin0 = await page.evaluate(() => document.getElementById("spinning").mat4lab.stats);
     let spin1 = spin0;
@@ -349,7 +322,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("an iframe (embed.html) further down the page starts when scrolled near, like an inline widget; ?lazy=false starts at once", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
+    const { page, log } = await browser.open("sandbox.html");
     await page.evaluate(() => {
       const main = document.getElementById("sandbox");
       const spacer = document.createElement("div");
@@ -378,14 +351,14 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     assert.deepEqual(waiting, { started: false, canvas: false, marks: 0 }, "the iframe 3000 px below the viewport has not started");
     assert.equal(await eager.evaluate(() => performance.getEntriesByName("mat4lab start").length), 1, "the lazy=false iframe, further down still, started at once");
     await page.evaluate(() => document.getElementById("lazy").scrollIntoView({ block: "center" }));
-    await lazy.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await waitForFirstFrames(lazy);
     assert.equal(await lazy.evaluate(() => document.getElementById("mat4lab").mat4lab.state().lesson), "basis", "scrolled near, it starts and draws");
     assert.deepEqual(log.errors, [], "console errors");
     await page.close();
   });
 
   it("a widget that starts takes no keyboard focus: the field the reader types in keeps it (mount(), a lazy data-* widget, an iframe); a click still focuses the widget", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
+    const { page, log } = await browser.open("sandbox.html");
     await page.evaluate(() => {
       const answer = document.createElement("input");
       answer.id = "answer";
@@ -418,13 +391,13 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       autoMount(main);
       await mount(now, { lesson: "axis-angle", animate: false, persist: false });
     });
-    const drawn = (id) => page.waitForFunction((id) => document.getElementById(id).mat4lab?.firstFrameMs !== undefined, id, { timeout: 60_000 });
+    const drawn = (id) => waitForFirstFrames(page, id);
     await drawn("now");
     await page.evaluate(() => document.getElementById("later").scrollIntoView({ block: "center" }));
     await drawn("later");
     await page.waitForFunction(() => document.querySelector("iframe").contentDocument?.readyState === "complete", null, { timeout: 30_000 });
     const inner = page.frames().find((f) => f.url().includes("embed.html?lesson=multiply"));
-    await inner.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await waitForFirstFrames(inner);
     await page.keyboard.type("cd");
     const kept = await page.evaluate(() => ({ focused: document.activeElement.id, value: document.getElementById("answer").value, blurs: window.__blurs }));
     assert.deepEqual(kept, { focused: "answer", value: "abcd", blurs: 0 }, "the field keeps the focus and the keys through three starts");
@@ -436,7 +409,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("no keyboard trap: Tab moves through a widget's controls, and Escape, then Tab or Shift+Tab, leaves it (said in its label and shown)", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
+    const { page, log } = await browser.open("sandbox.html");
     await page.evaluate(async () => {
       const { mount } = await import("./mat4lab.js");
       const main = document.getElementById("sandbox");
@@ -452,7 +425,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       main.append(button("before"), el, button("after"));
       await mount(el, { lesson: "inverse", persist: false });
     });
-    await page.waitForFunction(() => document.getElementById("w").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await waitForFirstFrames(page, "w");
     const where = () =>
       page.evaluate(() => {
         const a = document.activeElement;
@@ -491,19 +464,8 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("the wheel over a widget scrolls the page, with a hint, until the widget has the focus; then the widget takes it", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
-    await page.evaluate(async () => {
-      const { mount } = await import("./mat4lab.js");
-      const main = document.getElementById("sandbox");
-      const el = document.createElement("div");
-      el.id = "w";
-      el.className = "widget";
-      const spacer = document.createElement("div");
-      spacer.style.setProperty("height", "3000px");
-      main.append(el, spacer);
-      await mount(el, { lesson: "axis-angle", animate: false, persist: false });
-    });
-    await page.waitForFunction(() => document.getElementById("w").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    const { page, log } = await browser.open("sandbox.html");
+    await mountInSandbox(page, [{ id: "w", options: { lesson: "axis-angle", animate: false, persist: false } }], { spacer: true });
     const box = await page.locator("#w canvas").boundingBox();
     // Over the 3D view (the right part of the widget), where the wheel zooms.
     await page.mouse.move(box.x + box.width * 0.75, box.y + box.height * 0.5);
@@ -527,19 +489,8 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("a swipe over a widget scrolls the page, with a hint, until a tap gives the widget the focus; then touch works the widget", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
-    await page.evaluate(async () => {
-      const { mount } = await import("./mat4lab.js");
-      const main = document.getElementById("sandbox");
-      const el = document.createElement("div");
-      el.id = "w";
-      el.className = "widget";
-      const spacer = document.createElement("div");
-      spacer.style.setProperty("height", "3000px");
-      main.append(el, spacer);
-      await mount(el, { lesson: "axis-angle", animate: false, persist: false });
-    });
-    await page.waitForFunction(() => document.getElementById("w").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    const { page, log } = await browser.open("sandbox.html");
+    await mountInSandbox(page, [{ id: "w", options: { lesson: "axis-angle", animate: false, persist: false } }], { spacer: true });
     const cdp = await page.context().newCDPSession(page);
     await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: true, maxTouchPoints: 5 });
     const box = await page.locator("#w canvas").boundingBox();
@@ -587,11 +538,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
       Object.defineProperty(Document.prototype, "hidden", { get: () => window.__hidden, configurable: true });
       Object.defineProperty(Document.prototype, "visibilityState", { get: () => (window.__hidden ? "hidden" : "visible"), configurable: true });
     };
-    const p = await browser.context.newPage();
-    await p.addInitScript(countFrames);
-    await p.addInitScript(hideable);
-    const plog = watch(p);
-    await p.goto(BASE + "embed.html?lesson=axis-angle&animate=true&persist=false");
+    const { page: p, log: plog } = await browser.open("embed.html?lesson=axis-angle&animate=true&persist=false", { init: [countFrames, hideable] });
     await waitForWidget(p, "#mat4lab");
     const stats = () => p.evaluate(() => ({ raf: window.__raf, frames: document.getElementById("mat4lab").mat4lab.stats.frames }));
     await p.evaluate(() => {
@@ -619,18 +566,9 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("the accessibility mirror holds matrix() after set(), names the lesson, and is reachable with Tab; themes follow the page", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
-    await page.evaluate(async () => {
-      const { mount } = await import("./mat4lab.js");
-      const main = document.getElementById("sandbox");
-      for (const [id, theme] of [["auto", "auto"], ["light", "light"], ["dark", "dark"]]) {
-        const el = document.createElement("div");
-        el.id = id;
-        el.className = "widget";
-        main.append(el);
-        await mount(el, { lesson: "homogeneous", theme, persist: false });
-      }
-    });
+    const { page, log } = await browser.open("sandbox.html");
+    const themes = ["auto", "light", "dark"];
+    await mountInSandbox(page, themes.map((theme) => ({ id: theme, options: { lesson: "homogeneous", theme, persist: false } })), { wait: false });
     for (const id of ["auto", "light", "dark"]) await waitForWidget(page, `#${id}`);
     const r = await page.evaluate(() => {
       const w = document.getElementById("auto").mat4lab;
@@ -688,7 +626,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
   });
 
   it("a share link reproduces the view bit for bit in embed.html", TIMEOUT, async () => {
-    const { page, log } = await openPage("sandbox.html");
+    const { page, log } = await browser.open("sandbox.html");
     const r = await page.evaluate(async () => {
       const { mount } = await import("./mat4lab.js");
       const el = document.createElement("div");
@@ -727,7 +665,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
 
   it("state survives a reload unless persist is false; reset() restores the author's options; destroy() then mount() works", TIMEOUT, async () => {
     const angleOf = (page) => page.evaluate(() => document.getElementById("mat4lab").mat4lab.state().angle);
-    const { page, log } = await openPage("embed.html?lesson=axis-angle&angle=30deg&animate=false");
+    const { page, log } = await browser.open("embed.html?lesson=axis-angle&angle=30deg&animate=false");
     await waitForWidget(page, "#mat4lab");
     await page.evaluate(() => document.getElementById("mat4lab").mat4lab.set({ angle: "50deg" }));
     await page.reload();
@@ -846,7 +784,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     // The iframe starts, like the inline widgets, when it scrolls near the viewport.
     await page.evaluate(() => document.querySelector("iframe").scrollIntoView({ block: "center" }));
     const iframe = page.frame({ url: /embed\.html/ });
-    await iframe.waitForFunction(() => document.getElementById("mat4lab").mat4lab?.firstFrameMs !== undefined, null, { timeout: 60_000 });
+    await waitForFirstFrames(iframe);
     measurements.course_all_rendered_ms = Date.now() - started;
     const lessons = await page.evaluate((ids) => ids.map((id) => document.getElementById(id).mat4lab.state().lesson), ids);
     assert.deepEqual(lessons.sort(), ["axis-angle", "basis", "explore", "homogeneous", "inverse", "multiply"]);

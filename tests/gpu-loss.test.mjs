@@ -22,7 +22,7 @@
 
 import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { browserForTests, watch, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
+import { browserForTests, mountInSandbox, watch, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const browser = browserForTests();
@@ -41,28 +41,11 @@ const CAPTURE_DEVICES = () => {
 
 describe(`a lost GPU (${GPU})`, () => {
   it("restarts the widget in place with its state, without a reload", TIMEOUT, async () => {
-    const page = await browser.context.newPage();
-    const log = watch(page);
-    await page.addInitScript(CAPTURE_DEVICES);
-    await page.goto(BASE + "sandbox.html");
-    await page.evaluate(async () => {
-      const { mount } = await import("./mat4lab.js");
-      const main = document.getElementById("sandbox");
-      for (const id of ["lost", "other"]) {
-        const el = document.createElement("div");
-        el.id = id;
-        el.className = "widget";
-        el.style.setProperty("height", "380px");
-        main.append(el);
-      }
-      await mount("#lost", { lesson: "axis-angle", animate: false, persist: false });
-      await mount("#other", { lesson: "homogeneous", animate: false, persist: false });
-    });
-    await page.waitForFunction(
-      () => ["lost", "other"].every((id) => document.getElementById(id).mat4lab?.firstFrameMs !== undefined),
-      null,
-      { timeout: 60_000 },
-    );
+    const { page, log } = await browser.open("sandbox.html", { init: CAPTURE_DEVICES });
+    await mountInSandbox(page, [
+      { id: "lost", height: "380px", options: { lesson: "axis-angle", animate: false, persist: false } },
+      { id: "other", height: "380px", options: { lesson: "homogeneous", animate: false, persist: false } },
+    ]);
     assert.equal(await page.evaluate(() => document.getElementById("lost").mat4lab.backend), GPU);
 
     // A state that differs from the one it started with.

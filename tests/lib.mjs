@@ -33,8 +33,12 @@ const WEBGPU_ARGS = [
   "--enable-unsafe-swiftshader",
 ];
 
-/** Launches Chromium with a fresh profile; `close()` also deletes the profile. */
-export async function launch(gpu = GPU) {
+/**
+ * Launches Chromium with a fresh profile; `close()` also deletes the profile.
+ * `contextOptions` (Playwright's, such as a phone's `viewport`, `isMobile`,
+ * `hasTouch`) override the desktop defaults.
+ */
+export async function launch(gpu = GPU, contextOptions = {}) {
   const profile = await mkdtemp(join(tmpdir(), "mat4lab-chromium-"));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
@@ -42,6 +46,7 @@ export async function launch(gpu = GPU) {
     headless: false,
     args: [...COMMON_ARGS, ...(gpu === "webgpu" ? WEBGPU_ARGS : [])],
     viewport: { width: 1200, height: 900 },
+    ...contextOptions,
   });
   return {
     context,
@@ -54,21 +59,88 @@ export async function launch(gpu = GPU) {
 
 /**
  * One browser for the tests of a file: launched before them and closed after
- * them (node:test hooks). Its `context` is there once the tests run.
+ * them (node:test hooks). Its `context` is there once the tests run, and
+ * `open(path, { init })` opens a page of the site in it (see `openPage`).
+ * `output`, if given, is called after the tests and returns the `[name, data]`
+ * of a measurement file, written (`writeOutput`) before the browser closes.
+ * `contextOptions` go to `launch()`.
  */
-export function browserForTests(gpu = GPU) {
+export function browserForTests(gpu = GPU, { output, contextOptions } = {}) {
   const holder = { browser: null };
   before(async () => {
-    holder.browser = await launch(gpu);
+    holder.browser = await launch(gpu, contextOptions);
   });
   after(async () => {
+    if (output) await writeOutput(...output());
     await holder.browser?.close();
   });
   return {
     get context() {
       return holder.browser.context;
     },
+    open(path, options) {
+      return openPage(holder.browser.context, path, options);
+    },
   };
+}
+
+/**
+ * A new page of `context` at `BASE + path`, its console watched from the start
+ * (`watch`); `init`, an init script or a list of them, runs before the page's
+ * own scripts. Returns `{ page, log }`.
+ */
+export async function openPage(context, path, { init } = {}) {
+  const page = await context.newPage();
+  for (const script of [init ?? []].flat()) await page.addInitScript(script);
+  const log = watch(page);
+  await page.goto(BASE + path);
+  return { page, log };
+}
+
+/**
+ * Waits until the widgets `ids` (an element id or a list of them) of `target`
+ * (a page or an iframe's frame) have drawn their first frame
+ * (`element.mat4lab.firstFrameMs` is set).
+ */
+export async function waitForFirstFrames(target, ids = "mat4lab", timeout = 60_000) {
+  await target.waitForFunction(
+    (ids) => ids.every((id) => document.getElementById(id)?.mat4lab?.firstFrameMs !== undefined),
+    [ids].flat(),
+    { timeout },
+  );
+}
+
+/**
+ * In `sandbox.html` (`page`): appends one `<div class="widget">` a widget of
+ * `widgets` (`{ id, options, height }`; `height` a CSS length) to `#sandbox`,
+ * then, with `spacer`, a 3000 px spacer below them (the page scrolls); mounts
+ * them in order (`mount()`) and, unless `wait` is false, waits for the first
+ * frame of each (widgets off screen draw none: wait for those with
+ * `waitForWidget`, which scrolls to them).
+ */
+export async function mountInSandbox(page, widgets, { spacer = false, wait = true } = {}) {
+  await page.evaluate(
+    async ({ widgets, spacer }) => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const elements = widgets.map(({ id, height }) => {
+        const el = document.createElement("div");
+        el.id = id;
+        el.className = "widget";
+        if (height) el.style.setProperty("height", height);
+        main.append(el);
+        return el;
+      });
+      if (spacer) {
+        const gap = document.createElement("div");
+        gap.style.setProperty("height", "3000px");
+        main.append(gap);
+      }
+      for (const [i, { options }] of widgets.entries()) await mount(elements[i], options);
+    },
+    { widgets, spacer },
+  );
+  if (wait) await waitForFirstFrames(page, widgets.map((w) => w.id));
 }
 
 /** Records console messages, page errors and requests leaving the origin of `BASE`. */
@@ -123,6 +195,23 @@ export async function pressKey(page, key, id = "mat4lab") {
   const after = await frames();
   for (let t = 0; t < 200 && (await frames()) < after + 2; t++) await page.waitForTimeout(50);
   await page.waitForTimeout(50);
+}
+
+/**
+ * The rotation matrix (rows, homogeneous 4x4) by `angle` radians about `axis`
+ * (any length): Rodrigues' formula (tutorial section 5), computed here
+ * independently of the Rust code, for the tests to check the widget against.
+ */
+export function rodrigues([x, y, z], angle) {
+  const n = Math.hypot(x, y, z);
+  [x, y, z] = [x / n, y / n, z / n];
+  const c = Math.cos(angle), s = Math.sin(angle), t = 1 - c;
+  return [
+    [c + t * x * x, t * x * y - s * z, t * x * z + s * y, 0],
+    [t * x * y + s * z, c + t * y * y, t * y * z - s * x, 0],
+    [t * x * z - s * y, t * y * z + s * x, c + t * z * z, 0],
+    [0, 0, 0, 1],
+  ];
 }
 
 /** Decodes a PNG (8-bit RGB or RGBA, not interlaced, as Chromium writes them) to RGBA pixels. */

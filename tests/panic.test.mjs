@@ -8,7 +8,7 @@
 
 import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { browserForTests, watch, waitForWidget, BASE, GPU } from "./lib.mjs";
+import { browserForTests, mountInSandbox, waitForFirstFrames, watch, waitForWidget, BASE, GPU } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const PANIC = /Mat4 Lab stopped after an internal error \(.*a test panic, requested with __testPanic\(\).*\)/s;
@@ -27,6 +27,15 @@ async function waitForRestart(page, ids, t) {
   );
 }
 
+/** Makes the widget in `#id` panic (its test hook); returns performance.now() from just before. */
+async function panicNow(page, id) {
+  return page.evaluate((id) => {
+    const t = performance.now();
+    document.getElementById(id).mat4lab.__testPanic();
+    return t;
+  }, id);
+}
+
 describe(`a panic (${GPU})`, () => {
   it("is shown in the widget that panicked; the page's other widgets restart with their state", TIMEOUT, async () => {
     const page = await browser.context.newPage();
@@ -39,26 +48,11 @@ describe(`a panic (${GPU})`, () => {
       else if (/mat4lab_web_\w+\.js$/.test(path)) glueRequests.push(r.url());
     });
     await page.goto(BASE + "sandbox.html");
-    const ids = ["a", "b", "c"];
-    await page.evaluate(async (ids) => {
-      const { mount } = await import("./mat4lab.js");
-      const main = document.getElementById("sandbox");
-      for (const id of ids) {
-        const el = document.createElement("div");
-        el.id = id;
-        el.className = "widget";
-        el.style.setProperty("height", "260px");
-        main.append(el);
-      }
-      await mount("#a", { lesson: "axis-angle", animate: false, persist: false });
-      await mount("#b", { lesson: "axis-angle", animate: false, persist: false });
-      await mount("#c", { lesson: "homogeneous", animate: false, persist: false });
-    }, ids);
-    await page.waitForFunction(
-      (ids) => ids.every((id) => document.getElementById(id).mat4lab?.firstFrameMs !== undefined),
-      ids,
-      { timeout: 60_000 },
-    );
+    await mountInSandbox(page, [
+      { id: "a", height: "260px", options: { lesson: "axis-angle", animate: false, persist: false } },
+      { id: "b", height: "260px", options: { lesson: "axis-angle", animate: false, persist: false } },
+      { id: "c", height: "260px", options: { lesson: "homogeneous", animate: false, persist: false } },
+    ]);
     // A distinct state in each.
     const before = await page.evaluate(() => {
       const get = (id) => document.getElementById(id).mat4lab;
@@ -73,11 +67,7 @@ describe(`a panic (${GPU})`, () => {
     assert.notDeepEqual(before.a.state, before.b.state);
     assert.notDeepEqual(before.a.matrix, before.c.matrix);
 
-    const t = await page.evaluate(() => {
-      const t = performance.now();
-      document.getElementById("b").mat4lab.__testPanic();
-      return t;
-    });
+    const t = await panicNow(page, "b");
     await page.waitForSelector("#b > .mat4lab-error > button.mat4lab-reload", { timeout: 30_000 });
     assert.match(await page.locator("#b > .mat4lab-error").textContent(), PANIC);
     assert.equal(await page.locator("#b > .mat4lab-error > button.mat4lab-reload").textContent(), "Reload");
@@ -140,11 +130,7 @@ describe(`a panic (${GPU})`, () => {
     assert.equal(wasmRequests.length, 1, `the wasm is downloaded once: ${wasmRequests.join(", ")}`);
     assert.ok(glueRequests.some((u) => /\?instance=1$/.test(u)), `the glue is imported again: ${glueRequests.join(", ")}`);
     // A second panic, on the fresh instance: the same again, on a third one.
-    const t2 = await page.evaluate(() => {
-      const t = performance.now();
-      document.getElementById("a").mat4lab.__testPanic();
-      return t;
-    });
+    const t2 = await panicNow(page, "a");
     await page.waitForSelector("#a > .mat4lab-error > button.mat4lab-reload", { timeout: 30_000 });
     await page.waitForFunction(
       (t) => {
@@ -165,26 +151,18 @@ describe(`a panic (${GPU})`, () => {
   });
 
   it("leaves other inline widgets and iframes running on the demo page; Reload restarts it", TIMEOUT, async () => {
-    const page = await browser.context.newPage();
-    const log = watch(page);
-    await page.goto(BASE + "index.html");
+    const { page, log } = await browser.open("index.html");
     await waitForWidget(page, "#widget-z");
     await waitForWidget(page, "#widget-tilted");
     await page.evaluate(() => document.getElementById("embed").scrollIntoView());
     const frame = page.frame({ url: /embed\.html/ });
     assert.ok(frame, "the demo page has its iframe");
-    await frame.waitForFunction(() => document.getElementById("mat4lab")?.mat4lab?.firstFrameMs !== undefined, null, {
-      timeout: 60_000,
-    });
+    await waitForFirstFrames(frame);
     const tilted = await page.evaluate(() => document.getElementById("widget-tilted").mat4lab.state());
 
     // Off-screen widgets draw no frames, so bring the one that will panic back.
     await page.evaluate(() => document.getElementById("widget-z").scrollIntoView({ block: "center" }));
-    const t = await page.evaluate(() => {
-      const t = performance.now();
-      document.getElementById("widget-z").mat4lab.__testPanic();
-      return t;
-    });
+    const t = await panicNow(page, "widget-z");
     await page.waitForSelector("#widget-z > .mat4lab-error > button.mat4lab-reload", { timeout: 30_000 });
     assert.match(await page.locator("#widget-z > .mat4lab-error").textContent(), PANIC);
     assert.ok(log.errors.some((e) => PANIC.test(e)), `the console says so: ${log.errors.join("\n")}`);
@@ -214,20 +192,14 @@ describe(`a panic (${GPU})`, () => {
   });
 
   it("on the strict-CSP course page: one widget down, the five others restart, on screen or not", TIMEOUT, async () => {
-    const page = await browser.context.newPage();
-    const log = watch(page);
-    await page.goto(BASE + "course.html");
+    const { page, log } = await browser.open("course.html");
     const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
     assert.equal(ids.length, 6, "the course page has six inline widgets");
     for (const id of ids) await waitForWidget(page, `#${id}`);
     const states = await page.evaluate((ids) => ids.map((id) => document.getElementById(id).mat4lab.state()), ids);
     const culprit = "w-axis-angle";
     await page.evaluate((id) => document.getElementById(id).scrollIntoView({ block: "center" }), culprit);
-    const t = await page.evaluate((id) => {
-      const t = performance.now();
-      document.getElementById(id).mat4lab.__testPanic();
-      return t;
-    }, culprit);
+    const t = await panicNow(page, culprit);
     await page.waitForSelector(`#${culprit} > .mat4lab-error > button.mat4lab-reload`, { timeout: 30_000 });
     assert.match(await page.locator(`#${culprit} > .mat4lab-error`).textContent(), PANIC);
     const others = ids.filter((id) => id !== culprit);

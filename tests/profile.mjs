@@ -119,6 +119,15 @@ async function openPage(browser, initScripts = []) {
   return page;
 }
 
+/** A page of `path` (with `initScripts`, as `openPage`) that has drawn and then run for `warm` s. */
+async function warmedUp(browser, initScripts, warm) {
+  const page = await openPage(browser, initScripts);
+  await page.goto(BASE + path);
+  await waitDrawn(page);
+  await page.waitForTimeout(warm * 1000);
+  return page;
+}
+
 /** `rows` ([name, value]) as right-aligned values, the largest `n` first. */
 function table(rows, n, digits) {
   return [...rows]
@@ -181,10 +190,7 @@ function profileTimes(profile) {
 async function calls(seconds = 3, warm = 3) {
   const browser = await launch(GPU);
   try {
-    const page = await openPage(browser, [COUNT_RAF, COUNT_GPU_CALLS]);
-    await page.goto(BASE + path);
-    await waitDrawn(page);
-    await page.waitForTimeout(warm * 1000);
+    const page = await warmedUp(browser, [COUNT_RAF, COUNT_GPU_CALLS], warm);
     const work = await gpuWorkOver(page, seconds * 1000);
     const frames = work.frames;
     if (frames <= 0) throw new Error(`${path}: no frame in ${seconds} s (is it animating?)`);
@@ -200,10 +206,7 @@ async function calls(seconds = 3, warm = 3) {
 async function cpu(seconds = 4, warm = 7) {
   const browser = await launch(GPU);
   try {
-    const page = await openPage(browser, [COUNT_RAF]);
-    await page.goto(BASE + path);
-    await waitDrawn(page);
-    await page.waitForTimeout(warm * 1000);
+    const page = await warmedUp(browser, [COUNT_RAF], warm);
     const cdp = await browser.context.newCDPSession(page);
     await cdp.send("Profiler.enable");
     await cdp.send("Profiler.setSamplingInterval", { interval: 100 });
@@ -266,10 +269,7 @@ const TRACE_CATEGORIES = [
 async function trace(seconds = 2, warm = 6) {
   const browser = await launch(GPU);
   try {
-    const page = await openPage(browser, [COUNT_RAF]);
-    await page.goto(BASE + path);
-    await waitDrawn(page);
-    await page.waitForTimeout(warm * 1000);
+    const page = await warmedUp(browser, [COUNT_RAF], warm);
     const cdp = await browser.context.newCDPSession(page);
     const events = [];
     cdp.on("Tracing.dataCollected", (d) => events.push(...d.value));

@@ -7,7 +7,7 @@ import { describe, it } from "node:test";
 import assert from "node:assert/strict";
 import { mkdir, readFile, writeFile } from "node:fs/promises";
 import { join } from "node:path";
-import { browserForTests, watch, waitForWidget, pressKey, decodePng, pixelStats, BASE, GPU, OUTPUT } from "./lib.mjs";
+import { browserForTests, waitForWidget, pressKey, decodePng, pixelStats, GPU, OUTPUT } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 420_000 };
 
@@ -38,9 +38,7 @@ describe(`Save view as PNG in Chromium (${GPU})`, () => {
         break;
       }
       await page?.close();
-      page = await browser.context.newPage();
-      log = watch(page);
-      await page.goto(BASE + "embed.html?lesson=axis-angle&animate=false&axis=1,1,0&angle=40deg");
+      ({ page, log } = await browser.open("embed.html?lesson=axis-angle&animate=false&axis=1,1,0&angle=40deg"));
       await waitForWidget(page, "#mat4lab");
       await page.evaluate(() => document.querySelector("#mat4lab canvas").focus());
       const waiting = page.waitForEvent("download", { timeout: 90_000 }).catch(() => undefined);

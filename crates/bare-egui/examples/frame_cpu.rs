@@ -11,23 +11,10 @@
 //!
 //! `cargo run --release -p bare-egui --example frame_cpu -- [runs] [frames]`
 
-use std::sync::Arc;
 use std::time::Instant;
 
 use egui_kittest::Harness;
-
-fn lavapipe_setup() -> egui_wgpu::WgpuSetup {
-    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    setup.instance_descriptor.backends = egui_wgpu::wgpu::Backends::VULKAN;
-    setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
-        adapters
-            .iter()
-            .find(|a| a.get_info().name.contains("llvmpipe"))
-            .cloned()
-            .ok_or_else(|| "no lavapipe (llvmpipe) Vulkan adapter".to_owned())
-    }));
-    egui_wgpu::WgpuSetup::CreateNew(setup)
-}
+use mat4lab_test_support::lavapipe_setup;
 
 /// Mean ms per frame over `frames` frames (after 30 warm-up frames).
 fn time_frames<S>(harness: &mut Harness<'_, S>, frames: usize) -> f64 {

@@ -19,7 +19,7 @@
 //! - Math in `f64` (`DMat4`, `DVec3`); `f32` only at the GPU boundary.
 //!
 //! Depends on glam (f64 linear algebra), serde/serde_json (options and state),
-//! thiserror (typed errors).
+//! thiserror (typed errors), strum (the lesson count for the registry).
 
 // `!(error <= tol)` is deliberate throughout: unlike `error > tol`, it also
 // rejects NaN, which is how a non-finite input must fail a check.
@@ -28,9 +28,12 @@
 pub mod approx;
 pub mod basis;
 pub mod convert;
+pub mod exercise;
 pub mod export;
+pub mod generated;
 pub mod homogeneous;
 pub mod inverse;
+pub mod lessons;
 pub mod multiply;
 pub mod options;
 pub mod parse;

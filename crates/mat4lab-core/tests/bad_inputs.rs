@@ -560,7 +560,7 @@ fn markup_in_every_string_option_stays_plain_text() {
         long.as_str(),
     ];
     let mut tried = 0;
-    for key in mat4lab_core::options::KEYS {
+    for key in mat4lab_core::options::KEYS.iter().copied() {
         let lesson = mat4lab_core::options::key_lessons(key)
             .and_then(|ls| ls.first())
             .map_or("axis-angle", |l| l.id());

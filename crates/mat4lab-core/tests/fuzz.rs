@@ -154,6 +154,37 @@ fn check_error(e: &OptionError) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// Applies `pairs` leniently (as mount(), data-* and query strings do) and
+/// checks what that gives: a valid state, and a well-formed error for each
+/// option it dropped. Returns the options.
+fn check_lenient<'a>(
+    pairs: impl IntoIterator<Item = (&'a str, &'a Value)>,
+) -> Result<Options, TestCaseError> {
+    let (o, errors) = Options::lenient(pairs);
+    check_state(&o)?;
+    for e in &errors {
+        check_error(e)?;
+    }
+    Ok(o)
+}
+
+/// A strict change (`set`, `set_all`) is all or nothing: it passed and `o` is a
+/// valid state, or it failed with a well-formed error and `o` is still `before`.
+fn check_all_or_nothing(
+    o: &Options,
+    before: &Options,
+    result: Result<(), OptionError>,
+) -> Result<(), TestCaseError> {
+    match result {
+        Ok(()) => check_state(o),
+        Err(e) => {
+            check_error(&e)?;
+            prop_assert_eq!(o, before);
+            Ok(())
+        }
+    }
+}
+
 /// A query string built from pairs, each part percent-encoded or not, with
 /// stray `&`, `=`, `%` and `+` between them.
 fn query_text() -> impl Strategy<Value = String> {
@@ -241,22 +272,12 @@ fn strict_set_changes_nothing_on_error() {
         let mut o = Options::default();
         for (key, value) in &pairs {
             let before = o.clone();
-            match o.set(key, value) {
-                Ok(()) => check_state(&o)?,
-                Err(e) => {
-                    check_error(&e)?;
-                    prop_assert_eq!(&o, &before);
-                }
-            }
+            let result = o.set(key, value);
+            check_all_or_nothing(&o, &before, result)?;
         }
         let before = o.clone();
-        match o.set_all(pairs.iter().map(|(k, v)| (k.as_str(), v))) {
-            Ok(()) => check_state(&o)?,
-            Err(e) => {
-                check_error(&e)?;
-                prop_assert_eq!(&o, &before);
-            }
-        }
+        let result = o.set_all(pairs.iter().map(|(k, v)| (k.as_str(), v)));
+        check_all_or_nothing(&o, &before, result)?;
         Ok(())
     });
 }
@@ -265,11 +286,7 @@ fn strict_set_changes_nothing_on_error() {
 fn lenient_pairs() {
     let pairs = prop::collection::vec((option_key(), option_value()), 0..8);
     common::fuzz("lenient options (mount)", 512, pairs, |pairs| {
-        let (o, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
-        check_state(&o)?;
-        for e in &errors {
-            check_error(e)?;
-        }
+        check_lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)))?;
         Ok(())
     });
 }
@@ -287,19 +304,10 @@ fn mount_objects() {
         let Value::Object(map) = value else {
             return Ok(());
         };
-        let (o, errors) = Options::lenient(map.iter().map(|(k, v)| (k.as_str(), v)));
-        check_state(&o)?;
-        for e in &errors {
-            check_error(e)?;
-        }
+        let o = check_lenient(map.iter().map(|(k, v)| (k.as_str(), v)))?;
         let mut strict = o.clone();
-        match strict.set_all(map.iter().map(|(k, v)| (k.as_str(), v))) {
-            Ok(()) => check_state(&strict)?,
-            Err(e) => {
-                check_error(&e)?;
-                prop_assert_eq!(&strict, &o);
-            }
-        }
+        let result = strict.set_all(map.iter().map(|(k, v)| (k.as_str(), v)));
+        check_all_or_nothing(&strict, &o, result)?;
         Ok(())
     });
 }
@@ -313,11 +321,7 @@ fn data_attributes() {
             .into_iter()
             .map(|(k, v)| (k, Value::String(v)))
             .collect();
-        let (o, errors) = Options::lenient(values.iter().map(|(k, v)| (k.as_str(), v)));
-        check_state(&o)?;
-        for e in &errors {
-            check_error(e)?;
-        }
+        check_lenient(values.iter().map(|(k, v)| (k.as_str(), v)))?;
         Ok(())
     });
 }
@@ -332,11 +336,7 @@ fn query_strings() {
             format!("lesson=basis&{query}"),
         ] {
             let pairs = Options::pairs_from_query(&q);
-            let (o, errors) = Options::lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)));
-            check_state(&o)?;
-            for e in &errors {
-                check_error(e)?;
-            }
+            check_lenient(pairs.iter().map(|(k, v)| (k.as_str(), v)))?;
         }
         Ok(())
     });
@@ -392,13 +392,8 @@ fn steps() {
         let before = o.clone();
         let list = Value::Array(steps);
         for value in [list.clone(), Value::String(list.to_string())] {
-            match o.set("steps", &value) {
-                Ok(()) => check_state(&o)?,
-                Err(e) => {
-                    check_error(&e)?;
-                    prop_assert_eq!(&o, &before);
-                }
-            }
+            let result = o.set("steps", &value);
+            check_all_or_nothing(&o, &before, result)?;
             o = before.clone();
         }
         Ok(())

@@ -6,11 +6,20 @@
 
 use std::path::PathBuf;
 
-use mat4lab_core::options::{KEYS, Options, short};
+use mat4lab_core::options::{KEYS, Options, short, table as option_table};
 use serde_json::Value;
 
-/// The usage text of `--help`.
-pub const HELP: &str = "\
+/// The usage text of `--help`: the lesson options come from the core's option
+/// table, so a new key is listed with no edit here.
+pub fn help() -> String {
+    format!(
+        "{HELP_HEAD}{}\n{HELP_FLAGS}",
+        option_table::cli_help_lines()
+    )
+}
+
+/// The start of `--help`, before the lesson options.
+const HELP_HEAD: &str = "\
 mat4lab-desktop: interactive 4x4 transformation matrices
 
 USAGE:
@@ -18,20 +27,10 @@ USAGE:
 
 LESSON OPTIONS (the same keys and values as the web widget's data-* attributes;
 --key=value works too):
-    --lesson ID        multiply, homogeneous, inverse, basis, axis-angle, explore
-    --axis \"X Y Z\"     rotation axis, any non-zero length (e.g. 0,0,1)
-    --angle A          30deg, 30°, pi/6 or radians (0.5236)
-    --translation V    e.g. \"1 2 0\"
-    --m ROWS, --n ROWS 4x4 matrices, rows split by ';'
-    --vector V         4 numbers
-    --u/--v/--a/--b V  the basis lesson's vectors
-    --steps JSON       the explore lesson's steps
-    --theme T          auto, light or dark
-    --angle_unit U     deg or rad: the unit angles are shown in
-    --animate B        true or false
-    --editable B       true or false
-    --panels LIST      some of matrix view text checks
+";
 
+/// The rest of `--help`: the desktop's own flags.
+const HELP_FLAGS: &str = "\
 FLAGS:
     --state FILE       start from a saved state (the JSON of File > Save state, or
                        of the web widget's state()); options given after it apply
@@ -288,6 +287,21 @@ mod tests {
 
     fn args(list: &[&str]) -> Vec<String> {
         list.iter().map(|s| (*s).to_owned()).collect()
+    }
+
+    #[test]
+    fn help_lists_every_lesson_option_of_the_table_wrapped_at_80_columns() {
+        let help = help();
+        for key in KEYS.iter() {
+            assert!(
+                help.contains(&format!("\n    --{key} ")),
+                "--help lacks --{key}:\n{help}"
+            );
+        }
+        assert!(help.contains("--state FILE") && help.contains("EXIT STATUS"));
+        for line in option_table::cli_help_lines().lines() {
+            assert!(line.chars().count() <= 80, "a line over 80 columns: {line}");
+        }
     }
 
     fn run(list: &[&str]) -> RunArgs {

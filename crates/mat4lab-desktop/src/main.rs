@@ -37,7 +37,7 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let run_args = match cli::parse_args(&args) {
         Ok(Command::Help) => {
-            print!("{}", cli::HELP);
+            print!("{}", cli::help());
             return ExitCode::SUCCESS;
         }
         Ok(Command::Run(run_args)) => run_args,
@@ -161,7 +161,8 @@ fn run_window(args: RunArgs, command_line: &[String]) -> anyhow::Result<()> {
             "Mat4 Lab",
             native_options,
             Box::new(move |cc| {
-                let inner = mat4lab_ui::Mat4LabApp::new(cc, options, Vec::new());
+                let mut inner = mat4lab_ui::Mat4LabApp::new(cc, options, Vec::new());
+                inner.set_notices(notices_beside_binary());
                 Ok(Box::new(DesktopApp::new(inner, config)))
             }),
         )
@@ -184,4 +185,15 @@ fn run_window(args: RunArgs, command_line: &[String]) -> anyhow::Result<()> {
         Some(why) => Err(anyhow::anyhow!(why)),
         None => Ok(()),
     }
+}
+
+/// The third-party notices shipped beside the binary (`cargo xtask
+/// dist-desktop` puts them there), shown by their path in the Settings menu.
+fn notices_beside_binary() -> mat4lab_ui::Notices {
+    let file = mat4lab_ui::NOTICES_FILE;
+    let path = std::env::current_exe()
+        .ok()
+        .and_then(|exe| exe.parent().map(|dir| dir.join(file)))
+        .map_or_else(|| file.to_owned(), |p| p.display().to_string());
+    mat4lab_ui::Notices::File(path)
 }

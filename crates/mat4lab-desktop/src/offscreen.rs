@@ -3,29 +3,27 @@
 use std::path::Path;
 
 use anyhow::Context as _;
-use mat4lab_core::options::{Lesson, Options, Theme};
+use mat4lab_core::lessons::Moment;
+use mat4lab_core::options::{Options, Theme};
 use mat4lab_render::{Headless, SceneParams};
 
-/// The scene of the options' lesson as the window first shows it: the model under
-/// the lesson's result matrix ([`Options::result`]: Rodrigues' M for axis-angle,
-/// T·M for homogeneous, (TM)⁻¹ for inverse, M·N, S Rᵀ, the composite), the ghost at
-/// the identity, the rotation axis and its arc where the lesson has one, the
-/// default camera, and the theme's background (`auto` is dark, egui's default).
+/// The scene of the options' lesson as the window first shows it: the lesson's
+/// scene at rest from the registry (the model under the result matrix, the
+/// rotation axis and its arc where the lesson has one), the ghost at the
+/// identity, the default camera, and the theme's background (`auto` is dark,
+/// egui's default).
 pub fn scene_params(options: &Options) -> SceneParams {
     let mut params = SceneParams {
         show_ghost: true,
         dark_background: options.theme != Theme::Light,
         ..SceneParams::default()
     };
-    if let Some(world_from_model) = options.result() {
-        params.world_from_model = world_from_model;
-    }
-    if matches!(options.lesson, Lesson::AxisAngle | Lesson::Homogeneous)
-        && let Some(parts) = options.rodrigues()
-    {
-        params.rotation_axis = Some(parts.axis);
-        params.arc_angle_rad = Some(parts.angle_rad);
-    }
+    params.show(
+        &options
+            .lesson
+            .spec()
+            .scene(options, &Moment::at_rest(options)),
+    );
     params
 }
 

@@ -8,10 +8,11 @@
 
 mod common;
 
-use common::{Hue, hue_around, run, scratch_dir, text};
+use common::{assert_failed_saying, run, scratch_dir, text};
 use mat4lab_core::options::{KEYS, Options};
 use mat4lab_core::{DVec3, assert_approx_eq};
 use mat4lab_render::{MODEL_MARKERS, OrbitCamera, background_color, project_to_screen};
+use mat4lab_test_support::{Hue, hue_around};
 use serde_json::json;
 use std::path::Path;
 
@@ -77,7 +78,7 @@ fn screenshot_axis_angle_90deg_about_z_puts_the_red_x_marker_where_it_projects()
     // The unrotated +x place shows no red marker ball any more (only the thin
     // red world x axis passes there).
     let old_red = at(MODEL_MARKERS[0]);
-    let red_near_old = common::count_hue(&image, old_red, Hue::Red);
+    let red_near_old = mat4lab_test_support::count_hue(&image, old_red, Hue::Red);
     assert!(
         red_near_old < 20,
         "{red_near_old} of 25 red at the old +x place"
@@ -92,7 +93,8 @@ fn screenshot_axis_angle_90deg_about_z_puts_the_red_x_marker_where_it_projects()
 
 #[test]
 fn screenshot_matches_the_reference_image() {
-    // Tolerances are explained at common::CHANNEL_TOLERANCE and MAX_DIFFERING_FRACTION.
+    // Tolerances are explained at mat4lab_test_support::CHANNEL_TOLERANCE and
+    // MAX_DIFFERING_FRACTION.
     let dir = scratch_dir("reference");
     let image = screenshot(
         &dir,
@@ -112,7 +114,11 @@ fn screenshot_matches_the_reference_image() {
             "320x240",
         ],
     );
-    common::assert_matches_reference("homogeneous_light_320x240", &image);
+    mat4lab_test_support::assert_matches_reference(
+        env!("CARGO_MANIFEST_DIR"),
+        "homogeneous_light_320x240",
+        &image,
+    );
 }
 
 #[test]
@@ -223,12 +229,7 @@ fn a_failed_run_exits_1() {
         "--size",
         "8x8",
     ]);
-    assert_eq!(output.status.code(), Some(1));
-    assert!(
-        text(&output.stderr).contains("writing the PNG"),
-        "{}",
-        text(&output.stderr)
-    );
+    assert_failed_saying(&output, "writing the PNG");
 }
 
 #[test]
@@ -309,7 +310,7 @@ fn help_lists_every_option_and_flag() {
     let output = run(&["--help"]);
     assert!(output.status.success());
     let help = text(&output.stdout);
-    for key in KEYS {
+    for key in KEYS.iter() {
         assert!(help.contains(&format!("--{key}")), "--{key} in {help}");
     }
     for flag in [

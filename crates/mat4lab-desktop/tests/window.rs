@@ -18,7 +18,7 @@ use std::path::Path;
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{scratch_dir, text};
+use common::{assert_failed_saying, scratch_dir, text};
 use mat4lab_core::options::Lesson;
 
 /// A running Xvfb, stopped (by its own process id) when dropped.
@@ -278,7 +278,7 @@ fn window_screenshot_saves_the_whole_window_and_exits() {
     // Both the panels (gray text on dark) and the 3D view (a red marker) show.
     let reds = image
         .pixels()
-        .filter(|p| common::hue(p) == common::Hue::Red)
+        .filter(|p| mat4lab_test_support::hue(p) == mat4lab_test_support::Hue::Red)
         .count();
     assert!(reds > 100, "{reds} red pixels");
     // A scripted figure does not touch the user's settings.
@@ -291,12 +291,7 @@ fn window_screenshot_saves_the_whole_window_and_exits() {
         &config,
         &["--window-screenshot", bad.to_str().expect("UTF-8")],
     );
-    assert_eq!(output.status.code(), Some(1));
-    assert!(
-        text(&output.stderr).contains("writing the PNG"),
-        "{}",
-        text(&output.stderr)
-    );
+    assert_failed_saying(&output, "writing the PNG");
 }
 
 #[test]

@@ -38,6 +38,29 @@ fn adapter_names(adapters: &[wgpu::Adapter]) -> String {
         .join(", ")
 }
 
+/// Mesa's software Vulkan driver (lavapipe) among `adapters`: the first whose
+/// name contains "llvmpipe". Otherwise [`RenderError::LavapipeNotFound`], naming
+/// the adapters seen and saying to `apt-get install mesa-vulkan-drivers`.
+///
+/// [`Headless::lavapipe`] and the tests' egui setups choose lavapipe with this.
+pub fn find_lavapipe(adapters: &[wgpu::Adapter]) -> Result<&wgpu::Adapter, RenderError> {
+    let lavapipe = adapters
+        .iter()
+        .find(|adapter| adapter.get_info().name.to_lowercase().contains("llvmpipe"));
+    lavapipe.ok_or_else(|| {
+        let extra = if wgpu::Instance::enabled_backend_features().contains(wgpu::Backends::VULKAN) {
+            String::new()
+        } else {
+            ". Also, this build of wgpu has no Vulkan backend: enable wgpu's \"vulkan\" feature"
+                .to_owned()
+        };
+        RenderError::LavapipeNotFound {
+            found: adapter_names(adapters),
+            extra,
+        }
+    })
+}
+
 impl Headless {
     /// Mesa's software Vulkan driver (lavapipe), for reproducible renders in tests.
     ///
@@ -51,24 +74,7 @@ impl Headless {
             ..wgpu::InstanceDescriptor::new_without_display_handle()
         });
         let adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::VULKAN));
-        let lavapipe = adapters
-            .iter()
-            .find(|adapter| adapter.get_info().name.to_lowercase().contains("llvmpipe"));
-        let Some(adapter) = lavapipe else {
-            let extra = if wgpu::Instance::enabled_backend_features()
-                .contains(wgpu::Backends::VULKAN)
-            {
-                String::new()
-            } else {
-                ". Also, this build of wgpu has no Vulkan backend: enable wgpu's \"vulkan\" feature"
-                    .to_owned()
-            };
-            return Err(RenderError::LavapipeNotFound {
-                found: adapter_names(&adapters),
-                extra,
-            });
-        };
-        Self::from_adapter(adapter)
+        Self::from_adapter(find_lavapipe(&adapters)?)
     }
 
     /// Any adapter of any compiled-in backend, preferring a discrete GPU (for the

@@ -37,7 +37,7 @@ mod scene;
 
 pub use camera::{OrbitCamera, project_to_screen};
 #[cfg(not(target_arch = "wasm32"))]
-pub use headless::{Headless, read_texture};
+pub use headless::{Headless, find_lavapipe, read_texture};
 pub use mesh::{ARROW_COLORS, MARKER_RADIUS, MODEL_MARKERS, ROTATION_AXIS_COLOR, background_color};
 pub use scene::{OFFSCREEN_FORMAT, PaintTarget, SAMPLE_COUNT, SceneParams, SceneRenderer};
 

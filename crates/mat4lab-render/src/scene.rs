@@ -54,6 +54,16 @@ impl Default for SceneParams {
     }
 }
 
+impl SceneParams {
+    /// Shows a lesson's scene (the core's [`mat4lab_core::lessons::LessonScene`]):
+    /// the model's transform, the rotation axis and its arc.
+    pub fn show(&mut self, scene: &mat4lab_core::lessons::LessonScene) {
+        self.world_from_model = scene.world_from_model;
+        self.rotation_axis = scene.rotation_axis;
+        self.arc_angle_rad = scene.arc_angle_rad;
+    }
+}
+
 /// The render pass [`SceneRenderer::paint`] draws into: its color format, its
 /// sample count and its depth format, which the blit pipeline must match.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

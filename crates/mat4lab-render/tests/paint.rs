@@ -6,8 +6,6 @@
     reason = "test helpers: a failed expect is a failed test, with its message"
 )]
 
-mod common;
-
 use mat4lab_render::{SceneParams, SceneRenderer};
 
 const SCENE_SIZE: [u32; 2] = [64, 48];
@@ -70,7 +68,7 @@ fn egui_pass(
 /// Renders the scene and paints it into a target of `format`, as egui would; returns
 /// (the offscreen image, the painted target), both as RGBA8 bytes as stored.
 fn paint_into(format: wgpu::TextureFormat) -> (image::RgbaImage, image::RgbaImage) {
-    let headless = common::lavapipe();
+    let headless = mat4lab_test_support::lavapipe();
     let (device, queue) = (&headless.device, &headless.queue);
     let mut renderer = SceneRenderer::new(device, format);
     let target = target_texture(device, TARGET_SIZE, format);
@@ -178,7 +176,7 @@ fn render_only(
 
 #[test]
 fn resizing_recreates_the_targets() {
-    let headless = common::lavapipe();
+    let headless = mat4lab_test_support::lavapipe();
     let mut renderer = SceneRenderer::new(&headless.device, wgpu::TextureFormat::Rgba8Unorm);
     assert!(renderer.color_texture().is_none());
     for size in [[32, 24], [50, 20], [50, 20]] {
@@ -220,7 +218,7 @@ fn frame(
 
 #[test]
 fn a_frame_that_asks_for_the_same_image_draws_no_scene_pass() {
-    let headless = common::lavapipe();
+    let headless = mat4lab_test_support::lavapipe();
     let mut renderer = SceneRenderer::new(&headless.device, wgpu::TextureFormat::Rgba8Unorm);
     let still = SceneParams::default();
     let first = frame(headless, &mut renderer, &still, true).expect("submitted");

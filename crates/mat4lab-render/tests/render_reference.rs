@@ -6,8 +6,6 @@
     reason = "test helpers: a failed expect is a failed test, with its message"
 )]
 
-mod common;
-
 use glam::{DMat4, DVec3};
 use mat4lab_core::rodrigues::rotation;
 use mat4lab_render::SceneParams;
@@ -27,11 +25,11 @@ fn axis_angle_scene(axis: DVec3, angle_deg: f64) -> SceneParams {
 }
 
 fn check(name: &str, params: &SceneParams) {
-    let image = common::lavapipe()
+    let image = mat4lab_test_support::lavapipe()
         .render_image(SIZE, params)
         .expect("render");
     assert_eq!(image.dimensions(), (SIZE[0], SIZE[1]));
-    common::assert_matches_reference(name, &image);
+    mat4lab_test_support::assert_matches_reference(env!("CARGO_MANIFEST_DIR"), name, &image);
 }
 
 #[test]
@@ -71,7 +69,7 @@ fn light_theme_translation_highlight_matches_reference() {
 fn render_sizes_are_exact_including_odd_widths() {
     // 61 * 4 bytes is not a multiple of 256: the readback must drop the row padding.
     for size in [[61, 37], [1, 1], [257, 3]] {
-        let image = common::lavapipe()
+        let image = mat4lab_test_support::lavapipe()
             .render_image(size, &SceneParams::default())
             .expect("render");
         assert_eq!(image.dimensions(), (size[0], size[1]));
@@ -80,7 +78,7 @@ fn render_sizes_are_exact_including_odd_widths() {
 
 #[test]
 fn zero_size_is_an_error() {
-    let error = common::lavapipe()
+    let error = mat4lab_test_support::lavapipe()
         .render_image([0, 10], &SceneParams::default())
         .expect_err("a zero width");
     assert!(error.to_string().contains("0x10"), "{error}");

@@ -6,59 +6,13 @@
     reason = "test helpers: a failed expect is a failed test, with its message"
 )]
 
-mod common;
-
 use glam::{DMat4, DVec3};
 use mat4lab_core::assert_approx_eq;
 use mat4lab_core::rodrigues::rotation;
 use mat4lab_render::{MODEL_MARKERS, OrbitCamera, SceneParams, project_to_screen};
+use mat4lab_test_support::{Hue, hue_around};
 
 const SIZE: [u32; 2] = [320, 240];
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Hue {
-    Red,
-    Green,
-    Blue,
-    Other,
-}
-
-/// The dominant hue of a pixel, with a clear margin (lighting only scales colors).
-fn hue(pixel: &image::Rgba<u8>) -> Hue {
-    let [r, g, b, _] = pixel.0.map(i32::from);
-    if r > g + 60 && r > b + 60 {
-        Hue::Red
-    } else if g > r + 50 && g > b + 40 {
-        Hue::Green
-    } else if b > r + 50 && b > g + 30 {
-        Hue::Blue
-    } else {
-        Hue::Other
-    }
-}
-
-/// The hue most of the 5x5 pixels around `at` (in pixels, origin top-left) share,
-/// asserting at least 20 of the 25 agree.
-fn hue_around(image: &image::RgbaImage, at: [f32; 2]) -> Hue {
-    let (cx, cy) = (at[0].floor() as i64, at[1].floor() as i64);
-    let mut hues = Vec::new();
-    for dy in -2..=2 {
-        for dx in -2..=2 {
-            let (x, y) = (cx + dx, cy + dy);
-            let x = u32::try_from(x).expect("inside the image");
-            let y = u32::try_from(y).expect("inside the image");
-            hues.push(hue(image.get_pixel(x, y)));
-        }
-    }
-    let counted = [Hue::Red, Hue::Green, Hue::Blue, Hue::Other]
-        .map(|h| (h, hues.iter().filter(|&&x| x == h).count()));
-    let (best, count) = counted
-        .into_iter()
-        .max_by_key(|&(_, n)| n)
-        .expect("four hues");
-    assert!(count >= 20, "no clear hue around {at:?}: {counted:?}");
-    best
-}
 
 fn screen(camera: &OrbitCamera, point_in_world: DVec3) -> [f32; 2] {
     project_to_screen(camera, SIZE, point_in_world).expect("in front of the camera")
@@ -89,7 +43,7 @@ fn rotated_x_marker_projects_where_the_y_marker_was() {
 
 #[test]
 fn rotated_x_marker_shows_red_where_green_y_marker_was() {
-    let device = common::lavapipe();
+    let device = mat4lab_test_support::lavapipe();
     let camera = OrbitCamera::default();
     let place = screen(&camera, MODEL_MARKERS[1]);
 
@@ -119,7 +73,7 @@ fn rotated_x_marker_shows_red_where_green_y_marker_was() {
 
 #[test]
 fn each_marker_shows_its_axis_color_at_identity() {
-    let image = common::lavapipe()
+    let image = mat4lab_test_support::lavapipe()
         .render_image(SIZE, &SceneParams::default())
         .expect("render");
     let camera = OrbitCamera::default();
@@ -139,7 +93,7 @@ fn markers_follow_a_translation() {
         world_from_model: DMat4::from_translation(t),
         ..SceneParams::default()
     };
-    let image = common::lavapipe()
+    let image = mat4lab_test_support::lavapipe()
         .render_image(SIZE, &params)
         .expect("render");
     let camera = OrbitCamera::default();

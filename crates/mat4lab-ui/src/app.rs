@@ -7,10 +7,7 @@ use mat4lab_core::options::{AngleUnit, Lesson, OptionError, Options, Panel, Them
 use mat4lab_render::{OrbitCamera, SceneParams};
 use serde_json::Value;
 
-use crate::lessons::{
-    self, LessonCtx, axis_angle::RigidFields, basis::BasisLesson, explore::ExploreLesson,
-    homogeneous::HomogeneousLesson, inverse::InverseLesson, multiply::MultiplyLesson,
-};
+use crate::lessons::{self, LessonCtx, LessonView};
 use crate::view3d::view_ui;
 
 /// Called with the new options whenever the student changes something.
@@ -21,6 +18,28 @@ pub type ChangeListener = Box<dyn FnMut(&Options)>;
 /// alpha, not premultiplied), so `rgba.len()` is `width × height × 4`. The
 /// shell encodes and saves them (the browser's canvas on the web).
 pub type PngSink = Box<dyn FnMut(u32, u32, Vec<u8>)>;
+
+/// Where the Settings menu's "Third-party notices" points: the licenses of
+/// everything the app contains (`THIRD-PARTY-NOTICES.html`, which `cargo
+/// xtask build` puts beside the loader and `cargo xtask dist-desktop` beside
+/// the binary).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Notices {
+    /// A link (the web: the file beside the loader, as an absolute URL).
+    Url(String),
+    /// A file, shown by its path (the desktop: beside the binary).
+    File(String),
+}
+
+impl Default for Notices {
+    /// The file's name as a relative link.
+    fn default() -> Self {
+        Self::Url(NOTICES_FILE.to_owned())
+    }
+}
+
+/// The third-party notices' file name, beside the loader and the binary.
+pub const NOTICES_FILE: &str = "THIRD-PARTY-NOTICES.html";
 
 /// Where a "Save view as PNG" is.
 enum Shot {
@@ -52,13 +71,8 @@ const SWEEP_PERIOD_S: f64 = 4.0;
 /// The Mat4 Lab app: options in, lessons on screen.
 pub struct Mat4LabApp {
     options: Options,
-    /// Axis, angle and translation: shared by axis-angle, homogeneous and inverse.
-    rigid: RigidFields,
-    multiply: MultiplyLesson,
-    homogeneous: HomogeneousLesson,
-    inverse: InverseLesson,
-    basis: BasisLesson,
-    explore: ExploreLesson,
+    /// Every lesson's view, in the order of [`Lesson::ALL`].
+    views: Vec<Box<dyn LessonView>>,
     /// Whether the animation runs (starts from `options.animate`).
     playing: bool,
     /// Time into the animation, seconds.
@@ -77,6 +91,8 @@ pub struct Mat4LabApp {
     shot: Shot,
     /// The 3D view's rect in the last frame, in points.
     view_rect: Option<egui::Rect>,
+    /// Where the About part links the third-party notices.
+    notices: Notices,
 }
 
 impl Mat4LabApp {
@@ -109,10 +125,12 @@ impl Mat4LabApp {
     pub fn restart(&mut self, options: Options) {
         let on_change = self.on_change.take();
         let png_sink = self.png_sink.take();
+        let notices = std::mem::take(&mut self.notices);
         let visible = self.visible;
         *self = Self::fresh(options, self.has_gpu, Vec::new());
         self.on_change = on_change;
         self.png_sink = png_sink;
+        self.notices = notices;
         self.visible = visible;
     }
 
@@ -120,12 +138,7 @@ impl Mat4LabApp {
     /// by [`Self::new`]).
     fn fresh(options: Options, has_gpu: bool, notes: Vec<String>) -> Self {
         let mut app = Self {
-            rigid: RigidFields::default(),
-            multiply: MultiplyLesson::default(),
-            homogeneous: HomogeneousLesson::default(),
-            inverse: InverseLesson::default(),
-            basis: BasisLesson::default(),
-            explore: ExploreLesson::default(),
+            views: Lesson::ALL.into_iter().map(lessons::view_for).collect(),
             playing: options.animate,
             anim_time_s: 0.0,
             camera: OrbitCamera::default(),
@@ -138,6 +151,7 @@ impl Mat4LabApp {
             png_sink: None,
             shot: Shot::Idle,
             view_rect: None,
+            notices: Notices::default(),
             options,
         };
         app.refresh_fields();
@@ -191,6 +205,12 @@ impl Mat4LabApp {
         self.png_sink = Some(sink);
     }
 
+    /// Sets where the Settings menu's "Third-party notices" points (the
+    /// default: the file's name as a relative link).
+    pub fn set_notices(&mut self, notices: Notices) {
+        self.notices = notices;
+    }
+
     /// True while the animation runs (the app then requests frames continuously).
     pub fn is_animating(&self) -> bool {
         self.playing && animation_applies(&self.options)
@@ -208,10 +228,9 @@ impl Mat4LabApp {
     }
 
     fn refresh_fields(&mut self) {
-        self.rigid.refresh(&self.options);
-        self.multiply.refresh(&self.options);
-        self.basis.refresh(&self.options);
-        self.explore.refresh(&self.options);
+        for view in &mut self.views {
+            view.refresh(&self.options);
+        }
     }
 
     fn changed(&mut self) {
@@ -283,7 +302,7 @@ impl Mat4LabApp {
         }
     }
 
-    /// The settings menu: theme, angle unit, and saving the view.
+    /// The settings menu: theme, angle unit, saving the view, and About.
     fn settings_ui(&mut self, ui: &mut Ui) {
         ui.label(RichText::new("Theme").strong());
         let mut theme = self.options.theme;
@@ -326,6 +345,30 @@ impl Mat4LabApp {
                 crate::flash::clear(ui.ctx());
                 ui.ctx().request_repaint();
                 ui.close();
+            }
+        }
+        // After "Save view as PNG": the browser test Tabs to it with fixed counts.
+        self.about_ui(ui);
+    }
+
+    /// The About part of the Settings menu: version, license, the notices.
+    fn about_ui(&self, ui: &mut Ui) {
+        ui.separator();
+        ui.label(RichText::new("About Mat4 Lab").strong());
+        ui.label(format!("Version {}", env!("CARGO_PKG_VERSION")));
+        ui.label("License: MIT OR Apache-2.0");
+        match &self.notices {
+            Notices::Url(url) => {
+                // In a new tab: the student keeps the course page (or, in an
+                // iframe, the widget) where it was.
+                ui.add(
+                    egui::Hyperlink::from_label_and_url("Third-party notices", url)
+                        .open_in_new_tab(true),
+                );
+            }
+            Notices::File(path) => {
+                ui.label("Third-party notices:");
+                ui.label(RichText::new(path).small().weak());
             }
         }
     }
@@ -439,26 +482,17 @@ impl Mat4LabApp {
         }
     }
 
-    fn lesson_text_ui(&self, ui: &mut Ui) {
-        match self.options.lesson {
-            Lesson::Multiply => lessons::multiply::text_ui(ui),
-            Lesson::Homogeneous => lessons::homogeneous::text_ui(ui),
-            Lesson::Inverse => lessons::inverse::text_ui(ui),
-            Lesson::Basis => lessons::basis::text_ui(ui),
-            Lesson::AxisAngle => lessons::axis_angle::text_ui(ui),
-            Lesson::Explore => lessons::explore::text_ui(ui),
-        }
-    }
-
     fn controls_ui(&mut self, ui: &mut Ui) {
         let panels = self.options.panels.clone();
         if panels.contains(&Panel::Text) {
-            // Open by default when there is room; on a small embed it folds away.
-            let roomy = ui.ctx().content_rect().height() > 560.0;
+            // Open by default when there is room; on a small embed, and under
+            // the view of the narrow layout, it folds away.
+            let content = ui.ctx().content_rect();
+            let roomy = content.height() > 560.0 && !is_narrow(content.width());
             egui::CollapsingHeader::new("What to look at")
                 .id_salt(("lesson text", self.options.lesson.id()))
                 .default_open(roomy)
-                .show(ui, |ui| self.lesson_text_ui(ui));
+                .show(ui, |ui| lessons::text_ui(ui, self.options.lesson));
             ui.separator();
         }
         let shown_angle_rad = self.shown_angle_rad();
@@ -471,17 +505,35 @@ impl Mat4LabApp {
             shown_angle_rad,
             animating,
         };
-        let changed = match lesson {
-            Lesson::AxisAngle => lessons::axis_angle::ui(&mut self.rigid, ui, &mut cx),
-            Lesson::Multiply => self.multiply.ui(ui, &mut cx),
-            Lesson::Homogeneous => self.homogeneous.ui(&mut self.rigid, ui, &mut cx),
-            Lesson::Inverse => self.inverse.ui(&mut self.rigid, ui, &mut cx),
-            Lesson::Basis => self.basis.ui(ui, &mut cx),
-            Lesson::Explore => self.explore.ui(ui, &mut cx),
-        };
+        let changed = self
+            .views
+            .get_mut(lesson.index())
+            .is_some_and(|view| view.ui(ui, &mut cx));
         if changed {
             self.changed();
         }
+    }
+
+    /// The narrow layout: the 3D view at the full width on top, in a panel
+    /// the student can resize by its lower edge, and the controls scrolling
+    /// below it.
+    fn narrow_ui(&mut self, ui: &mut Ui, ctx: &egui::Context) {
+        let height = ui.available_height();
+        let params = self.scene_params(ctx);
+        egui::Panel::top("mat4lab_view_narrow")
+            .resizable(true)
+            .default_size(narrow_view_height(ui.available_width(), height))
+            .size_range(NARROW_VIEW_MIN..=(height - NARROW_PANEL_MIN).max(NARROW_VIEW_MIN))
+            .show(ui, |ui| {
+                let r = view_ui(ui, &mut self.camera, &params, self.has_gpu);
+                self.hovered_column = r.hovered_column;
+                self.view_rect = Some(r.rect);
+            });
+        egui::CentralPanel::default().show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("mat4lab_controls_narrow")
+                .show(ui, |ui| self.controls_ui(ui));
+        });
     }
 
     fn scene_params(&self, ctx: &egui::Context) -> SceneParams {
@@ -493,13 +545,10 @@ impl Mat4LabApp {
             ..SceneParams::default()
         };
         let o = &self.options;
-        match o.lesson {
-            Lesson::AxisAngle => lessons::axis_angle::scene(o, self.shown_angle_rad(), &mut params),
-            Lesson::Multiply => self.multiply.scene(o, &mut params),
-            Lesson::Homogeneous => lessons::homogeneous::scene(o, &mut params),
-            Lesson::Inverse => self.inverse.scene(o, &mut params),
-            Lesson::Basis => self.basis.scene(o, &mut params),
-            Lesson::Explore => self.explore.scene(o, &mut params),
+        if let Some(view) = self.views.get(o.lesson.index()) {
+            let moment = view.moment(o, self.shown_angle_rad());
+            params.show(&o.lesson.spec().scene(o, &moment));
+            view.adjust_scene(o, &mut params);
         }
         params
     }
@@ -529,6 +578,34 @@ fn crop_rgba(image: &egui::ColorImage, rect: egui::Rect, ppp: f32) -> Option<(u3
     Some((w, h, rgba))
 }
 
+/// Below this width (points) the panel and the 3D view no longer fit side by
+/// side: the panel needs about 240 for a 4 × 4 grid, and a view under about
+/// 300 wide cuts the model (and the ghost) at its edges. Narrower widgets put
+/// the view above the panel instead, at the full width.
+pub const NARROW_WIDTH: f32 = 560.0;
+
+/// The narrow layout's smallest 3D view height, points.
+const NARROW_VIEW_MIN: f32 = 160.0;
+
+/// The least the narrow layout leaves the panel below the view, points.
+const NARROW_PANEL_MIN: f32 = 100.0;
+
+/// Whether a widget `width` points wide takes the narrow layout.
+fn is_narrow(width: f32) -> bool {
+    width < NARROW_WIDTH
+}
+
+/// The narrow layout's first 3D view height for the space under the top bar
+/// (`width` × `height` points): 45 % of the height, so the model stays large
+/// on a phone and the panel keeps the rest, at least [`NARROW_VIEW_MIN`],
+/// and never taller than wide (a taller view only adds empty floor).
+fn narrow_view_height(width: f32, height: f32) -> f32 {
+    (height * 0.45)
+        .min(width)
+        .max(NARROW_VIEW_MIN)
+        .min((height - NARROW_PANEL_MIN).max(NARROW_VIEW_MIN))
+}
+
 /// The corner radius of the widgets (buttons, fields, sliders, menus' buttons),
 /// in points: egui's own for its frames, 4.
 const WIDGET_CORNER_RADIUS: u8 = 4;
@@ -553,7 +630,7 @@ fn round_corners_lightly(ctx: &egui::Context) {
 
 /// Whether animating makes sense for this lesson.
 fn animation_applies(options: &Options) -> bool {
-    matches!(options.lesson, Lesson::AxisAngle)
+    options.lesson.spec().animates()
 }
 
 impl eframe::App for Mat4LabApp {
@@ -578,6 +655,12 @@ impl eframe::App for Mat4LabApp {
         let show_side = panels.iter().any(|p| *p != Panel::View);
 
         egui::Panel::top("mat4lab_top").show(ui, |ui| self.top_bar_ui(ui));
+
+        if show_side && show_view && is_narrow(ui.available_width()) {
+            self.narrow_ui(ui, &ctx);
+            crate::flash::ui(ui);
+            return;
+        }
 
         if show_side {
             let width = ui.available_width();

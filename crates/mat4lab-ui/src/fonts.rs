@@ -1,7 +1,7 @@
 //! The fonts Mat4 Lab ships: subsets of DejaVu Sans and DejaVu Sans Mono that
-//! hold what the lessons write, about 100 kB in all. On the web they are the
-//! only fonts (egui's `default_fonts` is off there, issue #7), so every
-//! character the UI writes must be in them: `tests/fonts.rs` checks what every
+//! hold what the lessons write. On the web they are the only fonts (egui's
+//! `default_fonts` is off there, issue #7), so every character the UI writes
+//! must be in them: `tests/fonts.rs` checks what every
 //! lesson and menu draws and every string of the UI and core sources.
 //!
 //! - Sans, the UI's face: Latin-1, all of Greek, the superscripts and
@@ -15,9 +15,8 @@
 //!   checks that the monospace text of the lessons is in Mono itself, so
 //!   their columns line up.
 //!
-//! Trimming Sans's math operators and punctuation to these, and Mono to its
-//! formulas, saved 11.3 kB and 19.4 kB of the fonts gzipped (50.1 → 38.7 and
-//! 37.3 → 18.0 kB), both builds alike.
+//! Both are trimmed to what a lesson or a student writes, since every glyph
+//! is in every page's download.
 //!
 //! Made from Debian's fonts-dejavu-core 2.37 with fonttools, `--no-hinting
 //! --desubroutinize` and these `--unicodes` (license: fonts/LICENSE-DejaVu.txt):
@@ -48,26 +47,17 @@ const MONO: &[u8] = include_bytes!("../fonts/DejaVuSansMono-subset.ttf");
 ///
 /// Glyphs sit on whole pixels (no subpixel binning): egui would otherwise
 /// rasterize a glyph up to four times, once per quarter-pixel offset, and each
-/// widget rasterizes its own (issue #7: in a CPU profile, glyph rasterization
-/// was about a fifth of the ten-widget page's main-thread time; without the
-/// bins, a fresh widget's first frame of the six lessons took 20.1 ms instead
-/// of 24.5 in a throwaway native loop; see BENCHMARKS.md).
-/// egui notes that the bins also make text blurrier; at 1× the letters are
-/// as crisp or crisper, and the spacing of these faces stays even.
+/// widget rasterizes its own, so on a page of widgets glyph rasterization is a
+/// large part of every start. egui notes that the bins also make text blurrier;
+/// at 1× the letters are as crisp or crisper, and the spacing of these faces
+/// stays even.
 ///
 /// No hinting either. The subsets carry no TrueType instructions, so egui
 /// would run skrifa's autohinter on every glyph (and again for every size):
-/// half of each fresh widget's glyph work, and the largest single part of the
-/// nine later widgets' starts on the ten-widget page (59 of 125 ms of glyph
-/// rasterization in a CPU profile). Unhinted, a fresh set of fonts laid out
-/// 400 strings in 1.8 ms instead of 3.3 (native, release, a throwaway loop on
-/// epaint alone). On the ten-widget page (alternating cold loads) the nine
-/// later widgets took about 60 ms less on WebGPU, from the first widget's
-/// frame to the last's (medians of 4 pairs: 321 → 265 ms), and the page was
-/// all drawn 30–230 ms sooner on WebGL2 (3 pairs). Keeping
-/// DejaVu's own instructions instead was barely faster (3.0–3.1 ms against
-/// 3.3) and 27 kB gzip larger. The letters' stems are a little softer at 1×, as on macOS, which
-/// never hints; at 2× and on a projector's large text there is no difference.
+/// about half of each fresh widget's glyph work. Keeping DejaVu's own
+/// instructions instead was barely faster and adds bytes to every download.
+/// The letters' stems are a little softer at 1×, as on macOS, which never
+/// hints; at 2× and on a projector's large text there is no difference.
 pub fn font_definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::default();
     let tweak = egui::FontTweak {

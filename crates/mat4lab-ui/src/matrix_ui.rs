@@ -364,17 +364,14 @@ fn numbers_text<const R: usize, const C: usize>(
 ///
 /// Each is asked of egui's galley cache once a pass, not once per grid or label:
 /// a cache lookup hashes the whole text format, and the entries and live numbers
-/// of an animating axis-angle frame asked it for each grid's distinct characters
-/// and each live digit (by count of the code, not measured: over a hundred
-/// lookups for a dozen characters).
+/// of an animating axis-angle frame would ask it for each grid's distinct
+/// characters and each live digit: many lookups for a dozen characters.
 ///
 /// The table also keeps egui's cache from forgetting a character. egui drops a
 /// galley that a pass did not ask for, and while a lesson animates a digit often
-/// leaves every number for a frame or two and comes back: it was then shaped
-/// again, about 3 characters a frame of the animating lesson at 960 × 540
-/// (counted in a kittest harness, 60 frames). So at the start of each pass the
-/// table asks egui's cache again for every character it used in the last
-/// [`CharGalleys::KEEP_PASSES`] passes. The galleys stay egui's: when egui lays
+/// leaves every number for a frame or two and comes back: it would then be
+/// shaped again. So at the start of each pass the table asks egui's cache again
+/// for every character it used in the last [`CharGalleys::KEEP_PASSES`] passes. The galleys stay egui's: when egui lays
 /// its fonts out anew (a new atlas, another scale), that lookup lays them out
 /// anew too, and a table carried over is never used in a pass before it has been
 /// asked again.

@@ -2,35 +2,11 @@
 
 #![allow(dead_code)]
 
-use std::sync::Arc;
-
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use mat4lab_core::options::Options;
+use mat4lab_test_support::lavapipe_setup;
 use mat4lab_ui::Mat4LabApp;
-
-/// A wgpu setup that only accepts Mesa's lavapipe (llvmpipe) through Vulkan.
-///
-/// A machine without it fails the test with the install command: these tests
-/// never skip.
-pub fn lavapipe_setup() -> egui_wgpu::WgpuSetup {
-    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    setup.instance_descriptor.backends = egui_wgpu::wgpu::Backends::VULKAN;
-    setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
-        adapters
-            .iter()
-            .find(|a| a.get_info().name.contains("llvmpipe"))
-            .cloned()
-            .ok_or_else(|| {
-                let names: Vec<String> = adapters.iter().map(|a| a.get_info().name).collect();
-                format!(
-                    "no lavapipe (llvmpipe) Vulkan adapter; found {names:?}. \
-                     Install it with: apt-get install -y mesa-vulkan-drivers"
-                )
-            })
-    }));
-    egui_wgpu::WgpuSetup::CreateNew(setup)
-}
 
 /// A harness running the whole app at `size` with the given options.
 pub fn harness(options: Options, size: [f32; 2]) -> Harness<'static, Mat4LabApp> {

@@ -14,6 +14,7 @@ use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use mat4lab_core::assert_approx_eq;
 use mat4lab_core::export::{ExportFormat, export};
 use mat4lab_core::options::{AngleUnit, Theme};
+use mat4lab_test_support::copied_texts;
 use mat4lab_ui::Mat4LabApp;
 use serde_json::json;
 
@@ -48,19 +49,6 @@ fn field_text(h: &Harness<'_, Mat4LabApp>, label: &str) -> String {
         .accesskit_node()
         .value()
         .unwrap_or_default()
-}
-
-/// The texts put on the clipboard in the last frame.
-fn copied(h: &Harness<'_, Mat4LabApp>) -> Vec<String> {
-    h.output()
-        .platform_output
-        .commands
-        .iter()
-        .filter_map(|c| match c {
-            egui::OutputCommand::CopyText(t) => Some(t.clone()),
-            _ => None,
-        })
-        .collect()
 }
 
 #[test]
@@ -144,7 +132,7 @@ fn copy_menu_puts_the_matrix_on_the_clipboard_in_each_format() {
         let Ok(expected) = export(&m, format) else {
             panic!("M exports");
         };
-        assert_eq!(copied(&h), [expected], "{name}");
+        assert_eq!(copied_texts(h.output()), [expected], "{name}");
         h.run();
         h.get_by_label(&format!("Copied M as {name}"));
     }
@@ -154,7 +142,7 @@ fn copy_menu_puts_the_matrix_on_the_clipboard_in_each_format() {
     h.run();
     h.get_by_label(ExportFormat::Latex.label()).click();
     h.step();
-    let latex = copied(&h).concat();
+    let latex = copied_texts(h.output()).concat();
     assert!(latex.contains("\\begin{bmatrix}"), "{latex}");
     assert!(latex.contains("& -1.0 &"), "{latex}");
 }
@@ -168,7 +156,7 @@ fn copy_menu_can_round_to_the_shown_decimals() {
     h.get_by_label(ExportFormat::Rows.label()).click();
     h.step();
     // Every bit by default: cos 30° in full.
-    let full = copied(&h).concat();
+    let full = copied_texts(h.output()).concat();
     assert!(
         full.starts_with("0.8660254037844387 -0.49999999999999994 "),
         "{full}"
@@ -185,7 +173,7 @@ fn copy_menu_can_round_to_the_shown_decimals() {
     h.get_by_label(ExportFormat::Rows.label()).click();
     h.step();
     assert_eq!(
-        copied(&h),
+        copied_texts(h.output()),
         ["0.866 -0.5 0.0 0.0; 0.5 0.866 0.0 0.0; 0.0 0.0 1.0 0.0; 0.0 0.0 0.0 1.0"]
     );
     // The choice holds for every grid: U, 3 × 3, rounded too.
@@ -194,7 +182,10 @@ fn copy_menu_can_round_to_the_shown_decimals() {
     h.run();
     h.get_by_label(ExportFormat::Csv.label()).click();
     h.step();
-    assert_eq!(copied(&h), ["0.0,-0.5,0.0\n0.5,0.0,0.0\n0.0,0.0,0.0"]);
+    assert_eq!(
+        copied_texts(h.output()),
+        ["0.0,-0.5,0.0\n0.5,0.0,0.0\n0.0,0.0,0.0"]
+    );
 }
 
 #[test]
@@ -209,7 +200,7 @@ fn copy_menu_of_a_3x3_grid_offers_the_formats_of_any_shape() {
     h.step();
     // U of the axis z: the cross product z × ·, three rows of three (every
     // bit kept, so a zero may be written −0.0).
-    let numpy = copied(&h).concat();
+    let numpy = copied_texts(h.output()).concat();
     assert!(numpy.starts_with("# row-major"), "{numpy}");
     assert!(
         numpy.contains("    [0.0, -1.0, 0.0],\n    [1.0, 0.0, "),
@@ -235,7 +226,7 @@ fn copy_menu_of_an_editable_grid_copies_the_values_in_use() {
     h.run();
     h.get_by_label(ExportFormat::NumPy.label()).click();
     h.step();
-    let numpy = copied(&h).concat();
+    let numpy = copied_texts(h.output()).concat();
     assert!(numpy.contains("[1.0, 2.0, 3.0, 4.0],"), "{numpy}");
     // Every 4 × 4 grid has one: MN too.
     h.get_by_label("Copy MN");
@@ -319,6 +310,8 @@ fn settings_fit_the_small_embed() {
         "Degrees",
         "Radians",
         "Save view as PNG",
+        "About Mat4 Lab",
+        "Third-party notices",
     ] {
         let r = h.get_by_label(item).rect();
         assert!(
@@ -327,6 +320,46 @@ fn settings_fit_the_small_embed() {
         );
     }
     h.snapshot("settings_menu_600x400");
+}
+
+#[test]
+fn about_names_the_version_and_license_and_links_the_notices() {
+    let mut h = harness(common::still([0.0, 0.0, 1.0], "30deg"), SMALL);
+    let url = "https://school.example/mat4lab/THIRD-PARTY-NOTICES.html";
+    h.state_mut()
+        .set_notices(mat4lab_ui::Notices::Url(url.to_owned()));
+    h.run();
+    h.get_by_label("Settings ▾").click();
+    h.run();
+    h.get_by_label("About Mat4 Lab");
+    h.get_by_label(&format!("Version {}", env!("CARGO_PKG_VERSION")));
+    h.get_by_label("License: MIT OR Apache-2.0");
+    h.get_by_label("Third-party notices").click();
+    h.step();
+    let opened: Vec<(String, bool)> = h
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .filter_map(|c| match c {
+            egui::OutputCommand::OpenUrl(o) => Some((o.url.clone(), o.new_tab)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(opened, [(url.to_owned(), true)], "in a new tab");
+}
+
+#[test]
+fn about_shows_the_notices_path_where_no_browser_opens() {
+    let mut h = harness(common::still([0.0, 0.0, 1.0], "30deg"), SMALL);
+    let path = "/opt/mat4lab/THIRD-PARTY-NOTICES.html";
+    h.state_mut()
+        .set_notices(mat4lab_ui::Notices::File(path.to_owned()));
+    h.run();
+    h.get_by_label("Settings ▾").click();
+    h.run();
+    h.get_by_label("Third-party notices:");
+    h.get_by_label(path);
 }
 
 fn one_turn() -> serde_json::Value {

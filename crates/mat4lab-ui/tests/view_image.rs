@@ -17,7 +17,7 @@ use mat4lab_ui::Mat4LabApp;
 
 fn shows_the_scene_image(size: [f32; 2], pixels_per_point: f32) {
     let render_state = egui_kittest::wgpu::create_render_state(
-        common::lavapipe_setup(),
+        mat4lab_test_support::lavapipe_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
     );
     let options = common::still([1.0, 1.0, 1.0], "120deg");

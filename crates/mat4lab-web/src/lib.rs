@@ -3,7 +3,7 @@
 //! The wasm-bindgen entry of Mat4 Lab: a thin shell that starts
 //! [`mat4lab_ui::Mat4LabApp`] on a canvas with [`eframe::WebRunner`] and hands
 //! JavaScript a [`Widget`] handle (`matrix()`, `set()`, `state()`, the change
-//! listener, `destroy()`). `web/mat4lab.js` wraps these exports in the public
+//! listener, `destroy()`). The loader (`web/src/`, bundled into `mat4lab.js`) wraps these exports in the public
 //! `mount()` API and the auto-mount; authors never call this crate directly.
 //!
 //! Options come in as one JSON value (from `mount()`, or the `data-*` strings the
@@ -29,6 +29,8 @@ use serde_json::Value;
 
 #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
 mod log_once;
+#[cfg(target_arch = "wasm32")]
+mod notices_url;
 #[cfg(target_arch = "wasm32")]
 mod png_download;
 #[cfg(target_arch = "wasm32")]
@@ -188,61 +190,29 @@ fn base64url_decode(text: &str) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
-/// The checks the accessibility mirror lists for the current view: a name and
-/// its numerical residual (0 when the claim holds exactly), each computed by the
-/// core from the options, like the lesson's own checks.
+/// The checks of the accessibility mirror: `(statement, residual)` of each of
+/// the lesson's residual checks at rest (the registry's, as the UI shows them),
+/// then `("det M", determinant)` of the result. A determinant check of the
+/// lesson is left out: the mirror writes det M's value instead.
 pub fn mirror_checks(options: &Options) -> Vec<(String, f64)> {
-    use mat4lab_core::options::Lesson;
-    use mat4lab_core::{DMat4, DVec4};
+    use mat4lab_core::lessons::{Check, Moment};
     let Some(m) = options.result() else {
         return Vec::new();
     };
-    let off_identity = |x: &DMat4| {
-        let d = *x - DMat4::IDENTITY;
-        d.to_cols_array()
-            .iter()
-            .fold(0.0_f64, |a, e| a.max(e.abs()))
-    };
-    let mut out = Vec::new();
-    match options.lesson {
-        Lesson::AxisAngle => {
-            let u = options.axis.normalize_or_zero().extend(0.0);
-            out.push(("M u = u".to_owned(), (m * u - u).length()));
-            out.push(("Mᵀ M = I".to_owned(), off_identity(&(m.transpose() * m))));
-        }
-        Lesson::Homogeneous => {
-            let p = m * DVec4::W;
-            let t = options.translation.extend(1.0);
-            out.push(("T M maps the origin to t".to_owned(), (p - t).length()));
-        }
-        Lesson::Inverse => {
-            if let Some(tm) = options.world_from_model() {
-                out.push(("(TM)(TM)⁻¹ = I".to_owned(), off_identity(&(tm * m))));
-            }
-        }
-        Lesson::Basis => {
-            out.push((
-                "M u = a".to_owned(),
-                (m * options.u.extend(0.0) - options.a.extend(0.0)).length(),
-            ));
-            out.push((
-                "M v = b".to_owned(),
-                (m * options.v.extend(0.0) - options.b.extend(0.0)).length(),
-            ));
-        }
-        Lesson::Multiply => {
-            let (a, b) = (
-                mat4lab_core::from_rows(options.m),
-                mat4lab_core::from_rows(options.n),
-            );
-            let v = DVec4::from_array(options.vector);
-            out.push((
-                "(MN) v = M (N v)".to_owned(),
-                (m * v - a * (b * v)).length(),
-            ));
-        }
-        Lesson::Explore => {}
-    }
+    let mut out: Vec<(String, f64)> = options
+        .lesson
+        .spec()
+        .checks(options, &Moment::at_rest(options))
+        .into_iter()
+        .filter_map(|check| match check {
+            Check::Residual {
+                statement,
+                residual,
+                ..
+            } if !statement.starts_with("det") => Some((statement.to_owned(), residual)),
+            _ => None,
+        })
+        .collect();
     out.push(("det M".to_owned(), m.determinant()));
     out
 }

@@ -3,8 +3,8 @@
 //!
 //! The widgets of a page share one wasm instance, so a warning about the
 //! browser or the GPU comes once per widget: egui-wgpu's "Software rasterizer
-//! detected" ten times on the ten-widget page, 0.6 ms each with the developer
-//! tools attached. A course author reading the console needs it once.
+//! detected" ten times on a page of ten widgets. A course author reading the
+//! console needs it once.
 
 use std::collections::HashSet;
 

@@ -1,13 +1,11 @@
 //! One WebGPU device for all the widgets of a wasm instance.
 //!
-//! A page of ten widgets used to open ten WebGPU devices: ten adapter and device
-//! requests, and ten copies of every pipeline and buffer for the browser's GPU
-//! process to create (on the ten-widget bench page, the GPU process spent about
-//! 465 ms handling WebGPU commands with a device per widget and about 165 ms
-//! with one shared device; see BENCHMARKS.md). WebGPU lets any number of canvases
-//! draw with one device, so the widgets of an instance share one (egui-wgpu's
-//! `WgpuSetup::Existing`). A WebGL2 context belongs to its canvas, so there each
-//! widget keeps its own.
+//! With a device per widget, a page of ten widgets makes ten adapter and device
+//! requests, and the browser's GPU process creates every pipeline and buffer ten
+//! times over. WebGPU lets any number of canvases draw with one device, so the
+//! widgets of an instance share one (egui-wgpu's `WgpuSetup::Existing`) and
+//! each pipeline is created once. A WebGL2 context belongs to its canvas, so
+//! there each widget keeps its own.
 //!
 //! A lost device is lost for every widget on it: each of them is told (the loader
 //! restarts them with their states) and the next widget to start gets a new
@@ -210,11 +208,44 @@ fn take_if(generation: u32) -> Option<SharedGpu> {
     })
 }
 
+thread_local! {
+    /// The loader's device-lost listeners, by widget id (registered while the
+    /// widget runs; wgpu's lost callback must be `Send`, so it carries the id only).
+    static LOST_LISTENERS: RefCell<Vec<(u32, js_sys::Function)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Calls the loader's device-lost listener of widget `id`, if it is still registered.
+pub(crate) fn device_lost(id: u32, reason: wgpu::DeviceLostReason, message: &str) {
+    log::warn!("Mat4 Lab: the graphics device of widget {id} was lost ({reason:?}): {message}");
+    let listener = LOST_LISTENERS.with(|l| {
+        l.try_borrow()
+            .ok()
+            .and_then(|l| l.iter().find(|(i, _)| *i == id).map(|(_, f)| f.clone()))
+    });
+    if let Some(f) = listener
+        && let Err(e) = f.call1(&JsValue::NULL, &JsValue::from_str(message))
+    {
+        log::error!("Mat4 Lab: the device-lost listener threw: {e:?}");
+    }
+}
+
+/// Registers (or, with `None`, removes) the loader's device-lost listener of widget `id`.
+pub(crate) fn set_lost_listener(id: u32, listener: Option<js_sys::Function>) {
+    LOST_LISTENERS.with(|l| {
+        if let Ok(mut l) = l.try_borrow_mut() {
+            l.retain(|(i, _)| *i != id);
+            if let Some(f) = listener {
+                l.push((id, f));
+            }
+        }
+    });
+}
+
 /// The device of `generation` is lost: no new widget gets it, and every widget
 /// drawing with it is told (through its loader listener).
 fn lost(generation: u32, reason: wgpu::DeviceLostReason, message: &str) {
     drop(take_if(generation));
     for widget in users_of(generation) {
-        crate::web::device_lost(widget, reason, message);
+        device_lost(widget, reason, message);
     }
 }

@@ -9,7 +9,7 @@ use mat4lab_ui::Mat4LabApp;
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
-use crate::shared_gpu::{self, SharedGpu};
+use crate::shared_gpu::{self, SharedGpu, device_lost, set_lost_listener};
 
 thread_local! {
     /// The loader's panic listener (one per wasm instance; the inline widgets of
@@ -22,9 +22,6 @@ thread_local! {
     static CURRENT: Cell<Option<u32>> = const { Cell::new(None) };
     /// The id the next widget gets.
     static NEXT_ID: Cell<u32> = const { Cell::new(1) };
-    /// The loader's device-lost listeners, by widget id (registered while the
-    /// widget runs; wgpu's lost callback must be `Send`, so it carries the id only).
-    static LOST_LISTENERS: RefCell<Vec<(u32, js_sys::Function)>> = const { RefCell::new(Vec::new()) };
 }
 
 /// Marks widget `id` as the one running until the guard drops (then the previous one).
@@ -40,32 +37,6 @@ impl Drop for Running {
     fn drop(&mut self) {
         CURRENT.with(|c| c.set(self.0));
     }
-}
-
-/// Calls the loader's device-lost listener of widget `id`, if it is still registered.
-pub(crate) fn device_lost(id: u32, reason: eframe::wgpu::DeviceLostReason, message: &str) {
-    log::warn!("Mat4 Lab: the graphics device of widget {id} was lost ({reason:?}): {message}");
-    let listener = LOST_LISTENERS.with(|l| {
-        l.try_borrow()
-            .ok()
-            .and_then(|l| l.iter().find(|(i, _)| *i == id).map(|(_, f)| f.clone()))
-    });
-    if let Some(f) = listener
-        && let Err(e) = f.call1(&JsValue::NULL, &JsValue::from_str(message))
-    {
-        log::error!("Mat4 Lab: the device-lost listener threw: {e:?}");
-    }
-}
-
-fn set_lost_listener(id: u32, listener: Option<js_sys::Function>) {
-    LOST_LISTENERS.with(|l| {
-        if let Ok(mut l) = l.try_borrow_mut() {
-            l.retain(|(i, _)| *i != id);
-            if let Some(f) = listener {
-                l.push((id, f));
-            }
-        }
-    });
 }
 
 static INIT: std::sync::Once = std::sync::Once::new();
@@ -407,6 +378,8 @@ async fn start_with(
             app.set_on_change(Box::new(move |o: &Options| notify.notify(o)));
             // "Save view as PNG": the browser encodes and downloads it.
             app.set_png_sink(crate::png_download::sink());
+            // "Third-party notices": the file beside the loader, wherever the page is.
+            app.set_notices(crate::notices_url::notices());
             Ok(Box::new(WebApp {
                 app,
                 shared,
@@ -438,7 +411,7 @@ async fn start_with(
     })
 }
 
-/// One running widget, as returned by [`start`]. `web/mat4lab.js` wraps it in
+/// One running widget, as returned by [`start`]. The loader (`web/src/widget.ts`) wraps it in
 /// the public handle.
 #[wasm_bindgen]
 pub struct Widget {

@@ -3,7 +3,7 @@
 //! `BENCHMARKS.md` (issue #7); and the soak of issue #8: 20 animating widgets on one
 //! page for S seconds (default 300), memory after the first minute and at the end.
 //!
-//! Steps: build the site (both wasm variants) and the bare app (`bare/`), write
+//! Steps: build the site (the three wasm builds) and the bare app (`bare/`), write
 //! the benchmark pages (`bench/`), all into `target/bench-site/`, serve it, then run
 //! `tests/bench.mjs` in headless Chromium once per backend (the tests' flags:
 //! SwiftShader WebGPU, and no WebGPU so WebGL2). Each browser figure is measured
@@ -18,12 +18,32 @@ use anyhow::{Context as _, anyhow, bail};
 use serde_json::Value;
 
 use crate::build::{self, BACKENDS, BARE, PathBytes, VARIANTS};
-use crate::workspace_root;
+use crate::process::workspace_root;
 
-/// The heading of the hand-measured section of BENCHMARKS.md that reruns keep.
-const KEPT_SECTION: &str = "## Size levers";
+/// BENCHMARKS.md's title.
+const TITLE: &str = "# Benchmarks";
+/// The section headings of one run's report, in order.
+const BYTES_SECTION: &str = "## Bytes a page downloads (loader + glue JS + wasm)";
+const BROWSER_SECTION: &str = "## In the browser (min / median / max)";
+const NATIVE_SECTION: &str =
+    "## Native: egui's frame CPU time, animating (ms per frame, min / median / max)";
+const TARGETS_SECTION: &str = "## Targets (medians)";
 /// The heading of the soak's section (replaced alone by `--soak-only`).
 const SOAK_SECTION: &str = "## Soak: 20 animating widgets (issue #8)";
+/// Every heading the bench writes. BENCHMARKS.md holds the latest run and
+/// nothing else: a heading not in this list, and all that follows it, is
+/// dropped at the next run (conclusions go to docs/performance.md, which
+/// outlives the runs; the measurements behind them go in commit bodies).
+const HEADINGS: [&str; 6] = [
+    TITLE,
+    BYTES_SECTION,
+    BROWSER_SECTION,
+    NATIVE_SECTION,
+    TARGETS_SECTION,
+    SOAK_SECTION,
+];
+/// The most BENCHMARKS.md may hold (bytes): a newcomer reads it in minutes.
+const MAX_BYTES: usize = 15_000;
 /// The soak's bound: each memory figure at the end within this many percent of its value after the first minute.
 const SOAK_BOUND_PCT: f64 = 10.0;
 const USAGE: &str =
@@ -262,7 +282,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     }
     let root = workspace_root();
     // A site of its own: `cargo xtask build` or `test` run meanwhile rebuild dist/.
-    let dist = crate::target_dir().join("bench-site");
+    let dist = crate::process::target_dir().join("bench-site");
     build::build_into(&dist)?;
     build::build_app(&BARE, &dist)?;
     write_pages(&dist.join("bench"))?;
@@ -276,7 +296,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
         paths.push(p);
     }
 
-    crate::test::npm_install(&root.join("tests"))?;
+    crate::process::npm_install(&root.join("tests"))?;
     let url = crate::serve::spawn(dist)?;
     let browser = run_bench_mjs(&url, runs, soak_seconds)?;
     let native = if native {
@@ -289,7 +309,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
         serde_json::json!({ "error": "skipped (--no-native)" })
     };
     // Every run's figures, for checking a table or a verdict against them.
-    let raw = crate::target_dir().join("bench-runs.json");
+    let raw = crate::process::target_dir().join("bench-runs.json");
     let runs_json = serde_json::json!({ "browser": &browser, "native": &native });
     std::fs::write(&raw, serde_json::to_string_pretty(&runs_json)?)
         .with_context(|| format!("writing {}", raw.display()))?;
@@ -306,6 +326,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
         &old,
         soak.as_deref(),
     );
+    warn_if_too_long(&report);
     std::fs::write(&file, &report).with_context(|| format!("writing {}", file.display()))?;
     println!("\n{report}");
     println!("xtask bench: wrote {}", file.display());
@@ -344,18 +365,20 @@ fn run_bench_mjs(url: &str, runs: u32, soak_seconds: u32) -> anyhow::Result<Vec<
 }
 
 /// `--soak-only`: builds the site, runs the soak on each backend and replaces the
-/// soak's section of BENCHMARKS.md (the rest is kept as it is).
+/// soak's section of BENCHMARKS.md (the rest of the last run's report is kept;
+/// anything the bench does not write is dropped).
 fn soak_only_command(soak_seconds: u32) -> anyhow::Result<()> {
     let root = workspace_root();
-    let dist = crate::target_dir().join("bench-site");
+    let dist = crate::process::target_dir().join("bench-site");
     build::build_into(&dist)?;
-    crate::test::npm_install(&root.join("tests"))?;
+    crate::process::npm_install(&root.join("tests"))?;
     let url = crate::serve::spawn(dist)?;
     let browser = run_bench_mjs(&url, 0, soak_seconds)?;
     let section = soak_section(&browser, &soak_stamp("cargo xtask bench --soak-only"))?;
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
-    let text = splice_section(&old, SOAK_SECTION, &section, KEPT_SECTION);
+    let text = splice_section(generated_only(&old), SOAK_SECTION, &section);
+    warn_if_too_long(&text);
     std::fs::write(&file, &text).with_context(|| format!("writing {}", file.display()))?;
     println!("\n{section}");
     println!("xtask bench: wrote the soak section of {}", file.display());
@@ -388,10 +411,33 @@ fn section_range(text: &str, heading: &str) -> Option<std::ops::Range<usize>> {
     Some(at..end)
 }
 
+/// The part of `text` (BENCHMARKS.md as it was) that the bench wrote: up to the
+/// first heading not in [`HEADINGS`], such as a notes section added by hand.
+fn generated_only(text: &str) -> &str {
+    let mut at = 0;
+    for line in text.split_inclusive('\n') {
+        if line.starts_with('#') && !HEADINGS.contains(&line.trim_end()) {
+            return &text[..at];
+        }
+        at += line.len();
+    }
+    text
+}
+
+/// Says so when BENCHMARKS.md would exceed [`MAX_BYTES`] (it is still written).
+fn warn_if_too_long(text: &str) {
+    if text.len() > MAX_BYTES {
+        eprintln!(
+            "xtask bench: BENCHMARKS.md is {} bytes, over its {MAX_BYTES}: trim the report's rows",
+            text.len()
+        );
+    }
+}
+
 /// BENCHMARKS.md from this run's `report` and the file as it was (`old`): then
-/// the soak's section, this run's (`soak`) or else the last measured one, and
-/// the lever table, kept from `old` (it is measured by hand, each lever a build
-/// of its own). One blank line between sections.
+/// the soak's section, this run's (`soak`) or else the last measured one from
+/// `old`. Nothing else of `old` is kept (see [`HEADINGS`]). One blank line
+/// between sections.
 fn assemble(mut report: String, old: &str, soak: Option<&str>) -> String {
     let mut add = |section: &str| {
         report.truncate(report.trim_end().len());
@@ -399,30 +445,21 @@ fn assemble(mut report: String, old: &str, soak: Option<&str>) -> String {
         report.push_str(section.trim_end());
         report.push('\n');
     };
-    match soak {
-        Some(section) => add(section),
-        None => {
-            if let Some(range) = section_range(old, SOAK_SECTION) {
-                add(&old[range]);
-            }
-        }
-    }
-    if let Some(at) = old.find(KEPT_SECTION) {
-        add(&old[at..]);
+    let old = generated_only(old);
+    let last_soak = section_range(old, SOAK_SECTION).map(|range| &old[range]);
+    if let Some(section) = soak.or(last_soak) {
+        add(section);
     }
     report
 }
 
 /// `text` with the section that starts at `heading` (see [`section_range`])
-/// replaced by `section`; without one, `section` goes before `before` (or at the end).
-fn splice_section(text: &str, heading: &str, section: &str, before: &str) -> String {
+/// replaced by `section`; without one, `section` goes at the end.
+fn splice_section(text: &str, heading: &str, section: &str) -> String {
     if let Some(range) = section_range(text, heading) {
         return format!("{}{section}{}", &text[..range.start], &text[range.end..]);
     }
-    match text.find(before) {
-        Some(at) => format!("{}{section}\n{}", &text[..at], &text[at..]),
-        None => format!("{text}\n{section}"),
-    }
+    format!("{text}\n{section}")
 }
 
 fn soak_number(soak: &Value, key: &str) -> Option<f64> {
@@ -543,7 +580,7 @@ fn soak_section(browser: &[Value], stamp: &str) -> anyhow::Result<String> {
 /// egui's frame CPU time natively, the animating axis-angle lesson against the bare app
 /// (`crates/bare-egui/examples/frame_cpu.rs`, release profile, lavapipe).
 fn native_frame_cpu(runs: u32) -> anyhow::Result<Value> {
-    let out = Command::new(crate::cargo())
+    let out = Command::new(crate::process::cargo())
         .current_dir(workspace_root())
         .args([
             "run",
@@ -597,7 +634,7 @@ fn median(run: &Value, key: &str) -> Option<f64> {
 
 /// The ratios `a / b` run by run, as min / median / max; `None` unless both
 /// have a figure for every run. A floor that drifts from run to run cancels out
-/// here; noise of each single load does not (BENCHMARKS.md, the 04:22 run).
+/// here; noise of each single load does not (docs/performance.md).
 fn paired_ratios(run: &Value, a: &str, b: &str) -> Option<(f64, f64, f64)> {
     let (a, b) = (numbers(run, a), numbers(run, b));
     if a.len() != b.len() || b.iter().any(|&x| x <= 0.0) {
@@ -674,6 +711,15 @@ fn verdict(ok: Option<bool>) -> &'static str {
     }
 }
 
+/// A row of the targets table: target, measured, run by run, verdict.
+type Line = (&'static str, String, String, String);
+
+/// The verdict of a target that issue #30 retired: the figure stays in the
+/// table, and what it would have said is kept in brackets.
+fn retired(verdict: &str) -> String {
+    format!("retired, figure only ({verdict})")
+}
+
 /// The verdict on a ratio target (`ratio ≤ limit`) from the ratio of the
 /// medians and the median of the run-by-run ratios: "met" when both are
 /// within it, "NOT met" when neither is, "unsettled" when they disagree (then
@@ -700,7 +746,7 @@ fn report(
     let commit = head_commit();
     let dirty = command_text("git", &["status", "--porcelain", "--untracked-files=no"]);
     let date = utc_now();
-    writeln!(s, "# Benchmarks\n")?;
+    writeln!(s, "{TITLE}\n")?;
     writeln!(
         s,
         "Written by `cargo xtask bench` (issue #7); rerun it to refresh. Browser figures are \
@@ -733,7 +779,7 @@ fn report(
         }
     )?;
 
-    writeln!(s, "## Bytes a page downloads (loader + glue JS + wasm)\n")?;
+    writeln!(s, "{BYTES_SECTION}\n")?;
     writeln!(s, "| path | raw | gzip | budget (gzip) |")?;
     writeln!(s, "|---|---:|---:|---:|")?;
     for p in paths {
@@ -742,7 +788,7 @@ fn report(
     }
     writeln!(s)?;
 
-    writeln!(s, "## In the browser (min / median / max)\n")?;
+    writeln!(s, "{BROWSER_SECTION}\n")?;
     let mut header = "| figure |".to_owned();
     let mut rule = "|---|".to_owned();
     for b in browser {
@@ -849,10 +895,7 @@ fn report(
     }
     writeln!(s)?;
 
-    writeln!(
-        s,
-        "## Native: egui's frame CPU time, animating (ms per frame, min / median / max)\n"
-    )?;
+    writeln!(s, "{NATIVE_SECTION}\n")?;
     if let Some(e) = native.get("error").and_then(Value::as_str) {
         writeln!(s, "Not measured: {e}\n")?;
     } else {
@@ -879,7 +922,7 @@ fn report(
         )?;
     }
 
-    writeln!(s, "## Targets (medians)\n")?;
+    writeln!(s, "{TARGETS_SECTION}\n")?;
     writeln!(
         s,
         "\"Measured\" is the ratio of the medians. \"Run by run\" is the same \
@@ -898,10 +941,10 @@ fn report(
     let native_by_run = paired_ratios(native, "heavy_ms_per_frame", "bare_ms_per_frame");
     writeln!(
         s,
-        "| native frame CPU ≤ 1.5 × bare | native | {} | {} | {} |",
+        "| (figure) native frame CPU ≤ 1.5 × bare | native | {} | {} | {} |",
         native_ratio.map_or("n/a".to_owned(), |r| format!("{r:.2} ×")),
         run_by_run(native_by_run),
-        ratio_verdict(native_ratio, native_by_run, 1.5)
+        retired(ratio_verdict(native_ratio, native_by_run, 1.5))
     )?;
     writeln!(
         s,
@@ -928,6 +971,13 @@ fn report(
         let off = median(b, "offscreen_raf_per_s");
         let fmt =
             |x: Option<f64>, unit: &str| x.map_or("n/a".to_owned(), |x| format!("{x:.2}{unit}"));
+        // Issue #30 retired some targets: kept as figures, their verdict says so.
+        let figure = |(target, measured, by_run, verdict): Line| {
+            (target, measured, by_run, retired(&verdict))
+        };
+        let retired_on = |backend: &str, line: Line| {
+            if name == backend { figure(line) } else { line }
+        };
         // (target, measured, run by run, verdict)
         let ratio_line =
             |target: &'static str, ratio: Option<f64>, a: &str, floor: &str, limit: f64| {
@@ -936,24 +986,24 @@ fn report(
                     target,
                     fmt(ratio, " ×"),
                     run_by_run(by_run),
-                    ratio_verdict(ratio, by_run, limit),
+                    ratio_verdict(ratio, by_run, limit).to_owned(),
                 )
             };
         let lines = [
             ratio_line(
-                "first frame ≤ 1.25 × bare (demo page)",
-                first,
-                "demo_first_frame_ms",
-                "bare_first_frame_ms",
-                1.25,
-            ),
-            ratio_line(
-                "(not the issue's: first frame ≤ 1.25 × the bare app on the same page (demo page))",
+                "first frame ≤ 1.25 × the bare app on the same page (demo page)",
                 first_same_page,
                 "demo_first_frame_ms",
                 "bare_demo_first_frame_ms",
                 1.25,
             ),
+            figure(ratio_line(
+                "(figure) first frame ≤ 1.25 × bare on its own page (demo page)",
+                first,
+                "demo_first_frame_ms",
+                "bare_first_frame_ms",
+                1.25,
+            )),
             ratio_line(
                 "first frame ≤ 1.25 × bare (one-widget page)",
                 first_one,
@@ -961,38 +1011,47 @@ fn report(
                 "bare_first_frame_ms",
                 1.25,
             ),
-            ratio_line(
-                "main thread per frame ≤ 1.5 × bare (task time)",
-                frame,
-                "heavy_main_thread_ms_per_frame",
-                "bare_main_thread_ms_per_frame",
-                1.5,
+            retired_on(
+                "webgpu",
+                ratio_line(
+                    "main thread per frame ≤ 1.5 × bare (task time)",
+                    frame,
+                    "heavy_main_thread_ms_per_frame",
+                    "bare_main_thread_ms_per_frame",
+                    1.5,
+                ),
             ),
-            ratio_line(
-                "main thread per frame ≤ 1.5 × bare (CPU time)",
-                frame_cpu,
-                "heavy_main_thread_cpu_ms_per_frame",
-                "bare_main_thread_cpu_ms_per_frame",
-                1.5,
+            retired_on(
+                "webgpu",
+                ratio_line(
+                    "main thread per frame ≤ 1.5 × bare (CPU time)",
+                    frame_cpu,
+                    "heavy_main_thread_cpu_ms_per_frame",
+                    "bare_main_thread_cpu_ms_per_frame",
+                    1.5,
+                ),
             ),
             (
                 "zero frames requested by an idle widget",
                 fmt(idle, " /s"),
                 String::new(),
-                verdict(idle.map(|x| x == 0.0)),
+                verdict(idle.map(|x| x == 0.0)).to_owned(),
             ),
             (
                 "zero frames requested by an off-screen widget",
                 fmt(off, " /s"),
                 String::new(),
-                verdict(off.map(|x| x == 0.0)),
+                verdict(off.map(|x| x == 0.0)).to_owned(),
             ),
-            ratio_line(
-                "ten-widget page ready ≤ 2 × one widget",
-                ten,
-                "ten_all_drawn_ms",
-                "one_first_frame_ms",
-                2.0,
+            retired_on(
+                "webgl2",
+                ratio_line(
+                    "ten-widget page ready ≤ 2 × one widget",
+                    ten,
+                    "ten_all_drawn_ms",
+                    "one_first_frame_ms",
+                    2.0,
+                ),
             ),
         ];
         for (target, measured, by_run, verdict) in lines {
@@ -1097,46 +1156,156 @@ mod tests {
 
     #[test]
     fn assemble_keeps_one_blank_line_between_sections() {
-        let old = format!("# B\n\nold run\n\n{SOAK_SECTION}\nold soak\n\n{KEPT_SECTION}\nlevers\n");
+        let old = format!("{TITLE}\n\nold run\n\n{SOAK_SECTION}\nold soak\n");
         // A measured soak (its section ends with a blank line) replaces the old one.
         assert_eq!(
             assemble(
-                "# B\n\nnew run\n".to_owned(),
+                format!("{TITLE}\n\nnew run\n"),
                 &old,
                 Some(&format!("{SOAK_SECTION}\nnew soak\n\n"))
             ),
-            format!("# B\n\nnew run\n\n{SOAK_SECTION}\nnew soak\n\n{KEPT_SECTION}\nlevers\n")
+            format!("{TITLE}\n\nnew run\n\n{SOAK_SECTION}\nnew soak\n")
         );
         // Without one, the old soak stays; rerunning changes nothing.
-        let once = assemble("# B\n\nnew run\n\n".to_owned(), &old, None);
+        let once = assemble(format!("{TITLE}\n\nnew run\n\n"), &old, None);
         assert_eq!(
             once,
-            format!("# B\n\nnew run\n\n{SOAK_SECTION}\nold soak\n\n{KEPT_SECTION}\nlevers\n")
+            format!("{TITLE}\n\nnew run\n\n{SOAK_SECTION}\nold soak\n")
         );
-        assert_eq!(assemble("# B\n\nnew run\n".to_owned(), &once, None), once);
+        assert_eq!(assemble(format!("{TITLE}\n\nnew run\n"), &once, None), once);
         // A first run: no file yet.
-        assert_eq!(assemble("# B\n".to_owned(), "", None), "# B\n");
+        assert_eq!(
+            assemble(format!("{TITLE}\n"), "", None),
+            format!("{TITLE}\n")
+        );
+    }
+
+    /// A BENCHMARKS.md as it used to grow: the last report, its soak, notes
+    /// under the soak, then a table kept by hand and dated notes.
+    fn old_file_with_notes() -> String {
+        format!(
+            "{TITLE}\n\nold run\n\n{TARGETS_SECTION}\n\n| old | table |\n\n\
+             {SOAK_SECTION}\n\nold soak\n\n### Notes on the soak\n\nkept forever\n\n\
+             ## Size levers\n\n| lever | saved |\n\n\
+             ### Notes on the 01:10 run (2026-12-22)\n\nnotes\n"
+        )
+    }
+
+    #[test]
+    fn a_rerun_keeps_nothing_the_bench_did_not_write() {
+        let old = old_file_with_notes();
+        assert_eq!(
+            assemble(format!("{TITLE}\n\nnew run\n"), &old, None),
+            format!("{TITLE}\n\nnew run\n\n{SOAK_SECTION}\n\nold soak\n"),
+            "the last soak stays; the notes and the table kept by hand go"
+        );
+        // --soak-only: the last report stays, the notes go.
+        let soak_only = splice_section(
+            generated_only(&old),
+            SOAK_SECTION,
+            &format!("{SOAK_SECTION}\n\nnew soak\n\n"),
+        );
+        assert_eq!(
+            soak_only,
+            format!(
+                "{TITLE}\n\nold run\n\n{TARGETS_SECTION}\n\n| old | table |\n\n\
+                 {SOAK_SECTION}\n\nnew soak\n\n"
+            )
+        );
+        assert_eq!(generated_only("# Notes\nx\n"), "");
+    }
+
+    #[test]
+    fn a_realistic_run_fits_in_15_kb_with_only_generated_headings() -> anyhow::Result<()> {
+        // Every figure the report reads, 9 runs each, for both backends.
+        let keys = [
+            "demo_first_frame_ms",
+            "one_first_frame_ms",
+            "bare_first_frame_ms",
+            "bare_demo_first_frame_ms",
+            "heavy_main_thread_ms_per_frame",
+            "heavy_main_thread_cpu_ms_per_frame",
+            "heavy_fps",
+            "bare_main_thread_ms_per_frame",
+            "bare_main_thread_cpu_ms_per_frame",
+            "bare_fps",
+            "idle_raf_per_s",
+            "offscreen_raf_per_s",
+            "ten_all_drawn_ms",
+            "ten_js_heap_bytes",
+            "ten_wasm_memory_bytes",
+            "ten_widgets",
+            "ten_gpu_main_busy_ms",
+        ];
+        let runs =
+            |base: f64| -> Value { (0..9).map(|i| base * (1.0 + f64::from(i) / 7.0)).collect() };
+        let soak = serde_json::json!({
+            "widgets": 20, "seconds": 300, "first_at_s": 60,
+            "js_heap_first_bytes": 2.73e6, "js_heap_end_bytes": 2.72e6, "js_heap_change_pct": -0.1,
+            "wasm_first_bytes": 27.6e6, "wasm_end_bytes": 27.6e6, "wasm_change_pct": 0.0,
+            "answered_matrix": 20, "drew_after_first_sample": 16, "paused": 4,
+            "restarts": 0, "frames_per_widget": 879,
+        });
+        let browser: Vec<Value> = ["webgpu", "webgl2"]
+            .iter()
+            .map(|backend| {
+                let mut run = serde_json::Map::new();
+                run.insert("backend".to_owned(), Value::from(*backend));
+                for (base, key) in (1_u32..).zip(keys) {
+                    run.insert(key.to_owned(), runs(1234.5678 * f64::from(base)));
+                }
+                run.insert("soak".to_owned(), soak.clone());
+                Value::Object(run)
+            })
+            .collect();
+        let native = serde_json::json!({
+            "frames_per_run": 300,
+            "heavy_ms_per_frame": runs(0.338),
+            "bare_ms_per_frame": runs(0.034),
+        });
+        let path = |name: &str, raw: u64, gzip: u64, budget: Option<u64>| PathBytes {
+            name: name.to_owned(),
+            backend: "webgpu",
+            budget,
+            files: Vec::new(),
+            raw,
+            gzip,
+        };
+        let paths = [
+            path("webgpu", 3_341_826, 1_172_109, Some(1_250_000)),
+            path("webgl2", 5_018_187, 1_768_500, Some(1_850_000)),
+            path("webgl2_nosimd", 7_041_084, 2_024_968, Some(2_100_000)),
+            path("bare webgpu", 2_743_866, 928_442, None),
+            path("bare webgl2", 4_490_668, 1_548_830, None),
+            path("bare webgl2_nosimd", 6_492_006, 1_801_359, None),
+        ];
+        let soak = soak_section(&browser, "2026-12-20 13:44 UTC, commit 2c8447f, by `x`")?;
+        let text = assemble(
+            report(9, &paths, &browser, &native)?,
+            &old_file_with_notes(),
+            Some(&soak),
+        );
+        assert!(
+            text.len() <= MAX_BYTES,
+            "{} bytes, over {MAX_BYTES}",
+            text.len()
+        );
+        let headings: Vec<&str> = text.lines().filter(|l| l.starts_with('#')).collect();
+        assert_eq!(headings, HEADINGS, "{text}");
+        assert!(!text.contains("kept forever") && !text.contains("Size levers"));
+        Ok(())
     }
 
     #[test]
     fn splice_replaces_only_its_section() {
-        let text = "# B\n\n## A\nx\n\n## Soak\nold\n\n## Size levers\nkept\n";
+        let text = "# B\n\n## A\nx\n\n## Soak\nold\n\n## C\nkept\n";
         assert_eq!(
-            splice_section(text, "## Soak", "## Soak\nnew\n\n", "## Size levers"),
-            "# B\n\n## A\nx\n\n## Soak\nnew\n\n## Size levers\nkept\n"
+            splice_section(text, "## Soak", "## Soak\nnew\n\n"),
+            "# B\n\n## A\nx\n\n## Soak\nnew\n\n## C\nkept\n"
         );
-        // Without one: before the kept section, or at the end.
+        // Without one: at the end.
         assert_eq!(
-            splice_section(
-                "# B\n## Size levers\nk\n",
-                "## Soak",
-                "## Soak\nn\n",
-                "## Size levers"
-            ),
-            "# B\n## Soak\nn\n\n## Size levers\nk\n"
-        );
-        assert_eq!(
-            splice_section("# B\n", "## Soak", "## Soak\n", "## Size levers"),
+            splice_section("# B\n", "## Soak", "## Soak\n"),
             "# B\n\n## Soak\n"
         );
     }
@@ -1158,7 +1327,7 @@ mod tests {
             "the limit is within"
         );
         assert_eq!(ratio_verdict(Some(1.3), runs(1.4), 1.25), "NOT met");
-        // The 09:08 run's WebGPU frame: 1.48 × on the medians, 1.73 × run by run.
+        // A frame at 1.48 × on the medians but 1.73 × run by run: noise decides.
         assert_eq!(ratio_verdict(Some(1.48), runs(1.73), 1.5), "unsettled");
         assert_eq!(ratio_verdict(Some(1.6), runs(1.4), 1.5), "unsettled");
         assert_eq!(

@@ -1,12 +1,12 @@
-//! `cargo xtask build`: two wasm builds (one per browser graphics API), their
-//! bindings, and the static site in `dist/`.
+//! `cargo xtask build`: the loader (see [`crate::loader`]), three wasm builds,
+//! their bindings, and the static site in `dist/`.
 //!
 //! The widget ships as wasm files with the same features: a lean one with only
 //! wgpu's WebGPU backend, and one with only its WebGL2 backend (wgpu-core, naga
 //! and glow: about twice the bytes), both with wasm SIMD, and that WebGL2 one
-//! again without SIMD (see [`VARIANTS`]). `web/mat4lab.js` checks wasm SIMD and
-//! asks the browser for a WebGPU adapter once per page, and fetches only the
-//! file it needs.
+//! again without SIMD (see [`VARIANTS`]). The loader (`web/src/build.ts`)
+//! checks wasm SIMD and asks the browser for a WebGPU adapter once per page,
+//! and fetches only the file it needs.
 //!
 //! A page downloads the loader, one glue module and one wasm: [`page_bytes`]
 //! adds them up per path and [`check_budgets`] holds them to [`BUDGETS`].
@@ -18,7 +18,7 @@ use std::time::Instant;
 
 use anyhow::{Context as _, bail};
 
-use crate::{cargo, target_dir, workspace_root};
+use crate::process::{cargo, target_dir, workspace_root};
 
 const WASM_TARGET: &str = "wasm32-unknown-unknown";
 const PROFILE: &str = "wasm-release";
@@ -105,14 +105,19 @@ pub const BARE: WasmApp = WasmApp {
     web_dir: Some("crates/bare-egui/web"),
 };
 
-/// Gzip byte budgets per graphics backend (wasm + JS a page downloads), from
-/// issue #7: what a class on school Wi-Fi can fetch for ten widgets without
-/// waiting. Every build of a backend is held to it (both WebGL2 builds).
-pub const BUDGETS: [(&str, u64); 2] = [("webgpu", 1_200_000), ("webgl2", 2_200_000)];
+/// Gzip byte budgets per build (wasm + JS a page downloads), from issue #7
+/// (what a class on school Wi-Fi can fetch for ten widgets without waiting),
+/// as issue #30 set them: what each build needs plus room for the coming
+/// features, which report the bytes they add.
+pub const BUDGETS: [(&str, u64); 3] = [
+    ("webgpu", 1_250_000),
+    ("webgl2", 1_850_000),
+    ("webgl2_nosimd", 2_100_000),
+];
 
-/// The budget of `backend`'s builds, if it has one.
-fn budget_of(backend: &str) -> Option<u64> {
-    BUDGETS.iter().find(|(b, _)| *b == backend).map(|&(_, b)| b)
+/// The budget of the build named `name`, if it has one.
+fn budget_of(name: &str) -> Option<u64> {
+    BUDGETS.iter().find(|(b, _)| *b == name).map(|&(_, b)| b)
 }
 
 /// One file of the built site and its sizes.
@@ -133,7 +138,7 @@ pub struct PathBytes {
     pub name: String,
     /// Its graphics backend (`"webgpu"` or `"webgl2"`).
     pub backend: &'static str,
-    /// The gzip budget it is held to (its backend's, see [`BUDGETS`]); `None`: none.
+    /// The gzip budget it is held to (its build's, see [`BUDGETS`]); `None`: none.
     pub budget: Option<u64>,
     /// The files counted (relative to `dist/`).
     pub files: Vec<String>,
@@ -157,12 +162,16 @@ pub fn build_into(dist: &Path) -> anyhow::Result<Vec<FileSize>> {
         std::fs::remove_dir_all(&dist).with_context(|| format!("removing {}", dist.display()))?;
     }
     std::fs::create_dir_all(&dist)?;
+    // The licenses, and the notices the Settings menu links to (beside the
+    // loader). First: a license outside the allow-list fails in seconds (the
+    // notices are cached on their inputs, so an unchanged tree takes no time).
+    crate::notices::ship(&dist)?;
+    // The loader next: a type error shows in seconds, not after the wasm builds.
+    crate::loader::build(&root, &dist)?;
     build_app(&MAT4LAB, &dist)?;
-    copy_dir(&root.join("web"), &dist)?;
+    copy_dir(&root.join("web"), &dist, &[crate::loader::SOURCES])?;
     std::fs::copy(root.join("index.html"), dist.join("index.html"))
         .context("copying index.html")?;
-    // The loader is what every page fetches first; web/ keeps the readable source.
-    minify_js(&dist.join("mat4lab.js"))?;
 
     let sizes = sizes(&dist)?;
     print_sizes(&sizes);
@@ -206,7 +215,7 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
         minify_js(&out_dir.join(format!("{name}.js")))?;
     }
     if let Some(web) = app.web_dir {
-        copy_dir(&workspace_root().join(web), &out_dir)?;
+        copy_dir(&workspace_root().join(web), &out_dir, &[])?;
     }
     Ok(())
 }
@@ -250,7 +259,7 @@ fn compile(app: &WasmApp, variant: Variant) -> anyhow::Result<PathBuf> {
         command.env("RUSTFLAGS", flags.join(" "));
     }
     println!("xtask build: cargo {}", args.join(" "));
-    crate::test::compile_step(&mut command).with_context(|| {
+    crate::process::compile_step(&mut command).with_context(|| {
         format!(
             "cargo build of {} ({}) for {WASM_TARGET}",
             app.package, variant.name
@@ -268,21 +277,6 @@ fn compile(app: &WasmApp, variant: Variant) -> anyhow::Result<PathBuf> {
     Ok(kept)
 }
 
-/// The build tools' npm folder (binaryen's wasm-opt, terser), installed on first use.
-fn npm_tools() -> anyhow::Result<PathBuf> {
-    let dir = workspace_root().join("crates/xtask/npm");
-    let bin = dir.join("node_modules/.bin");
-    if !(bin.join("wasm-opt").exists() && bin.join("terser").exists()) {
-        println!(
-            "xtask build: npm ci in {} (wasm-opt, terser)",
-            dir.display()
-        );
-        crate::test::npm_install(&dir)
-            .context("installing the build tools (needs node and npm, and the npm registry)")?;
-    }
-    Ok(bin)
-}
-
 /// `wasm-opt -O1` (binaryen 132) in place. -O1 is the level that pays here:
 /// -Os and -Oz take minutes on two cores and come out larger once gzipped
 /// (measured: BENCHMARKS.md, size levers).
@@ -290,7 +284,7 @@ fn optimize_wasm(wasm: &Path) -> anyhow::Result<()> {
     let started = Instant::now();
     let before = std::fs::metadata(wasm)?.len();
     let optimized = wasm.with_extension("opt.wasm");
-    let status = Command::new(npm_tools()?.join("wasm-opt"))
+    let status = Command::new(crate::process::npm_tools()?.join("wasm-opt"))
         .arg("-O1")
         // The features rustc's wasm32 target emits (and SIMD for the WebGPU build).
         .args([
@@ -320,22 +314,29 @@ fn optimize_wasm(wasm: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Minifies an ES module in place with terser (compress + mangle).
+/// Minifies an ES module (wasm-bindgen's glue) in place with esbuild, as the
+/// loader is: no bundling, no syntax lowered.
 fn minify_js(js: &Path) -> anyhow::Result<()> {
     let before = std::fs::metadata(js)
         .with_context(|| format!("reading {}", js.display()))?
         .len();
-    let status = Command::new(npm_tools()?.join("terser"))
+    let status = Command::new(crate::process::npm_tools()?.join("esbuild"))
         .arg(js)
-        .args(["--module", "--compress", "--mangle", "--output"])
-        .arg(js)
+        .args([
+            "--minify",
+            "--format=esm",
+            "--charset=utf8",
+            "--log-level=warning",
+        ])
+        .arg("--allow-overwrite")
+        .arg(format!("--outfile={}", js.display()))
         .status()
-        .context("running terser")?;
+        .context("running esbuild")?;
     if !status.success() {
-        bail!("terser failed on {} ({status})", js.display());
+        bail!("esbuild failed on {} ({status})", js.display());
     }
     println!(
-        "xtask build: terser {}: {before} -> {} B",
+        "xtask build: esbuild --minify {}: {before} -> {} B",
         js.display(),
         std::fs::metadata(js)?.len()
     );
@@ -375,14 +376,21 @@ fn ensure_wasm_target() -> anyhow::Result<()> {
     }
 }
 
-/// Copies the files of `from` (recursively) into `to`.
-fn copy_dir(from: &Path, to: &Path) -> anyhow::Result<()> {
+/// Copies the files of `from` (recursively) into `to`, but for the folders
+/// `skip` (relative to the workspace root: sources that the build compiles).
+fn copy_dir(from: &Path, to: &Path, skip: &[&str]) -> anyhow::Result<()> {
     for entry in std::fs::read_dir(from).with_context(|| format!("reading {}", from.display()))? {
         let entry = entry?;
         let target = to.join(entry.file_name());
         if entry.file_type()?.is_dir() {
+            if skip
+                .iter()
+                .any(|s| entry.path() == workspace_root().join(s))
+            {
+                continue;
+            }
             std::fs::create_dir_all(&target)?;
-            copy_dir(&entry.path(), &target)?;
+            copy_dir(&entry.path(), &target, skip)?;
         } else {
             std::fs::copy(entry.path(), &target)
                 .with_context(|| format!("copying {}", entry.path().display()))?;
@@ -477,7 +485,7 @@ pub fn path_bytes(
     Ok(PathBytes {
         name: variant.name.to_owned(),
         backend: variant.backend,
-        budget: budget_of(variant.backend),
+        budget: budget_of(variant.name),
         files,
         raw,
         gzip,
@@ -485,14 +493,11 @@ pub fn path_bytes(
 }
 
 /// Checks every path against its budget; the error lists each one over budget.
-/// Every backend of [`BUDGETS`] must have a path.
+/// Every build of [`BUDGETS`] must have a path.
 pub fn check_budgets(paths: &[PathBytes]) -> anyhow::Result<String> {
-    for (backend, _) in BUDGETS {
-        if !paths
-            .iter()
-            .any(|p| p.backend == backend && p.budget.is_some())
-        {
-            bail!("no {backend} path was measured");
+    for (name, _) in BUDGETS {
+        if !paths.iter().any(|p| p.name == name && p.budget.is_some()) {
+            bail!("no {name} path was measured");
         }
     }
     let mut notes = Vec::new();
@@ -554,15 +559,15 @@ mod tests {
             size("mat4lab_web_webgpu.js", 20_000),
             size("mat4lab_web_webgpu_bg.wasm", 1_000_000),
             size("mat4lab_web_webgl2.js", 25_000),
-            size("mat4lab_web_webgl2_bg.wasm", 2_000_000),
+            size("mat4lab_web_webgl2_bg.wasm", 1_800_000),
             size("mat4lab_web_webgl2_nosimd.js", 25_000),
-            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_100_000),
+            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_000_000),
             size("demo.js", 500),
         ];
         let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(paths[0].gzip, 1_023_000);
-        assert_eq!(paths[1].gzip, 2_028_000);
-        assert_eq!(paths[2].gzip, 2_128_000);
+        assert_eq!(paths[1].gzip, 1_828_000);
+        assert_eq!(paths[2].gzip, 2_028_000);
         assert!(check_budgets(&paths).is_ok());
     }
 
@@ -571,11 +576,11 @@ mod tests {
         let sizes = [
             size("mat4lab.js", 3_000),
             size("mat4lab_web_webgpu.js", 20_000),
-            size("mat4lab_web_webgpu_bg.wasm", 1_200_000),
+            size("mat4lab_web_webgpu_bg.wasm", 1_250_000),
             size("mat4lab_web_webgl2.js", 25_000),
-            size("mat4lab_web_webgl2_bg.wasm", 2_000_000),
+            size("mat4lab_web_webgl2_bg.wasm", 1_800_000),
             size("mat4lab_web_webgl2_nosimd.js", 25_000),
-            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_200_000),
+            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_100_000),
         ];
         let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
         let err = check_budgets(&paths).err().map(|e| e.to_string());
@@ -583,17 +588,19 @@ mod tests {
             err.as_deref().is_some_and(|e| e.contains("webgpu")
                 && e.contains("over by 23000 B")
                 && e.contains("webgl2_nosimd")
-                && e.contains("over by 28000 B")),
+                && e.contains("over by 28000 B")
+                && !e.contains("webgl2: ")),
             "{err:?}"
         );
     }
 
     #[test]
-    fn every_build_has_its_backends_budget() {
+    fn every_build_has_its_budget() {
         let budgeted: Vec<&str> = BUDGETS.iter().map(|(b, _)| *b).collect();
-        assert_eq!(budgeted, BACKENDS);
+        let builds: Vec<&str> = VARIANTS.iter().map(|v| v.name).collect();
+        assert_eq!(budgeted, builds);
         for v in VARIANTS {
-            assert!(budget_of(v.backend).is_some(), "{} has no budget", v.name);
+            assert!(budget_of(v.name).is_some(), "{} has no budget", v.name);
         }
     }
 

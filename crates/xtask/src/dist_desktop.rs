@@ -2,7 +2,8 @@
 //! another Linux machine.
 //!
 //! Builds `mat4lab-desktop` with the release profile (fat LTO, one codegen unit),
-//! strips it, and copies it to `dist-desktop/` with a README. The binary links
+//! strips it, and copies it to `dist-desktop/` with a README, the licenses and
+//! the third-party notices (which the Settings menu names). The binary links
 //! only libc, libm and libgcc_s; Vulkan, X11 and Wayland are opened at run time,
 //! so any desktop Linux with a GPU driver (or Mesa's lavapipe) runs it.
 
@@ -10,7 +11,7 @@ use std::process::{Command, ExitCode};
 
 use anyhow::{Context as _, bail};
 
-use crate::{cargo, target_dir, workspace_root};
+use crate::process::{cargo, target_dir, workspace_root};
 
 /// Builds, strips and copies the desktop binary into `dist-desktop/`.
 pub fn dist_desktop() -> anyhow::Result<ExitCode> {
@@ -42,9 +43,12 @@ pub fn dist_desktop() -> anyhow::Result<ExitCode> {
          lavapipe works: apt-get install mesa-vulkan-drivers) and run it:\n\n    \
          ./mat4lab-desktop --lesson axis-angle --axis 0,0,1 --angle 30deg\n\n\
          ./mat4lab-desktop --help lists every option, --screenshot out.png renders\n\
-         a figure without opening a window.\n",
+         a figure without opening a window.\n\n\
+         Mat4 Lab is licensed under MIT OR Apache-2.0 (LICENSE-MIT, LICENSE-APACHE);\n\
+         THIRD-PARTY-NOTICES.html lists the libraries and fonts inside it and their licenses.\n",
     )
     .context("writing dist-desktop/README.txt")?;
+    crate::notices::ship(&out_dir)?;
     let bytes = std::fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
     println!("wrote {} ({bytes} bytes)", out.display());
     Ok(ExitCode::SUCCESS)

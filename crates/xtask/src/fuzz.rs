@@ -57,9 +57,9 @@ pub fn fuzz_command(args: &[String]) -> anyhow::Result<ExitCode> {
     let mut failed = Vec::new();
     for (what, args) in RUNS {
         println!("fuzz: {what}");
-        let mut command = Command::new(crate::cargo());
+        let mut command = Command::new(crate::process::cargo());
         command
-            .current_dir(crate::workspace_root())
+            .current_dir(crate::process::workspace_root())
             .args(args.iter().copied())
             .args(["--", "--nocapture"])
             .env("MAT4LAB_FUZZ_CASES", cases.to_string())

@@ -29,7 +29,7 @@ pub fn serve_command(args: &[String]) -> anyhow::Result<()> {
             .with_context(|| format!("--port expects a number from 0 to 65535, got '{value}'"))?;
     }
     crate::build::build()?;
-    let dist = crate::workspace_root().join("dist");
+    let dist = crate::process::workspace_root().join("dist");
     let server = bind(port)?;
     println!(
         "Serving {} on {}  (Ctrl-C to stop)",

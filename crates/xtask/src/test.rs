@@ -4,13 +4,15 @@
 //! so one run shows everything that is wrong. Steps that need an earlier one
 //! (the browser tests need the build) are counted as failed when it failed.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, ExitCode};
 use std::time::Instant;
 
-use anyhow::{Context as _, bail};
+use anyhow::bail;
 
-use crate::{cargo, workspace_root};
+use crate::process::{
+    cargo, cmd, compile_step, is_root, npm_install, retried_notes, workspace_root,
+};
 
 /// The Debian packages the tests need, and how each is detected.
 const SYSTEM_PACKAGES: [(&str, &str); 3] = [
@@ -61,6 +63,19 @@ pub fn test() -> anyhow::Result<ExitCode> {
 
     let have_system = run("system packages", &mut system_packages);
     let have_npm = run("npm ci (tests/)", &mut || npm_install(&root.join("tests")));
+    // Needs only node and the npm build tools: before the slow steps.
+    run("loader unit tests (node:test)", &mut || {
+        crate::loader::unit_tests(&root)
+    });
+    // Issue #31: every crate of the shipped wasm and desktop binary is under a
+    // license of about.toml's allow-list (cargo-about, installed on first use:
+    // a one-time compile of 3 to 4 minutes; then about 40 s, or none when
+    // Cargo.lock and the manifests are unchanged). Before the native tests,
+    // whose xtask test of a narrowed list needs the tool.
+    run(
+        "license allow-list (cargo-about)",
+        &mut crate::notices::check,
+    );
     run("cargo fmt --check", &mut || {
         cmd(Command::new(cargo())
             .current_dir(&root)
@@ -164,140 +179,6 @@ pub fn test() -> anyhow::Result<ExitCode> {
     })
 }
 
-/// Notes of compile steps that failed once and passed on the second try, for
-/// the summary: a pass that needed a retry is shown, not hidden.
-static RETRIED: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
-
-/// Runs a compile (a cargo build, check or clippy) with inherited output; if it
-/// fails, runs it once more with cargo's output kept, so that a failure of the
-/// machine (a full disk, a killed rustc: CI once failed in a dependency that
-/// compiles everywhere else) is told from a compile error. The second attempt
-/// recompiles only what failed. An error names the failing command, the first
-/// error lines cargo printed and the free disk space; a pass on the second try
-/// is noted in the summary with the first try's status.
-pub(crate) fn compile_step(command: &mut Command) -> anyhow::Result<String> {
-    let what = describe(command);
-    let status = command
-        .status()
-        .with_context(|| format!("starting {what}"))?;
-    if status.success() {
-        return Ok(String::new());
-    }
-    let free = free_space();
-    println!("xtask: {what} {status}; once more, with its output kept ({free})");
-    let output = command
-        .output()
-        .with_context(|| format!("starting {what}"))?;
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    print!("{}", String::from_utf8_lossy(&output.stdout));
-    eprint!("{stderr}");
-    if output.status.success() {
-        let note = format!("{what} failed once ({status}, {free}), passed on the second try");
-        println!("xtask: {note}");
-        if let Ok(mut retried) = RETRIED.lock() {
-            retried.push(note.clone());
-        }
-        return Ok(note);
-    }
-    bail!(
-        "{what} {} twice ({free}); cargo's errors: {}",
-        output.status,
-        first_errors(&stderr)
-    );
-}
-
-/// The summary's notes of compile steps that passed on the second try.
-fn retried_notes() -> Vec<String> {
-    RETRIED.lock().map(|r| r.clone()).unwrap_or_default()
-}
-
-/// `` `cargo build -p …` ``: the program's file name and the arguments.
-fn describe(command: &Command) -> String {
-    let program = command.get_program().to_string_lossy().into_owned();
-    let name = Path::new(&program)
-        .file_name()
-        .map_or(program.clone(), |n| n.to_string_lossy().into_owned());
-    let args: Vec<String> = command
-        .get_args()
-        .map(|a| a.to_string_lossy().into_owned())
-        .collect();
-    format!("`{name} {}`", args.join(" "))
-}
-
-/// The lines of a compiler's output that say what failed: each `error` line and
-/// the `-->` line after it, at most 8, joined with " | ".
-fn first_errors(stderr: &str) -> String {
-    let mut picked: Vec<&str> = Vec::new();
-    let mut after_error = false;
-    for line in stderr.lines() {
-        let trimmed = line.trim();
-        if trimmed.starts_with("error") {
-            picked.push(trimmed);
-            after_error = true;
-        } else if after_error && trimmed.starts_with("-->") {
-            picked.push(trimmed);
-            after_error = false;
-        }
-        if picked.len() >= 8 {
-            break;
-        }
-    }
-    if picked.is_empty() {
-        "none printed (see the output above)".to_owned()
-    } else {
-        picked.join(" | ")
-    }
-}
-
-/// The free space of the disk the target dir is on, as `df` reports it.
-fn free_space() -> String {
-    let target = crate::target_dir();
-    let dir = if target.exists() {
-        target
-    } else {
-        workspace_root()
-    };
-    Command::new("df")
-        .args(["-Pk"])
-        .arg(&dir)
-        .output()
-        .ok()
-        .and_then(|o| {
-            let text = String::from_utf8_lossy(&o.stdout).into_owned();
-            // POSIX format: the second line's fourth field is the free KiB.
-            let kib: u64 = text
-                .lines()
-                .nth(1)?
-                .split_whitespace()
-                .nth(3)?
-                .parse()
-                .ok()?;
-            Some(format!(
-                "{:.1} GiB free on the target dir's disk",
-                kib as f64 / 1024.0 / 1024.0
-            ))
-        })
-        .unwrap_or_else(|| "free disk space unknown".to_owned())
-}
-
-/// Runs a command with inherited output; an error if it fails.
-fn cmd(command: &mut Command) -> anyhow::Result<String> {
-    let status = command
-        .status()
-        .with_context(|| format!("starting {}", describe(command)))?;
-    if !status.success() {
-        bail!("{} {status} (output above)", describe(command));
-    }
-    Ok(String::new())
-}
-
-fn is_root() -> bool {
-    Command::new("id")
-        .arg("-u")
-        .output()
-        .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
-}
-
 /// Checks the Debian packages; installs the missing ones when running as root.
 fn system_packages() -> anyhow::Result<String> {
     let missing: Vec<&str> = SYSTEM_PACKAGES
@@ -324,37 +205,10 @@ fn system_packages() -> anyhow::Result<String> {
     Ok(format!("installed {list}"))
 }
 
-/// `npm ci` (or `npm install` when there is no lock file yet) in `tests/`.
-pub(crate) fn npm_install(dir: &Path) -> anyhow::Result<String> {
-    let lock = dir.join("package-lock.json").exists();
-    let verb = if lock { "ci" } else { "install" };
-    let mut c = Command::new("npm");
-    c.current_dir(dir)
-        .args([verb, "--no-audit", "--no-fund"])
-        // playwright-core downloads no browser; this only makes sure of it.
-        .env("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1");
-    cmd(&mut c)?;
-    Ok(format!("npm {verb}"))
-}
-
-/// The `*.test.mjs` files of `tests/`.
-fn test_files(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
-        .filter_map(Result::ok)
-        .map(|e| e.path())
-        .filter(|p| p.to_str().is_some_and(|s| s.ends_with(".test.mjs")))
-        .collect();
-    files.sort();
-    if files.is_empty() {
-        bail!("no *.test.mjs files in {}", dir.display());
-    }
-    Ok(files)
-}
-
 /// The browser tests against `url`, with Chromium's flags for `gpu`.
 fn browser_tests(root: &Path, url: &str, gpu: &str) -> anyhow::Result<String> {
     let dir = root.join("tests");
-    let files = test_files(&dir)?;
+    let files = crate::process::files_ending(&dir, ".test.mjs")?;
     let mut c = Command::new("node");
     c.current_dir(&dir)
         .arg("--test")
@@ -384,77 +238,4 @@ fn clippy_wrapper_env() -> Vec<(String, String)> {
             "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__".to_owned(),
         ),
     ]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::{compile_step, first_errors, retried_notes};
-    use std::process::Command;
-
-    #[test]
-    fn a_compile_that_fails_twice_is_an_error_with_its_errors() {
-        let mut c = Command::new("sh");
-        c.args(["-c", "echo 'error: no space left on device' >&2; exit 101"]);
-        let Err(e) = compile_step(&mut c) else {
-            panic!("a command that always fails passed");
-        };
-        let text = format!("{e:#}");
-        assert!(text.contains("`sh -c"), "{text}");
-        assert!(text.contains("twice"), "{text}");
-        assert!(text.contains("error: no space left on device"), "{text}");
-        assert!(text.contains("free"), "{text}");
-    }
-
-    #[test]
-    fn a_compile_that_fails_once_passes_and_is_noted() {
-        let dir = std::env::temp_dir().join(format!("xtask-retry-{}", std::process::id()));
-        let _ = std::fs::remove_file(&dir);
-        // Fails the first time (creating the marker), passes the second.
-        let script = format!(
-            "if [ -e '{0}' ]; then exit 0; else touch '{0}'; exit 101; fi",
-            dir.display()
-        );
-        let mut c = Command::new("sh");
-        c.args(["-c", &script]);
-        let result = compile_step(&mut c);
-        let _ = std::fs::remove_file(&dir);
-        assert!(result.is_ok(), "the second try passes: {result:?}");
-        assert!(
-            retried_notes()
-                .iter()
-                .any(|n| n.contains("failed once") && n.contains(&script)),
-            "{:?}",
-            retried_notes()
-        );
-    }
-
-    #[test]
-    fn first_errors_keeps_the_error_lines_and_where_they_point() {
-        let stderr = "   Compiling futures-util v0.3.34\n\
-                      error[E0425]: cannot find value `x` in this scope\n\
-                      \x20 --> src/lib.rs:3:5\n\
-                      \x20  |\n\
-                      3 |     x\n\
-                      warning: unused import\n\
-                      error: could not compile `futures-util` (lib) due to 1 previous error\n";
-        assert_eq!(
-            first_errors(stderr),
-            "error[E0425]: cannot find value `x` in this scope | --> src/lib.rs:3:5 | \
-             error: could not compile `futures-util` (lib) due to 1 previous error"
-        );
-    }
-
-    #[test]
-    fn first_errors_says_when_there_are_none() {
-        assert_eq!(
-            first_errors("   Compiling a v1\nwarning: b\n"),
-            "none printed (see the output above)"
-        );
-    }
-
-    #[test]
-    fn first_errors_stops_at_eight_lines() {
-        let stderr = "error: e\n".repeat(20);
-        assert_eq!(first_errors(&stderr).matches("error: e").count(), 8);
-    }
 }

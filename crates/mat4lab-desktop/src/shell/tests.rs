@@ -9,30 +9,12 @@ use egui_kittest::kittest::Queryable as _;
 use mat4lab_core::export::{ExportFormat, export};
 use mat4lab_core::options::{Lesson, Options};
 use mat4lab_render::Headless;
+use mat4lab_test_support::{copied_texts, lavapipe_setup};
 use mat4lab_ui::Mat4LabApp;
 use serde_json::json;
 
 use super::{DesktopApp, PRESENTATION_ZOOM, ShellConfig};
 use crate::settings::Settings;
-
-/// A wgpu setup that only accepts Mesa's lavapipe (llvmpipe) through Vulkan;
-/// without it the test fails with the install command.
-fn lavapipe_setup() -> egui_wgpu::WgpuSetup {
-    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
-    setup.instance_descriptor.backends = egui_wgpu::wgpu::Backends::VULKAN;
-    setup.native_adapter_selector = Some(Arc::new(|adapters, _surface| {
-        adapters
-            .iter()
-            .find(|a| a.get_info().name.contains("llvmpipe"))
-            .cloned()
-            .ok_or_else(|| {
-                "no lavapipe (llvmpipe) Vulkan adapter; install it with \
-                 `apt-get install mesa-vulkan-drivers`"
-                    .to_owned()
-            })
-    }));
-    egui_wgpu::WgpuSetup::CreateNew(setup)
-}
 
 fn scratch_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!(
@@ -167,16 +149,7 @@ fn copy_matrix_puts_every_export_format_on_the_clipboard() {
     let m = still().result().expect("a result");
     for format in ExportFormat::ALL {
         click_menu(&mut h, "Copy matrix", format.label());
-        let copied: Vec<String> = h
-            .output()
-            .platform_output
-            .commands
-            .iter()
-            .filter_map(|c| match c {
-                egui::OutputCommand::CopyText(t) => Some(t.clone()),
-                _ => None,
-            })
-            .collect();
+        let copied = copied_texts(h.output());
         assert_eq!(
             copied,
             vec![export(&m, format).expect("finite")],

@@ -2,13 +2,13 @@
 //! angle and translation fields the homogeneous and inverse lessons share.
 
 use egui::{RichText, Ui};
+use mat4lab_core::lessons::{DEFAULT_POINT, Moment};
 use mat4lab_core::options::{AngleUnit, Options, Panel};
 use mat4lab_core::parse;
 use mat4lab_core::rodrigues::{RodriguesParts, UnitAxis};
-use mat4lab_render::SceneParams;
 use serde_json::json;
 
-use super::{CHECK_TOL, LessonCtx, W3, angle_label, check_row, format_angle, format_number};
+use super::{LessonCtx, LessonView, W3, angle_label, format_angle, format_number};
 use crate::fields::{ParsedField, note};
 use crate::matrix_ui::live_label;
 use crate::matrix_ui::matrix_grid;
@@ -145,22 +145,24 @@ impl RigidFields {
     }
 }
 
-/// The lesson text.
-pub(crate) fn text_ui(ui: &mut Ui) {
-    super::lesson_text(
-        ui,
-        "Pick an axis u and an angle α. The matrix U turns a vector x into the cross product \
-         u × x; U² is that twice. Rodrigues' formula adds three matrices entry by entry: the \
-         identity, U scaled by sin α, and U² scaled by 1 − cos α. Press Play and watch every \
-         entry of M follow the turning model. Try α = 0 (M becomes I) and u = 0 0 1 (the \
-         familiar rotation about z). Point your right thumb along the axis: for α > 0 the \
-         model turns the way your fingers curl.",
-        "M = I + (sin α) U + (1 − cos α) U²",
-    );
+/// The axis-angle lesson: its fields (the only state it has of its own).
+#[derive(Default)]
+pub(crate) struct AxisAngleLesson {
+    rigid: RigidFields,
+}
+
+impl LessonView for AxisAngleLesson {
+    fn refresh(&mut self, options: &Options) {
+        self.rigid.refresh(options);
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+        lesson_ui(&mut self.rigid, ui, cx)
+    }
 }
 
 /// The lesson: fields, the four parts, their sum M, and the checks.
-pub(crate) fn ui(fields: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+fn lesson_ui(fields: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
     let mut changed = false;
     if cx.editable() || cx.shows(Panel::Matrix) {
         changed |= fields.axis_angle_ui(ui, cx);
@@ -190,7 +192,14 @@ pub(crate) fn ui(fields: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) 
     }
     if cx.shows(Panel::Checks) {
         ui.separator();
-        checks_ui(ui, &parts);
+        super::lesson_checks_ui(
+            ui,
+            cx.options,
+            &Moment {
+                angle_rad: cx.shown_angle_rad,
+                point: DEFAULT_POINT,
+            },
+        );
     }
     changed
 }
@@ -239,27 +248,4 @@ fn phrases_ui(ui: &mut Ui, cx: &LessonCtx<'_>, alpha: f64) {
     );
     live_label(ui, format!("sin α = {:.4},", alpha.sin()));
     live_label(ui, format!("1 − cos α = {:.4}", 1.0 - alpha.cos()));
-}
-
-fn checks_ui(ui: &mut Ui, parts: &RodriguesParts) {
-    let m = parts.m;
-    let u = parts.axis;
-    let r_mu = (m * u - u).length();
-    let r_orth = mat4lab_core::approx::max_abs_diff3(&(m.transpose() * m), &glam::DMat3::IDENTITY);
-    let r_det = (m.determinant() - 1.0).abs();
-    ui.label(RichText::new("Checks").strong());
-    check_row(ui, "M u = u (the axis does not move)", r_mu, CHECK_TOL);
-    check_row(ui, "Mᵀ M = I (M is orthogonal)", r_orth, CHECK_TOL);
-    check_row(ui, "det M = 1 (no mirror)", r_det, CHECK_TOL);
-}
-
-/// The scene: the model under Rodrigues' M at the shown angle, the axis and the arc.
-pub(crate) fn scene(options: &Options, shown_angle_rad: f64, params: &mut SceneParams) {
-    if let Ok(unit) = UnitAxis::new(options.axis) {
-        if let Ok(parts) = RodriguesParts::new(unit, shown_angle_rad) {
-            params.world_from_model = parts.m4();
-        }
-        params.rotation_axis = Some(unit.get());
-        params.arc_angle_rad = Some(shown_angle_rad);
-    }
 }

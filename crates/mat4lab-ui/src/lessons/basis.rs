@@ -1,15 +1,15 @@
 //! Lesson `basis` (tutorial section 4): the rotation taking `u, v` to `a, b`,
 //! built as `M = S Rᵀ` from `R = [u v u×v]` and `S = [a b a×b]`.
 
-use egui::{RichText, Ui};
-use glam::{DMat3, DVec3};
-use mat4lab_core::basis::{BasisRotation, gram_schmidt};
+use egui::Ui;
+use glam::DVec3;
+use mat4lab_core::basis::gram_schmidt;
 use mat4lab_core::options::{Options, Panel};
 use mat4lab_core::{parse, rows, rows3};
 use mat4lab_render::SceneParams;
 use serde_json::json;
 
-use super::{CHECK_TOL, LessonCtx, W1, W3, check_row, column, format_vector};
+use super::{LessonCtx, LessonView, W1, W3, column, format_vector};
 use crate::fields::{ParsedField, note};
 use crate::matrix_ui::{Marks, matrix_grid, matrix_grid_marked};
 
@@ -45,50 +45,15 @@ fn examples() -> [(&'static str, [DVec3; 4]); 3] {
     ]
 }
 
-impl BasisLesson {
+impl LessonView for BasisLesson {
     /// Rewrites every field from the options.
-    pub fn refresh(&mut self, options: &Options) {
+    fn refresh(&mut self, options: &Options) {
         let v = values(options);
         self.fields = std::array::from_fn(|k| ParsedField::new(format_vector(v[k].to_array())));
     }
 
-    fn parsed(&self, k: usize) -> Option<DVec3> {
-        let f = self.fields.get(k)?;
-        parse::parse_vector::<3>(&f.text)
-            .ok()
-            .map(DVec3::from_array)
-    }
-
-    /// Sets one pair (0: u, v; 1: a, b) from the typed texts, as a whole so
-    /// that both vectors may change; marks the fields the core blames.
-    fn set_pair(&mut self, cx: &mut LessonCtx<'_>, pair: usize, given: Option<[DVec3; 2]>) -> bool {
-        let (k0, k1) = (2 * pair, 2 * pair + 1);
-        let Some([x, y]) = given.or_else(|| Some([self.parsed(k0)?, self.parsed(k1)?])) else {
-            return false;
-        };
-        let (n0, n1) = (NAMES[k0], NAMES[k1]);
-        match cx
-            .options
-            .set_all([(n0, &json!(x.to_array())), (n1, &json!(y.to_array()))])
-        {
-            Ok(()) => {
-                self.fields[k0].error = None;
-                self.fields[k1].error = None;
-                true
-            }
-            Err(e) => {
-                for (k, name) in [(k0, n0), (k1, n1)] {
-                    if e.key.split(", ").any(|part| part == name) {
-                        self.fields[k].error = Some(e.message.clone());
-                    }
-                }
-                false
-            }
-        }
-    }
-
     /// The lesson. Returns true when the options changed.
-    pub fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
         let mut changed = false;
         if cx.editable() {
             ui.horizontal_wrapped(|ui| {
@@ -193,32 +158,14 @@ impl BasisLesson {
         }
         if cx.shows(Panel::Checks) {
             ui.separator();
-            checks_ui(ui, &br);
+            super::lesson_checks_ui(ui, cx.options, &self.moment(cx.options, cx.shown_angle_rad));
         }
         changed
     }
-}
 
-fn checks_ui(ui: &mut Ui, br: &BasisRotation) {
-    ui.label(RichText::new("Checks").strong());
-    check_row(ui, "M u = a", br.mu_error(), CHECK_TOL);
-    check_row(ui, "M v = b", br.mv_error(), CHECK_TOL);
-    let w_image = (br.m * br.w - br.a_cross_b).length();
-    check_row(ui, "M (u × v) = a × b", w_image, CHECK_TOL);
-    let orth = mat4lab_core::approx::max_abs_diff3(&(br.m.transpose() * br.m), &DMat3::IDENTITY);
-    check_row(ui, "Mᵀ M = I (M is a rotation)", orth, CHECK_TOL);
-    check_row(
-        ui,
-        "det M = 1 (no mirror)",
-        (br.m.determinant() - 1.0).abs(),
-        CHECK_TOL,
-    );
-}
-
-impl BasisLesson {
     /// The scene: the model under M; its arrows are the columns of M, and the
     /// one whose column the pointer is over is emphasized.
-    pub fn scene(&self, options: &Options, params: &mut SceneParams) {
+    fn adjust_scene(&self, options: &Options, params: &mut SceneParams) {
         if let Some(br) = options.basis() {
             params.world_from_model = br.m4();
         }
@@ -226,15 +173,39 @@ impl BasisLesson {
     }
 }
 
-/// The lesson text.
-pub(crate) fn text_ui(ui: &mut Ui) {
-    super::lesson_text(
-        ui,
-        "Two unit vectors u and v at right angles, together with w = u × v, make a frame; so \
-         do a and b with a × b. R holds the first frame as columns and S the second. Rᵀ \
-         takes u, v, w back to the x, y, z axes, and S carries the axes onto a, b, a × b, \
-         so S Rᵀ takes u to a and v to b. Pick a start, then type your own pairs: the \
-         checks confirm M u = a and M v = b, and the model's arrows show the columns of M.",
-        "w = u × v,   R = [u v w],   S = [a b a×b],   M = S Rᵀ",
-    );
+impl BasisLesson {
+    fn parsed(&self, k: usize) -> Option<DVec3> {
+        let f = self.fields.get(k)?;
+        parse::parse_vector::<3>(&f.text)
+            .ok()
+            .map(DVec3::from_array)
+    }
+
+    /// Sets one pair (0: u, v; 1: a, b) from the typed texts, as a whole so
+    /// that both vectors may change; marks the fields the core blames.
+    fn set_pair(&mut self, cx: &mut LessonCtx<'_>, pair: usize, given: Option<[DVec3; 2]>) -> bool {
+        let (k0, k1) = (2 * pair, 2 * pair + 1);
+        let Some([x, y]) = given.or_else(|| Some([self.parsed(k0)?, self.parsed(k1)?])) else {
+            return false;
+        };
+        let (n0, n1) = (NAMES[k0], NAMES[k1]);
+        match cx
+            .options
+            .set_all([(n0, &json!(x.to_array())), (n1, &json!(y.to_array()))])
+        {
+            Ok(()) => {
+                self.fields[k0].error = None;
+                self.fields[k1].error = None;
+                true
+            }
+            Err(e) => {
+                for (k, name) in [(k0, n0), (k1, n1)] {
+                    if e.key.split(", ").any(|part| part == name) {
+                        self.fields[k].error = Some(e.message.clone());
+                    }
+                }
+                false
+            }
+        }
+    }
 }

@@ -3,15 +3,13 @@
 
 use egui::{RichText, Ui};
 use glam::{DMat4, DVec3};
-use mat4lab_core::approx::max_abs_diff4;
-use mat4lab_core::inverse::{general_inverse, residual};
 use mat4lab_core::options::{AngleUnit, Options, Panel, step_to_json};
 use mat4lab_core::pipeline::{MAX_STEPS, Step, partial_products, replay_matrix, step_matrices};
 use mat4lab_core::{parse, rows};
 use mat4lab_render::SceneParams;
 use serde_json::{Value, json};
 
-use super::{CHECK_TOL, LessonCtx, W4, check_row, format_angle, format_number, format_vector};
+use super::{LessonCtx, LessonView, W4, format_angle, format_number, format_vector};
 use crate::fields::{ParsedField, note};
 use crate::matrix_ui::{matrix_grid, sub};
 
@@ -108,9 +106,9 @@ fn replay_progress(t: f64) -> f64 {
     done + x * x * (3.0 - 2.0 * x)
 }
 
-impl ExploreLesson {
+impl LessonView for ExploreLesson {
     /// Rewrites every field from the options.
-    pub fn refresh(&mut self, options: &Options) {
+    fn refresh(&mut self, options: &Options) {
         let unit = options.angle_unit;
         self.steps = options
             .steps
@@ -123,7 +121,7 @@ impl ExploreLesson {
     }
 
     /// The lesson. Returns true when the options changed.
-    pub fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
         if self.steps.len() != cx.options.steps.len() {
             self.refresh(cx.options);
         }
@@ -295,7 +293,7 @@ impl ExploreLesson {
         }
         if cx.shows(Panel::Checks) && n > 0 {
             ui.separator();
-            checks_ui(ui, &matrices, &partials, &composite);
+            super::lesson_checks_ui(ui, cx.options, &self.moment(cx.options, cx.shown_angle_rad));
         }
 
         let Some(edit) = edit else {
@@ -304,6 +302,25 @@ impl ExploreLesson {
         self.apply(cx, &steps, edit)
     }
 
+    /// The scene: the model during the replay, or after the chosen number of steps.
+    fn adjust_scene(&self, options: &Options, params: &mut SceneParams) {
+        if let Some(p) = self.replay_progress
+            && let Ok(m) = replay_matrix(&options.steps, p)
+        {
+            params.world_from_model = m;
+            return;
+        }
+        let partials = partial_products(&options.steps).unwrap_or_default();
+        let n = partials.len();
+        let shown = self.shown_steps.unwrap_or(n).min(n);
+        params.world_from_model = match shown.checked_sub(1) {
+            Some(k) => partials.get(k).copied().unwrap_or(DMat4::IDENTITY),
+            None => DMat4::IDENTITY,
+        };
+    }
+}
+
+impl ExploreLesson {
     fn apply(&mut self, cx: &mut LessonCtx<'_>, steps: &[Step], edit: Edit) -> bool {
         let mut list: Vec<Value> = steps.iter().map(step_to_json).collect();
         let mut failed_field = None;
@@ -398,23 +415,6 @@ impl ExploreLesson {
                 ui.ctx().request_repaint();
             }
         }
-    }
-
-    /// The scene: the model during the replay, or after the chosen number of steps.
-    pub fn scene(&self, options: &Options, params: &mut SceneParams) {
-        if let Some(p) = self.replay_progress
-            && let Ok(m) = replay_matrix(&options.steps, p)
-        {
-            params.world_from_model = m;
-            return;
-        }
-        let partials = partial_products(&options.steps).unwrap_or_default();
-        let n = partials.len();
-        let shown = self.shown_steps.unwrap_or(n).min(n);
-        params.world_from_model = match shown.checked_sub(1) {
-            Some(k) => partials.get(k).copied().unwrap_or(DMat4::IDENTITY),
-            None => DMat4::IDENTITY,
-        };
     }
 }
 
@@ -551,43 +551,4 @@ fn step_fields_ui(ui: &mut Ui, k: usize, step: &Step, f: &mut StepFields) -> Opt
         }
     }
     out
-}
-
-fn checks_ui(ui: &mut Ui, matrices: &[DMat4], partials: &[DMat4], composite: &DMat4) {
-    ui.label(RichText::new("Checks").strong());
-    // Section 1: each new step multiplies on the left, "N, then M" is MN.
-    let mut left = 0.0_f64;
-    let mut acc = DMat4::IDENTITY;
-    for (m, p) in matrices.iter().zip(partials) {
-        acc = *m * acc;
-        left = left.max(max_abs_diff4(&acc, p));
-    }
-    check_row(
-        ui,
-        "after step k = Sₖ · (after step k − 1): each step multiplies on the left",
-        left,
-        CHECK_TOL,
-    );
-    match general_inverse(composite) {
-        Ok(inv) => check_row(
-            ui,
-            "composite · composite⁻¹ = I (the whole pipeline can be undone)",
-            residual(composite, &inv),
-            CHECK_TOL,
-        ),
-        Err(e) => super::error_text(ui, &format!("The composite has no inverse: {e}")),
-    }
-}
-
-/// The lesson text.
-pub(crate) fn text_ui(ui: &mut Ui) {
-    super::lesson_text(
-        ui,
-        "Build a transform out of steps that happen one after another: S₁ first, then S₂, \
-         and so on. Each new step multiplies on the left, so the composite reads right to \
-         left. Swap two steps with the arrows and see whether the composite changes; add \
-         \"Undo the last step\" and watch the two cancel. A matrix step takes any 16 \
-         numbers, row by row. Press Replay to watch each step happen in turn, or drag the slider.",
-        "composite = Sₙ ⋯ S₂ S₁",
-    );
 }

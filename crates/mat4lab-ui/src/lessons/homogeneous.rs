@@ -2,14 +2,14 @@
 //! w = 0, a 3 × 3 matrix is homogenized, and `T M = [M t; 0 1]`.
 
 use egui::{RichText, Ui};
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 use mat4lab_core::homogeneous::{direction, point, translation, world_from_model};
+use mat4lab_core::lessons::{DEFAULT_POINT, Moment};
 use mat4lab_core::options::{Options, Panel};
-use mat4lab_core::{approx::max_abs_diff4, homogenize, parse, rows, rows3};
-use mat4lab_render::SceneParams;
+use mat4lab_core::{homogenize, parse, rows, rows3};
 
 use super::axis_angle::RigidFields;
-use super::{CHECK_TOL, LessonCtx, W3, W4, check_row, column, format_vector};
+use super::{LessonCtx, LessonView, W3, W4, column, format_vector};
 use crate::fields::{ParsedField, note};
 use crate::matrix_ui::matrix_grid;
 
@@ -18,21 +18,36 @@ use crate::matrix_ui::matrix_grid;
 pub(crate) struct HomogeneousLesson {
     p_field: ParsedField,
     p: DVec3,
+    /// The axis, angle and translation fields.
+    rigid: RigidFields,
 }
 
 impl Default for HomogeneousLesson {
     fn default() -> Self {
-        let p = DVec3::new(1.0, 1.0, 0.0);
+        let p = DEFAULT_POINT;
         Self {
             p_field: ParsedField::new(format_vector(p.to_array())),
             p,
+            rigid: RigidFields::default(),
         }
     }
 }
 
-impl HomogeneousLesson {
+impl LessonView for HomogeneousLesson {
+    fn refresh(&mut self, options: &Options) {
+        self.rigid.refresh(options);
+    }
+
+    fn moment(&self, _options: &Options, shown_angle_rad: f64) -> Moment {
+        Moment {
+            angle_rad: shown_angle_rad,
+            point: self.p,
+        }
+    }
+
     /// The lesson. Returns true when the options changed.
-    pub fn ui(&mut self, rigid: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+        let rigid = &mut self.rigid;
         let mut changed = false;
         if cx.editable() {
             changed |= rigid.axis_angle_ui(ui, cx);
@@ -105,66 +120,8 @@ impl HomogeneousLesson {
         }
         if cx.shows(Panel::Checks) {
             ui.separator();
-            checks_ui(ui, &m3, t, self.p);
+            super::lesson_checks_ui(ui, cx.options, &self.moment(cx.options, cx.shown_angle_rad));
         }
         changed
     }
-}
-
-fn checks_ui(ui: &mut Ui, m3: &DMat3, t: DVec3, p: DVec3) {
-    ui.label(RichText::new("Checks").strong());
-    let tm = world_from_model(m3, t);
-    // Section 2: the product T·M equals the block matrix [M t; 0 1].
-    let block = max_abs_diff4(&(translation(t) * homogenize(m3)), &tm);
-    check_row(ui, "T · M = [M t; 0 1]", block, CHECK_TOL);
-    let moved = (translation(t) * point(p) - point(p + t))
-        .abs()
-        .max_element();
-    check_row(
-        ui,
-        "T (p, 1) = (p + t, 1): points move by t",
-        moved,
-        CHECK_TOL,
-    );
-    let still = (translation(t) * direction(p) - direction(p))
-        .abs()
-        .max_element();
-    check_row(
-        ui,
-        "T (p, 0) = (p, 0): directions do not move",
-        still,
-        CHECK_TOL,
-    );
-    let rot = (tm * direction(p) - direction(*m3 * p)).abs().max_element();
-    check_row(
-        ui,
-        "TM (p, 0) = (M p, 0): a direction only turns",
-        rot,
-        CHECK_TOL,
-    );
-}
-
-/// The scene: the model under TM, with the rotation axis.
-pub(crate) fn scene(options: &Options, params: &mut SceneParams) {
-    if let Some(tm) = options.world_from_model() {
-        params.world_from_model = tm;
-    }
-    if let Some(r) = options.rodrigues() {
-        params.rotation_axis = Some(r.axis);
-        params.arc_angle_rad = Some(r.angle_rad);
-    }
-}
-
-/// The lesson text.
-pub(crate) fn text_ui(ui: &mut Ui) {
-    super::lesson_text(
-        ui,
-        "A 3 × 3 matrix can turn space but never shift it, because it always keeps the \
-         origin in place. Adding a fourth coordinate fixes that: a point gets w = 1, a \
-         rotation M gets an extra row and column of zeros with a 1 in the corner, and a \
-         shift by t becomes the matrix T with t in its last column. Change t and watch \
-         TM (p, 1) follow while TM (p, 0) does not: a direction has w = 0, so the shift \
-         never reaches it. Change the angle and watch the block M inside TM.",
-        "TM = [M t; 0 1],   point (p, 1),   direction (p, 0)",
-    );
 }

@@ -3,15 +3,13 @@
 
 use egui::{RichText, Ui};
 use mat4lab_core::convert::ROTATION_TOL;
-use mat4lab_core::inverse::{
-    InverseComparison, RigidInverse, compare_inverses, orthonormality_error,
-};
+use mat4lab_core::inverse::{RigidInverse, compare_inverses};
 use mat4lab_core::options::{Options, Panel};
-use mat4lab_core::{approx::max_abs_diff4, rows, rows3};
+use mat4lab_core::{rows, rows3};
 use mat4lab_render::SceneParams;
 
 use super::axis_angle::RigidFields;
-use super::{CHECK_TOL, LessonCtx, W1, W3, W4, check_row, column};
+use super::{LessonCtx, LessonView, W1, W3, W4, column};
 use crate::matrix_ui::{format_entry, matrix_grid, sub};
 
 /// What the 3D view puts the model under.
@@ -30,11 +28,18 @@ enum ViewOf {
 #[derive(Default)]
 pub(crate) struct InverseLesson {
     view_of: ViewOf,
+    /// The axis, angle and translation fields.
+    rigid: RigidFields,
 }
 
-impl InverseLesson {
+impl LessonView for InverseLesson {
+    fn refresh(&mut self, options: &Options) {
+        self.rigid.refresh(options);
+    }
+
     /// The lesson. Returns true when the options changed.
-    pub fn ui(&mut self, rigid: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+        let rigid = &mut self.rigid;
         let mut changed = false;
         if cx.editable() {
             changed |= rigid.axis_angle_ui(ui, cx);
@@ -88,13 +93,13 @@ impl InverseLesson {
         }
         if cx.shows(Panel::Checks) {
             ui.separator();
-            checks_ui(ui, &cmp, cx.options);
+            super::lesson_checks_ui(ui, cx.options, &self.moment(cx.options, cx.shown_angle_rad));
         }
         changed
     }
 
     /// The scene: the model under (TM)⁻¹ (or TM, or both in turn).
-    pub fn scene(&self, options: &Options, params: &mut SceneParams) {
+    fn adjust_scene(&self, options: &Options, params: &mut SceneParams) {
         let Some(tm) = options.world_from_model() else {
             return;
         };
@@ -147,54 +152,4 @@ fn rigid_ui(ui: &mut Ui, r: &RigidInverse) {
         matrix_grid(ui, "−Mᵀt", "−Mᵀ t", &column(r.last_column.to_array()), None);
         matrix_grid(ui, "(TM)⁻¹", "(TM)⁻¹ = Mᵀ T⁻¹", &rows(&r.inverse), None);
     });
-}
-
-fn checks_ui(ui: &mut Ui, cmp: &InverseComparison, options: &Options) {
-    ui.label(RichText::new("Checks").strong());
-    if let Ok(r) = &cmp.rigid {
-        check_row(
-            ui,
-            "Mᵀ M = I (M is a rotation, so M⁻¹ = Mᵀ)",
-            orthonormality_error(&r.m),
-            CHECK_TOL,
-        );
-    }
-    match cmp.rigid_residual {
-        Some(res) => check_row(ui, "(TM)(TM)⁻¹ = I with the rigid inverse", res, CHECK_TOL),
-        None => super::error_text(ui, "The rigid inverse does not apply."),
-    }
-    if let Some(res) = cmp.general_residual {
-        check_row(
-            ui,
-            "(TM)(TM)⁻¹ = I with the general inverse",
-            res,
-            CHECK_TOL,
-        );
-    }
-    if let (Ok(r), Ok(g)) = (&cmp.rigid, &cmp.general) {
-        check_row(
-            ui,
-            "rigid inverse = general inverse",
-            max_abs_diff4(&r.inverse, g),
-            CHECK_TOL,
-        );
-    }
-    if let (Ok(r), Some(tm)) = (&cmp.rigid, options.world_from_model()) {
-        let back = max_abs_diff4(&(r.inverse * tm), &glam::DMat4::IDENTITY);
-        check_row(ui, "(TM)⁻¹ (TM) = I too (undo after do)", back, CHECK_TOL);
-    }
-}
-
-/// The lesson text.
-pub(crate) fn text_ui(ui: &mut Ui) {
-    super::lesson_text(
-        ui,
-        "To undo \"turn by M, then shift by t\", shift back by −t first and then turn back. \
-         Turning back is cheap: for a rotation, the inverse is the transpose, Mᵀ, the same \
-         numbers mirrored across the diagonal. Multiply the two undo steps and the last \
-         column becomes −Mᵀ t, spelled out below. Change the angle or t and compare with \
-         the general inverse, which knows nothing about rotations: the two agree to within \
-         rounding, and the checks show how small that rounding is.",
-        "(TM)⁻¹ = M⁻¹ T⁻¹ = Mᵀ T(−t) = [Mᵀ  −Mᵀt; 0 1]",
-    );
 }

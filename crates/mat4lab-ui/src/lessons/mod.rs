@@ -1,5 +1,10 @@
-//! The six lessons, one file each, and what they share: the checks with their
-//! residuals, number formatting, and the context a lesson draws in.
+//! The lessons' views, one file each, and what they share: the checks with
+//! their residuals, number formatting, and the context a lesson draws in.
+//!
+//! What a lesson *is* (its title, text, result, checks and scene) lives in
+//! the core's registry ([`mat4lab_core::lessons`]); a view here adds only the
+//! controls and the view's own choices ([`LessonView`]). [`view_for`] is the
+//! one place that names each lesson's view.
 //!
 //! A lesson never changes [`Options`] directly: every edit goes through
 //! [`Options::set`] or [`Options::set_all`], so the core validates it once, and
@@ -13,8 +18,46 @@ pub(crate) mod inverse;
 pub(crate) mod multiply;
 
 use egui::{RichText, Ui};
+use mat4lab_core::lessons::{Check, DEFAULT_POINT, Lesson, Moment};
 use mat4lab_core::options::{AngleUnit, Options, Panel};
+use mat4lab_render::SceneParams;
 use serde_json::Value;
+
+/// A lesson's view: its controls and matrices, drawn over the core's
+/// [`mat4lab_core::lessons::LessonSpec`].
+pub(crate) trait LessonView {
+    /// Rewrites every field from the options (after a `set`, a reset, a lesson switch).
+    fn refresh(&mut self, options: &Options);
+
+    /// The lesson's fields, matrices and checks. True when the options changed.
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool;
+
+    /// What the checks and the scene are computed at now: by default the shown
+    /// angle and the default vector p.
+    fn moment(&self, _options: &Options, shown_angle_rad: f64) -> Moment {
+        Moment {
+            angle_rad: shown_angle_rad,
+            point: DEFAULT_POINT,
+        }
+    }
+
+    /// The view's own choices on top of the lesson's scene (which product the
+    /// model shows, a replay, a hovered column); by default none.
+    fn adjust_scene(&self, _options: &Options, _params: &mut SceneParams) {}
+}
+
+/// A fresh view of `lesson`. The match is exhaustive: a lesson without a view
+/// does not compile.
+pub(crate) fn view_for(lesson: Lesson) -> Box<dyn LessonView> {
+    match lesson {
+        Lesson::Multiply => Box::<multiply::MultiplyLesson>::default(),
+        Lesson::Homogeneous => Box::<homogeneous::HomogeneousLesson>::default(),
+        Lesson::Inverse => Box::<inverse::InverseLesson>::default(),
+        Lesson::Basis => Box::<basis::BasisLesson>::default(),
+        Lesson::AxisAngle => Box::<axis_angle::AxisAngleLesson>::default(),
+        Lesson::Explore => Box::<explore::ExploreLesson>::default(),
+    }
+}
 
 /// What a lesson needs besides its own fields.
 pub(crate) struct LessonCtx<'a> {
@@ -47,9 +90,25 @@ impl LessonCtx<'_> {
     }
 }
 
-/// The tolerance of the checks: far above f64 rounding of these small
-/// products, far below anything a student would see in 3 decimals.
-pub(crate) const CHECK_TOL: f64 = 1e-9;
+/// The lesson's checks from the core, under a "Checks" heading.
+pub(crate) fn lesson_checks_ui(ui: &mut Ui, options: &Options, moment: &Moment) {
+    let checks = options.lesson.spec().checks(options, moment);
+    if checks.is_empty() {
+        return;
+    }
+    ui.label(RichText::new("Checks").strong());
+    for check in &checks {
+        match check {
+            Check::Residual {
+                statement,
+                residual,
+                tol,
+            } => check_row(ui, statement, *residual, *tol),
+            Check::Fact { statement, detail } => fact_row(ui, statement, detail),
+            Check::Unavailable { reason } => error_text(ui, reason),
+        }
+    }
+}
 
 /// The color of a passed check.
 pub(crate) fn pass_color() -> egui::Color32 {
@@ -90,10 +149,11 @@ pub(crate) fn fact_row(ui: &mut Ui, statement: &str, detail: &str) {
     });
 }
 
-/// The lesson's text: what to look at and try, then its formula.
-pub(crate) fn lesson_text(ui: &mut Ui, text: &str, formula: &str) {
-    ui.label(text);
-    ui.label(RichText::new(formula).monospace().strong());
+/// The lesson's text from the core: what to look at and try, then its formula.
+pub(crate) fn text_ui(ui: &mut Ui, lesson: Lesson) {
+    let info = lesson.spec().info();
+    ui.label(info.text);
+    ui.label(RichText::new(info.formula).monospace().strong());
 }
 
 /// An error shown in place of a lesson's matrices.

@@ -3,13 +3,13 @@
 
 use egui::{RichText, Ui};
 use glam::{DMat4, DVec4};
-use mat4lab_core::multiply::{apply, mn_products, mv_products, product, product_column};
+use mat4lab_core::multiply::{apply, mn_products, mv_products, product};
 use mat4lab_core::options::{Options, Panel};
-use mat4lab_core::{approx::max_abs_diff4, from_rows, parse, rows};
+use mat4lab_core::{from_rows, parse, rows};
 use mat4lab_render::SceneParams;
 use serde_json::json;
 
-use super::{CHECK_TOL, LessonCtx, W4, check_row, column, fact_row, format_number};
+use super::{LessonCtx, LessonView, W4, column, format_number};
 use crate::fields::{ParsedField, note};
 use crate::matrix_ui::{Marks, editable_grid, format_entry, matrix_grid_marked, sub};
 
@@ -90,9 +90,9 @@ fn examples() -> [(&'static str, &'static str, Rows, Rows); 3] {
     ]
 }
 
-impl MultiplyLesson {
+impl LessonView for MultiplyLesson {
     /// Rewrites every field from the options.
-    pub fn refresh(&mut self, options: &Options) {
+    fn refresh(&mut self, options: &Options) {
         let grid = |r: &[[f64; 4]; 4]| {
             std::array::from_fn(|i| {
                 std::array::from_fn(|j| ParsedField::new(format_number(r[i][j])))
@@ -104,7 +104,7 @@ impl MultiplyLesson {
     }
 
     /// The lesson. Returns true when the options changed.
-    pub fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
         let mut changed = false;
         let m = from_rows(cx.options.m);
         let n = from_rows(cx.options.n);
@@ -239,13 +239,13 @@ impl MultiplyLesson {
         }
         if cx.shows(Panel::Checks) {
             ui.separator();
-            checks_ui(ui, &m, &n, v, &mn);
+            super::lesson_checks_ui(ui, cx.options, &self.moment(cx.options, cx.shown_angle_rad));
         }
         changed
     }
 
     /// The scene: the model under MN (or NM, or N, as picked).
-    pub fn scene(&self, options: &Options, params: &mut SceneParams) {
+    fn adjust_scene(&self, options: &Options, params: &mut SceneParams) {
         let m = from_rows(options.m);
         let n = from_rows(options.n);
         params.world_from_model = match self.view_of {
@@ -348,55 +348,4 @@ fn expansion_ui(
         ui.label(RichText::new(format!("= {numeric}")).monospace());
         ui.label(RichText::new(format!("= {summed} = {}", format_entry(total))).monospace());
     });
-}
-
-fn checks_ui(ui: &mut Ui, m: &DMat4, n: &DMat4, v: DVec4, mn: &DMat4) {
-    ui.label(RichText::new("Checks").strong());
-    // Section 1: (MN) v = M (N v), the product is associative.
-    let assoc = (apply(mn, v) - apply(m, apply(n, v))).abs().max_element();
-    check_row(
-        ui,
-        "(MN) v = M (N v): multiplying is associative",
-        assoc,
-        CHECK_TOL,
-    );
-    // Column j of MN is M times column j of N.
-    let cols = (0..4)
-        .map(|j| {
-            (product_column(m, n, j) - apply(m, n.col(j)))
-                .abs()
-                .max_element()
-        })
-        .fold(0.0, f64::max);
-    check_row(ui, "column j of MN = M · (column j of N)", cols, CHECK_TOL);
-    let ident = max_abs_diff4(&product(&DMat4::IDENTITY, m), m)
-        .max(max_abs_diff4(&product(m, &DMat4::IDENTITY), m));
-    check_row(ui, "I M = M = M I", ident, CHECK_TOL);
-    let order = max_abs_diff4(mn, &product(n, m));
-    if order > CHECK_TOL {
-        fact_row(
-            ui,
-            "MN ≠ NM: the order matters here",
-            &format!("they differ by up to {order:.3}; pick NM under the view to see it"),
-        );
-    } else {
-        fact_row(
-            ui,
-            "MN = NM for these two: they commute",
-            &format!("difference {order:.1e}"),
-        );
-    }
-}
-
-/// The lesson text.
-pub(crate) fn text_ui(ui: &mut Ui) {
-    super::lesson_text(
-        ui,
-        "Each entry of a product is one row of the left matrix met with one column of the \
-         right: four products, added. Hover any entry of MN or M v to see which row and \
-         column it uses and the four numbers it adds. MN means \"do N first, then M\": start \
-         from \"Turn, then shift\", then switch the model between MN and NM and watch the F \
-         land in different places. Type into M, N or v to change them.",
-        "(MN)_ij = M_i0 N_0j + M_i1 N_1j + M_i2 N_2j + M_i3 N_3j",
-    );
 }

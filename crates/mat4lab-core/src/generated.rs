@@ -1,0 +1,146 @@
+//! What the web loader takes from the core, written as TypeScript:
+//! `web/src/generated.ts` holds the lesson ids and titles (from the lesson
+//! registry, [`crate::lessons`]) and the option keys with their types (from
+//! the option table, [`crate::options::table`]), so that the loader and its
+//! `mat4lab.d.ts` never copy them by hand. A test (`tests/generated.rs`)
+//! fails while the file differs from [`typescript`], and writes it again with
+//! `UPDATE_GENERATED=1`.
+
+use std::fmt::Write as _;
+
+use crate::lessons::Lesson;
+use crate::options::table::{HandledBy, OPTION_KEYS, OptionKey, PANELS};
+
+/// The path of the generated file, from the workspace root.
+pub const TYPESCRIPT_PATH: &str = "web/src/generated.ts";
+
+/// The types of the option values, which the key types below name.
+const VALUE_TYPES: &str = r#"/** A 3-vector: `[x, y, z]`, or text `"x y z"` / `"x,y,z"`. */
+export type Vec3Option = [number, number, number] | string;
+/** A 4-vector: `[x, y, z, w]`, or text `"x y z w"`. */
+export type Vec4Option = [number, number, number, number] | string;
+/** A 4 × 4 matrix by rows: `m[i][j]` is M_ij; or text, rows split by `;`. */
+export type Mat4Option = number[][] | string;
+/** An angle: a number in radians, or text such as `"30deg"`, `"30°"`, `"pi/6"`, `"0.5236"`. */
+export type AngleOption = number | string;
+/** A boolean, or its text. */
+export type BoolOption = boolean | "true" | "false";
+
+/** One step of the explore lesson, in time order. */
+export type Step =
+  | { kind: "axis-angle"; axis: Vec3Option; angle: AngleOption }
+  | { kind: "translate"; translation: Vec3Option }
+  | { kind: "basis"; u: Vec3Option; v: Vec3Option; a: Vec3Option; b: Vec3Option }
+  | { kind: "matrix"; m: Mat4Option }
+  | { kind: "inverse"; of: Step };
+"#;
+
+/// A key's doc comment in the options interface.
+fn key_doc(key: &OptionKey) -> String {
+    let lessons = match key.lessons {
+        None => "All lessons".to_owned(),
+        Some(_) => format!("Lessons: {}", key.lessons_text()),
+    };
+    let owner = match key.handled_by {
+        HandledBy::Core => "",
+        HandledBy::Loader => "Loader only (not in state()). ",
+        HandledBy::Query => "Query only. ",
+    };
+    format!(
+        "{owner}{}. {lessons}. Default: {}.",
+        key.help, key.default_text
+    )
+}
+
+/// The loader's default of one of its boolean keys: the first word of the
+/// key's default text (`"true"`, or `"false for mount() …"`).
+fn loader_default(key: &OptionKey) -> bool {
+    key.default_text.split_whitespace().next() == Some("true")
+}
+
+/// The whole of `web/src/generated.ts`.
+pub fn typescript() -> String {
+    let mut out = String::new();
+    out.push_str(
+        "// Generated from the lesson registry and the option table of mat4lab-core\n\
+         // (crates/mat4lab-core/src/lessons.rs, crates/mat4lab-core/src/options/table.rs).\n\
+         // Do not edit: `UPDATE_GENERATED=1 cargo test -p mat4lab-core --test generated`\n\
+         // writes it again, and that test fails while this file is stale.\n\n",
+    );
+    out.push_str(
+        "/** Every lesson, in the tutorial's order: its id (the `lesson` option) and its title. */\n\
+         export const LESSONS = [\n",
+    );
+    for lesson in Lesson::ALL {
+        let _ = writeln!(
+            out,
+            "  {{ id: {}, title: {} }},",
+            js_string(lesson.id()),
+            js_string(lesson.title())
+        );
+    }
+    out.push_str("] as const;\n\n/** A lesson id. */\nexport type Lesson = (typeof LESSONS)[number][\"id\"];\n\n");
+    out.push_str(
+        "/** The option keys the core reads, and `state()` reports, in the table's order. */\n\
+         export const CORE_KEYS = [\n",
+    );
+    for key in OPTION_KEYS
+        .iter()
+        .filter(|k| k.handled_by == HandledBy::Core)
+    {
+        let _ = writeln!(out, "  {},", js_string(key.name));
+    }
+    out.push_str("] as const;\n\n");
+    out.push_str(
+        "/** The option keys the loader handles itself (never in `state()`), with their defaults. */\n\
+         export const LOADER_KEYS = {\n",
+    );
+    for key in OPTION_KEYS
+        .iter()
+        .filter(|k| k.handled_by == HandledBy::Loader)
+    {
+        let _ = writeln!(out, "  {}: {},", key.name, loader_default(key));
+    }
+    out.push_str("} as const;\n\n");
+    for key in OPTION_KEYS
+        .iter()
+        .filter(|k| k.handled_by == HandledBy::Query)
+    {
+        let _ = writeln!(
+            out,
+            "/** The key only a query string takes: {}. */\nexport const QUERY_ONLY_KEY = {};\n",
+            key.help,
+            js_string(key.name)
+        );
+    }
+    out.push_str(VALUE_TYPES);
+    let panels: Vec<String> = PANELS.iter().map(|p| js_string(p)).collect();
+    let _ = writeln!(
+        out,
+        "/** A panel of the widget. */\nexport type PanelId = {};",
+        panels.join(" | ")
+    );
+    out.push_str(
+        "\n/** The options of a widget: what mount() and set() take (`state()` returns the core's). */\n\
+         export interface Mat4LabOptions {\n",
+    );
+    for key in OPTION_KEYS
+        .iter()
+        .filter(|k| k.handled_by != HandledBy::Query)
+    {
+        let _ = writeln!(
+            out,
+            "  /** {} */\n  {}?: {};",
+            key_doc(key),
+            key.name,
+            key.kind.typescript()
+        );
+    }
+    out.push_str("}\n");
+    out
+}
+
+/// `text` as a JavaScript string literal.
+fn js_string(text: &str) -> String {
+    serde_json::Value::String(text.to_owned()).to_string()
+}

@@ -1,0 +1,101 @@
+// The public types of the loader, beside the option types generated from the
+// core (generated.ts). The shipped mat4lab.d.ts is made from these.
+
+import type { LOADER_KEYS, Lesson, Mat4LabOptions } from "./generated";
+
+/** The state of a widget: JSON options that reproduce its view exactly (numbers bit for bit). */
+export type Mat4LabState = Omit<Mat4LabOptions, keyof typeof LOADER_KEYS> & { lesson: Lesson };
+
+/** Frame statistics of a widget (see `Mat4LabWidget.stats`). */
+export interface Mat4LabFrameStats {
+  /** UI passes run so far (over all restarts). */
+  frames: number;
+  /** Native `requestAnimationFrame` calls made for this widget so far (over all restarts). */
+  frameRequests: number;
+  /** Whether the widget is on screen (frames are held while it is not). */
+  onScreen: boolean;
+  /** Whether its next frame is being held (off screen, or idle). */
+  held: boolean;
+  /**
+   * Times the widget's graphics were started again, with its state, in the same
+   * element: after a lost WebGPU device or WebGL context, or after a panic in
+   * another widget of the page (which moves it to a fresh wasm instance). The
+   * widgets of a page share one WebGPU device, so a lost device restarts them
+   * all; a WebGL context is each widget's own.
+   */
+  restarts: number;
+  /** Whether a restart is under way (the methods throw until it is done). */
+  restarting: boolean;
+  /**
+   * WebGL2 only: whether the widget is paused because the page has more widgets
+   * than the 16 WebGL contexts a browser keeps at once (it lost its context to
+   * a newer one). It keeps its state and answers the API; a click on it, or a
+   * free context while it is on screen, starts it again.
+   */
+  paused: boolean;
+}
+
+/** A running widget. */
+export interface Mat4LabWidget {
+  /** The element the widget lives in. */
+  readonly element: Element;
+  /**
+   * The lesson's result matrix as 4 rows (`matrix()[i][j]` is M_ij), at the set
+   * values (not the animated ones); `null` for a lesson without a result yet.
+   */
+  matrix(): number[][] | null;
+  /**
+   * Sets options strictly. Throws an `Error` whose message names the key and what
+   * was expected (e.g. `option 'angle': …`); on error nothing changes. Does not
+   * fire "change".
+   */
+  set(options: Mat4LabOptions): void;
+  /** JSON options that reproduce this view exactly; `mount(el, w.state())` makes a twin. */
+  state(): Mat4LabState;
+  /**
+   * Calls `callback` with the new state after each change the student makes in
+   * the widget (not after `set()`). Returns the function that unsubscribes.
+   */
+  on(event: "change", callback: (state: Mat4LabState) => void): () => void;
+  /** The graphics backend in use. */
+  readonly backend: "webgpu" | "webgl2";
+  /** Messages about options rejected at start (each names the option; the default was used). */
+  readonly messages: string[];
+  /** `performance.now()` of the first rendered frame, `undefined` before it. */
+  readonly firstFrameMs: number | undefined;
+  /**
+   * Back to the author's options (those of mount(), data-* or the query string),
+   * forgetting the saved state. Does not fire "change".
+   */
+  reset(): void;
+  /**
+   * A URL of `embed.html` (beside mat4lab.js) that reproduces this view exactly:
+   * `embed.html?state=<base64url of the state JSON>`; numbers round-trip bit for bit.
+   */
+  shareLink(): string;
+  /** Copies `shareLink()` to the clipboard; resolves with the link. */
+  copyLink(): Promise<string>;
+  /** The colours drawn with now: `theme: "auto"` follows `prefers-color-scheme`. */
+  readonly colorScheme: "light" | "dark";
+  /** Frame statistics (no frames are requested while off screen or idle). */
+  readonly stats: Mat4LabFrameStats;
+  /**
+   * Stops the widget and frees its canvas and GPU resources; a later mount() on the element works.
+   * After it (and after a panic in this widget) the methods throw an Error saying so.
+   */
+  destroy(): void;
+}
+
+declare global {
+  interface Element {
+    /** The widget of an auto-mounted (or mounted) element. */
+    mat4lab?: Mat4LabWidget;
+  }
+  interface Window {
+    /**
+     * The page's graphics backend, set before the loader runs; `?mat4lab_backend=`
+     * in the page's URL and `data-backend` on the loader's script tag come first.
+     */
+    MAT4LAB_BACKEND?: "auto" | "webgpu" | "webgl2";
+  }
+}

@@ -1,0 +1,520 @@
+// The handle of one widget (Mat4LabWidget in api.ts). It outlives restarts of
+// its graphics.
+//
+// Events: `on("change", cb)` fires after each change the student makes in the
+// widget (typing, the slider, Play/Pause), with the new state. It does NOT fire
+// for `set()`: the caller already knows, and two widgets kept in sync through
+// `on("change") -> other.set()` cannot loop. Listeners run in a microtask, so a
+// listener may call `set()` on any widget.
+
+import type { Mat4LabFrameStats, Mat4LabState, Mat4LabWidget } from "./api";
+import { KEYBOARD_HINT, box, newCanvas, showCrash, showError, showMessages, showNotice } from "./dom";
+import { FrameOwner } from "./frames";
+import type { Mat4LabOptions } from "./generated";
+import { InputGuards } from "./guards";
+import { type Instance, type RustWidget, loadWasm } from "./instance";
+import { visibility } from "./lazy";
+import { GL_CONTEXT_LIMIT, type LiveWidget, countedStart, glContextsHeld, live, resumePaused } from "./live";
+import { createMirror, renderMirror } from "./mirror";
+import { type CoreOptions, lessonTitle } from "./options";
+import { storageGet, storageSet } from "./storage";
+
+/** The options the author gave a widget: mount()'s (core) options, or a query string. */
+export interface Author {
+  options?: CoreOptions;
+  query?: string;
+}
+
+/** How a widget was started (see mountWith() in start.ts). */
+export interface WidgetStart {
+  author: Author;
+  /** Its key in localStorage, or null (`persist: false`). */
+  storageKey: string | null;
+  canvas: HTMLCanvasElement;
+  instance: Instance;
+  /** Called once: at the first frame, or when there will be none soon (off screen, destroyed). */
+  onFirstFrame?: (() => void) | null;
+}
+
+export class Widget implements Mat4LabWidget, LiveWidget {
+  readonly element: Element;
+  /** The Rust Widget (null while restarting, after a crash, after destroy()). */
+  #w: RustWidget | null = null;
+  /** The Instance it runs on. */
+  #instance!: Instance;
+  /** Its Rust id in that instance. */
+  #id = 0;
+  #listeners = new Set<(state: Mat4LabState) => void>();
+  #frames = new FrameOwner();
+  #author: Author;
+  #storageKey: string | null;
+  #messages: string[];
+  #mirror: HTMLElement;
+  #canvas!: HTMLCanvasElement;
+  /** eframe's hidden text input (focused while a field is edited), or null. */
+  #agent: HTMLInputElement | null = null;
+  #resize: ResizeObserver | undefined;
+  #guards: InputGuards;
+  #backend!: "webgpu" | "webgl2";
+  /** The last state JSON (kept on every change, to restart with after a fault). */
+  #stateJson: string | null = null;
+  /** UI passes run, over all restarts. */
+  #frameCount = 0;
+  /** Native frame requests of the earlier runners (FrameOwner counts the current one's). */
+  #requestsBefore = 0;
+  #firstFrameMs: number | undefined;
+  #dark = false;
+  #restarts = 0;
+  #restarting = false;
+  /** Why the widget is down for good (its panic message), or null. */
+  #down: string | null = null;
+  #destroyed = false;
+  #onInput = (): void => this.#frames.release();
+  /** Paused after losing its WebGL context to the browser's limit (see GL_CONTEXT_LIMIT). */
+  #paused = false;
+  #onContextLost = (): void => {
+    if (!this.#alive() || this.#restarting || this.#paused) return;
+    // This widget counts too: more than the limit means the browser dropped the oldest.
+    if (glContextsHeld() > GL_CONTEXT_LIMIT) this.#pause();
+    else this.#lost("its WebGL2 context was lost");
+  };
+  #onPausedClick = (): void => this._resume();
+  /** Called once: at the first frame, or when there will be none soon (off screen, destroyed). */
+  #onFirstFrame: (() => void) | null = null;
+  #placeholderGone = false;
+
+  constructor(element: Element, w: RustWidget, { author, storageKey, canvas, instance, onFirstFrame = null }: WidgetStart) {
+    this.element = element;
+    this.#onFirstFrame = onFirstFrame;
+    this.#author = author;
+    this.#storageKey = storageKey;
+    this.#messages = w.messages();
+    this.#mirror = createMirror(element);
+    this.#guards = new InputGuards(
+      element,
+      { canvas: () => this.#canvas, mirror: () => this.#mirror, agent: () => this.#agent },
+      this.#onInput,
+    );
+    this.#guards.attach();
+    if (typeof ResizeObserver === "function") {
+      this.#resize = new ResizeObserver(() => this.#onInput());
+      this.#resize.observe(element);
+    }
+    visibility?.observe(element);
+    this.#attach(w, instance, canvas);
+  }
+
+  /** Connects the Rust Widget `w` (on `instance`, drawing into `canvas`) to this handle. */
+  #attach(w: RustWidget, instance: Instance, canvas: HTMLCanvasElement): void {
+    const onScreen = this.#frames.onScreen;
+    this.#frames = new FrameOwner();
+    this.#frames.onScreen = onScreen;
+    this.#w = w;
+    this.#instance = instance;
+    this.#id = w.id();
+    this.#canvas = canvas;
+    this.#backend = w.backend();
+    instance.widgets.set(this.#id, this);
+    live.add(this);
+    w.setChangeListener((stateJson) => {
+      this.#stateJson = stateJson;
+      this.#saved(stateJson);
+      queueMicrotask(() => {
+        if (!this.#alive()) return;
+        this.#refresh();
+        const state = JSON.parse(stateJson) as Mat4LabState;
+        for (const cb of [...this.#listeners]) {
+          try {
+            cb(state);
+          } catch (e) {
+            console.error("Mat4 Lab: a change listener threw", e);
+          }
+        }
+      });
+    });
+    w.setFrameListener((wantsMore) => {
+      this.#frameCount++;
+      this.#frames.framePainted(wantsMore);
+      this.#firstFrameDone();
+      if (!this.#placeholderGone) this.#removePlaceholder();
+    });
+    // A lost GPU: WebGPU reports it through wgpu (from inside the wasm, so the
+    // restart waits for that call to return); WebGL2 on the canvas.
+    if (this.#backend === "webgpu") {
+      w.setDeviceLostListener((message) => queueMicrotask(() => this.#lost(`its WebGPU device was lost (${message})`)));
+    }
+    canvas.addEventListener("webglcontextlost", this.#onContextLost);
+    // eframe's hidden text input, after the canvas: focused by eframe while a
+    // field is edited, but no stop of its own for Tab (it would hold the Tab
+    // that leaves the widget).
+    const agent = canvas.nextElementSibling;
+    this.#agent = agent instanceof HTMLInputElement ? agent : null;
+    if (this.#agent) this.#agent.tabIndex = -1;
+    if (!onScreen) w.setVisible(false);
+    w.requestRepaint();
+    // Lost while it started (before the listener above): handled the same way.
+    if (this.#backend === "webgl2" && canvas.getContext("webgl2")?.isContextLost()) queueMicrotask(this.#onContextLost);
+  }
+
+  /** Tells whoever waits for this widget's first frame (the start turns) that it is drawn, or will not be soon. */
+  #firstFrameDone(): void {
+    const f = this.#onFirstFrame;
+    this.#onFirstFrame = null;
+    f?.();
+  }
+
+  /** Whether the Rust Widget may be called. */
+  #alive(): boolean {
+    return this.#w !== null && !this.#instance.dead;
+  }
+
+  /** The Rust Widget, or an Error saying why there is none. */
+  #api(): RustWidget {
+    if (this.#alive()) return this.#w!;
+    if (this.#down) throw new Error(this.#down);
+    if (this.#destroyed) throw new Error("Mat4 Lab: this widget was destroyed");
+    throw new Error("Mat4 Lab: this widget is restarting its graphics; try again in a moment");
+  }
+
+  /**
+   * Disconnects the Rust Widget: destroys it when its instance is alive; else
+   * (after a panic) calls nothing in it and just drops the canvas.
+   */
+  #detach(): void {
+    const w = this.#w;
+    if (!w) return;
+    const alive = this.#alive();
+    const heldGl = this._holdsGl;
+    this.#w = null;
+    this.#instance.widgets.delete(this.#id);
+    live.delete(this);
+    const canvas = this.#canvas;
+    canvas.removeEventListener("webglcontextlost", this.#onContextLost);
+    if (alive) {
+      try {
+        w.destroy();
+        w.free();
+      } catch (e) {
+        console.warn("Mat4 Lab: stopping the widget's runner failed", e);
+      }
+    }
+    canvas.remove();
+    this.#frames.drop();
+    this.#requestsBefore += this.#frames.requests;
+    this.#frames.requests = 0;
+    // Give the WebGL context back now rather than at garbage collection: a page
+    // gets only about 16 live WebGL contexts. (Rust destroy() destroys a WebGPU device.)
+    if (this.#backend === "webgl2") canvas.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
+    // A context is free now: a paused widget on screen may have it (not while this one restarts).
+    if (heldGl && !this.#restarting) queueMicrotask(resumePaused);
+  }
+
+  /** A lost GPU device or context: restart with the state, on the same instance. */
+  #lost(why: string): void {
+    if (!this.#alive() || this.#restarting) return;
+    console.warn(`Mat4 Lab: ${why}; restarting the widget with its state`);
+    void this._restart("gpu");
+  }
+
+  /**
+   * Starts the widget again in the same element with its last state, on the
+   * current instance (a fresh one after a panic): `reason` is "gpu" or "panic".
+   */
+  async _restart(reason: "gpu" | "panic"): Promise<void> {
+    if (this.#restarting || this.#destroyed || this.#down) return;
+    this.#restarting = true;
+    this.#paused = false;
+    this.element.querySelector(":scope > .mat4lab-paused")?.remove();
+    if (this.#alive()) {
+      try {
+        this.#stateJson = this.#w!.state();
+      } catch {
+        // Keep the cached state.
+      }
+    }
+    const hadFocus = this.element.contains(document.activeElement);
+    this.#detach();
+    try {
+      let w: RustWidget;
+      let inst: Instance;
+      let canvas: HTMLCanvasElement;
+      do {
+        canvas = newCanvas(this.element);
+        inst = await loadWasm();
+        inst.starting.add(this.element);
+        try {
+          const options: unknown = this.#stateJson === null ? (this.#author.options ?? {}) : JSON.parse(this.#stateJson);
+          const glue = inst.glue;
+          const c = canvas;
+          // A widget that had the focus before the restart may take it again.
+          w = await countedStart(() => glue.start(c, options), this.element, hadFocus);
+        } finally {
+          inst.starting.delete(this.element);
+        }
+        // The instance panicked meanwhile (in another widget): once more, on a fresh one.
+        if (inst.dead) canvas.remove();
+      } while (inst.dead);
+      if (this.#destroyed) {
+        w.destroy();
+        w.free();
+        return;
+      }
+      this.#restarts++;
+      this.#attach(w, inst, canvas);
+      this.#refresh();
+      showNotice(
+        this.element,
+        reason === "gpu"
+          ? "Graphics were reset; your matrix was kept"
+          : "Mat4 Lab restarted this widget after an error in another one; your matrix was kept",
+      );
+      console.info(`Mat4 Lab: widget restarted with ${this.#backend} (after ${reason === "gpu" ? "a GPU reset" : "a panic"})`);
+    } catch (e) {
+      const why = e instanceof Error ? e.message : String(e);
+      const text = why.startsWith("Mat4 Lab") ? why : `Mat4 Lab could not restart: ${why}`;
+      console.error(text);
+      this.#down = text;
+      showError(this.element, text);
+    } finally {
+      this.#restarting = false;
+    }
+  }
+
+  /** Whether this widget holds a WebGL context (for the page's count). */
+  get _holdsGl(): boolean {
+    return this.#backend === "webgl2" && this.#w !== null && !this.#paused;
+  }
+
+  /** Whether this widget is paused (see GL_CONTEXT_LIMIT) and on screen. */
+  get _pausedOnScreen(): boolean {
+    return this.#paused && this.#frames.onScreen;
+  }
+
+  /** Lost its WebGL context to the page's limit: keep the widget (state, API), stop drawing. */
+  #pause(): void {
+    this.#paused = true;
+    this.#w!.setVisible(false);
+    console.warn(
+      `Mat4 Lab: a widget lost its WebGL2 context: this page has more widgets than the ${GL_CONTEXT_LIMIT} ` +
+        "WebGL contexts a browser keeps at once; it is paused, with its state, until it is clicked",
+    );
+    const shown = box("mat4lab-paused", "status", {
+      position: "absolute",
+      inset: "0",
+      display: "flex",
+      "align-items": "center",
+      "justify-content": "center",
+      "text-align": "center",
+      padding: "1em",
+      background: "rgba(128, 128, 128, 0.85)",
+      color: "#fff",
+      font: "14px/1.4 system-ui, sans-serif",
+      cursor: "pointer",
+      "z-index": "5",
+    });
+    shown.textContent = "Paused: this page has more 3D widgets than the browser draws at once. Click to resume.";
+    shown.addEventListener("click", this.#onPausedClick);
+    this.element.append(shown);
+  }
+
+  /** Restarts a paused widget (its context was lost: it needs a new canvas). */
+  _resume(): void {
+    if (!this.#paused) return;
+    this.#paused = false;
+    this.element.querySelector(":scope > .mat4lab-paused")?.remove();
+    void this._restart("gpu");
+  }
+
+  /** This widget's code panicked: show the message, call nothing in its instance. */
+  _crashed(text: string): void {
+    this.#down = text;
+    this.#paused = false;
+    this.element.querySelector(":scope > .mat4lab-paused")?.remove();
+    this.#detach();
+    showCrash(this.element, text);
+  }
+
+  #removePlaceholder(): void {
+    this.#placeholderGone = true;
+    this.element.querySelector(":scope > .mat4lab-loading")?.remove();
+  }
+
+  /** Restores the saved state, if any (a bad one is dropped). */
+  _restore(): void {
+    if (!this.#storageKey) return;
+    const saved = storageGet(this.#storageKey);
+    if (saved === null) return;
+    let state: unknown;
+    try {
+      state = JSON.parse(saved);
+    } catch {
+      state = null;
+    }
+    const messages = state ? this.#api().replace(state) : ["unreadable"];
+    if (messages.length > 0) {
+      console.warn(`Mat4 Lab: the saved state of this widget was dropped (${messages.join("; ")})`);
+      storageSet(this.#storageKey, null);
+      this.#replaceWithAuthor();
+    }
+  }
+
+  #replaceWithAuthor(): void {
+    const a = this.#author;
+    const w = this.#api();
+    this.#messages = a.query !== undefined ? w.replaceFromQuery(a.query) : w.replace(a.options);
+    showMessages(this.element, this.#messages);
+  }
+
+  #saved(stateJson: string | null): void {
+    if (this.#storageKey) storageSet(this.#storageKey, stateJson);
+  }
+
+  /** Updates the cached state, the mirror and the canvas's label after any change. */
+  #refresh(): void {
+    if (!this.#alive()) return;
+    const w = this.#w!;
+    this.#stateJson = w.state();
+    const state = JSON.parse(this.#stateJson) as Mat4LabState;
+    const title = lessonTitle(state.lesson);
+    this.#canvas.setAttribute("aria-label", `Mat4 Lab, ${title} lesson: interactive 4×4 matrix widget. ${KEYBOARD_HINT}`);
+    renderMirror(this.#mirror, {
+      lesson: state.lesson,
+      rows: w.matrix(),
+      checks: JSON.parse(w.checks()) as [string, number][],
+      shareLink: () => this.shareLink(),
+    });
+  }
+
+  /** After set(), reset(): save, mirror, and a frame. */
+  #afterChange(): void {
+    this.#refresh();
+    this.#saved(this.#stateJson);
+    this.#frames.release();
+  }
+
+  _onScreen(onScreen: boolean): void {
+    const changed = onScreen !== this.#frames.onScreen;
+    this.#frames.onScreen = onScreen;
+    // Off screen, its frames are held: the other widgets need not wait.
+    if (!onScreen) this.#firstFrameDone();
+    if (this.#paused) {
+      if (onScreen) resumePaused();
+      return;
+    }
+    // A widget starts as on screen, so the observer's first report of one that
+    // is changes nothing: waking it would cost two more UI passes and paints
+    // (egui runs one more after each request) while the page's other widgets start.
+    if (changed) this._visibilityChanged();
+  }
+
+  _visibilityChanged(): void {
+    if (!this.#alive() || this.#paused) return;
+    const visible = this.#frames.onScreen && !document.hidden;
+    this.#w!.setVisible(visible);
+    if (visible) this._wake();
+  }
+
+  _wake(): void {
+    if (!this.#alive() || this.#paused) return;
+    this.#w!.requestRepaint();
+    this.#frames.release();
+  }
+
+  _started(): void {
+    this.#refresh();
+  }
+
+  matrix(): number[][] | null {
+    return this.#api().matrix();
+  }
+
+  set(options: Mat4LabOptions): void {
+    this.#api().set(options);
+    this.#afterChange();
+  }
+
+  /**
+   * Test only (issue #8): makes the wasm panic in this widget's next frame, as a
+   * bug would, to test the panic message. Not part of the API (not in mat4lab.d.ts).
+   */
+  __testPanic(): void {
+    this.#api().__testPanic();
+    this.#frames.release();
+  }
+
+  state(): Mat4LabState {
+    return JSON.parse(this.#api().state()) as Mat4LabState;
+  }
+
+  reset(): void {
+    this.#replaceWithAuthor();
+    if (this.#storageKey) storageSet(this.#storageKey, null);
+    this.#refresh();
+    this.#frames.release();
+  }
+
+  shareLink(): string {
+    return new URL(`embed.html${this.#api().shareQuery()}`, import.meta.url).href;
+  }
+
+  async copyLink(): Promise<string> {
+    const link = this.shareLink();
+    await navigator.clipboard.writeText(link);
+    return link;
+  }
+
+  on(event: "change", callback: (state: Mat4LabState) => void): () => void {
+    if (event !== "change") throw new TypeError(`Mat4 Lab: unknown event "${event as string}"; the only event is "change"`);
+    if (typeof callback !== "function") throw new TypeError("Mat4 Lab: on() needs a callback function");
+    this.#listeners.add(callback);
+    return () => this.#listeners.delete(callback);
+  }
+
+  get backend(): "webgpu" | "webgl2" {
+    return this.#backend;
+  }
+
+  get messages(): string[] {
+    return [...this.#messages];
+  }
+
+  /** performance.now() of the first rendered frame (of the latest start), or undefined before it. */
+  get firstFrameMs(): number | undefined {
+    if (this.#alive()) this.#firstFrameMs = this.#w!.firstFrameMs();
+    return this.#firstFrameMs;
+  }
+
+  get colorScheme(): "light" | "dark" {
+    if (this.#alive()) this.#dark = this.#w!.darkMode();
+    return this.#dark ? "dark" : "light";
+  }
+
+  get stats(): Mat4LabFrameStats {
+    return {
+      frames: this.#frameCount,
+      frameRequests: this.#requestsBefore + this.#frames.requests,
+      onScreen: this.#frames.onScreen,
+      held: this.#frames.held.size > 0,
+      restarts: this.#restarts,
+      restarting: this.#restarting,
+      paused: this.#paused,
+    };
+  }
+
+  /** Stops the widget and frees its canvas and GPU resources. Idempotent. */
+  destroy(): void {
+    if (this.#destroyed) return;
+    this.#destroyed = true;
+    this.#firstFrameDone();
+    this.#listeners.clear();
+    this.#guards.detach();
+    this.#resize?.disconnect();
+    visibility?.unobserve(this.element);
+    this.#detach();
+    if (this.element.mat4lab === this) delete this.element.mat4lab;
+    this.#paused = false;
+    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-loading", ".mat4lab-notice", ".mat4lab-paused"]) {
+      this.element.querySelector(`:scope > ${sel}`)?.remove();
+    }
+  }
+}
