@@ -21,6 +21,7 @@ mod multiply;
 
 use glam::{DMat4, DVec3};
 
+use crate::convert::Axis;
 use crate::exercise::{Mistake, Part};
 use crate::options::Options;
 
@@ -263,6 +264,34 @@ pub struct LessonScene {
     pub rotation_axis: Option<DVec3>,
     /// The right-hand-rule arc's angle around the axis, radians.
     pub arc_angle_rad: Option<f64>,
+    /// A gimbal of three nested rings (the Euler lesson).
+    pub gimbal: Option<GimbalScene>,
+}
+
+/// One ring of a gimbal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GimbalRing {
+    /// The ring's frame, its own turn included: the ring is the circle of
+    /// radius [`GimbalRing::radius`] about the origin, perpendicular to
+    /// [`GimbalRing::axis`] of this frame, with a knob on the ring at the
+    /// frame's next axis (y for an x ring, z for y, x for z), so that its
+    /// turn shows.
+    pub world_from_ring: DMat4,
+    /// The axis the ring turns about, in its own frame.
+    pub axis: Axis,
+    /// The ring's radius in world units (the outer ring is the largest).
+    pub radius: f64,
+}
+
+/// A gimbal: three nested rings, outer first, each turning about its axis
+/// inside the one before it; the model sits in the inner ring.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GimbalScene {
+    /// Outer, middle, inner.
+    pub rings: [GimbalRing; 3],
+    /// Whether the gimbal is locked: the outer and inner rings lie in one
+    /// plane (drawn highlighted).
+    pub locked: bool,
 }
 
 impl Default for LessonScene {
@@ -272,6 +301,7 @@ impl Default for LessonScene {
             world_from_model: DMat4::IDENTITY,
             rotation_axis: None,
             arc_angle_rad: None,
+            gimbal: None,
         }
     }
 }
