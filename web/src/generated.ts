@@ -10,6 +10,7 @@ export const LESSONS = [
   { id: "inverse", title: "Inverses" },
   { id: "basis", title: "Orthonormal basis" },
   { id: "axis-angle", title: "Angle and axis" },
+  { id: "euler", title: "Euler angles" },
   { id: "explore", title: "Explore" },
 ] as const;
 
@@ -30,6 +31,9 @@ export const CORE_KEYS = [
   "a",
   "b",
   "steps",
+  "euler_order",
+  "euler",
+  "quaternion",
   "theme",
   "angle_unit",
   "animate",
@@ -54,6 +58,10 @@ export type Vec4Option = [number, number, number, number] | string;
 export type Mat4Option = number[][] | string;
 /** An angle: a number in radians, or text such as `"30deg"`, `"30°"`, `"pi/6"`, `"0.5236"`. */
 export type AngleOption = number | string;
+/** Three angles: `[a, b, c]` (each an AngleOption), or text `"30deg 45deg 60deg"` / `"a, b, c"`. */
+export type Angles3Option = [AngleOption, AngleOption, AngleOption] | string;
+/** A quaternion, **w first**: `[w, x, y, z]` or text `"w x y z"` (glam and three.js store x, y, z, w). */
+export type QuaternionOption = [number, number, number, number] | string;
 /** A boolean, or its text. */
 export type BoolOption = boolean | "true" | "false";
 
@@ -93,6 +101,12 @@ export interface Mat4LabOptions {
   b?: Vec3Option;
   /** The explore lesson's steps in time order, as a list or its JSON text. Lessons: explore. Default: none. */
   steps?: Step[] | string;
+  /** The Euler convention angles are read and shown in: upper case intrinsic (XYZ: M = Rx Ry Rz), lower case extrinsic (xyz: M = Rz Ry Rx). All lessons. Default: ZYX. */
+  euler_order?: "XYZ" | "XZY" | "YXZ" | "YZX" | "ZXY" | "ZYX" | "XYX" | "XZX" | "YXY" | "YZY" | "ZXZ" | "ZYZ" | "xyz" | "xzy" | "yxz" | "yzx" | "zxy" | "zyx" | "xyx" | "xzx" | "yxy" | "yzy" | "zxz" | "zyz";
+  /** The Euler lesson's three angles, in the order of euler_order. Lessons: euler. Default: 30° 20° 10°. */
+  euler?: Angles3Option;
+  /** Sets the lesson's rotation from a quaternion w x y z (w first; normalized, with a note); state() reports the lesson's own inputs. Lessons: axis-angle, euler. Default: none. */
+  quaternion?: QuaternionOption;
   /** Light, dark, or auto (follows the system). All lessons. Default: auto. */
   theme?: "auto" | "light" | "dark";
   /** The unit angles are shown in (typed angles are read in either). All lessons. Default: deg. */

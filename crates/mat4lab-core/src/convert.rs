@@ -344,7 +344,7 @@ impl EulerOrder {
 }
 
 /// Rotation about a coordinate axis by Rodrigues' formula (section 5).
-fn axis_rotation(axis: Axis, angle_rad: f64) -> DMat3 {
+pub fn axis_rotation(axis: Axis, angle_rad: f64) -> DMat3 {
     let u = crate::rodrigues::cross_matrix(axis.unit());
     let (s, c) = angle_rad.sin_cos();
     DMat3::IDENTITY + u * s + u * u * (1.0 - c)

@@ -23,6 +23,10 @@ export type Vec4Option = [number, number, number, number] | string;
 export type Mat4Option = number[][] | string;
 /** An angle: a number in radians, or text such as `"30deg"`, `"30°"`, `"pi/6"`, `"0.5236"`. */
 export type AngleOption = number | string;
+/** Three angles: `[a, b, c]` (each an AngleOption), or text `"30deg 45deg 60deg"` / `"a, b, c"`. */
+export type Angles3Option = [AngleOption, AngleOption, AngleOption] | string;
+/** A quaternion, **w first**: `[w, x, y, z]` or text `"w x y z"` (glam and three.js store x, y, z, w). */
+export type QuaternionOption = [number, number, number, number] | string;
 /** A boolean, or its text. */
 export type BoolOption = boolean | "true" | "false";
 

@@ -14,6 +14,8 @@
 
 mod axis_angle;
 mod basis;
+/// The Euler lesson's pieces the UI draws with: its factors, gimbal and lock note.
+pub mod euler;
 mod explore;
 mod homogeneous;
 mod inverse;
@@ -41,6 +43,8 @@ pub enum Lesson {
     /// Section 5: Rodrigues' formula.
     #[default]
     AxisAngle,
+    /// Beyond the tutorial: Euler angles in 24 conventions, and gimbal lock.
+    Euler,
     /// All sections: a pipeline of steps.
     Explore,
 }
@@ -56,6 +60,7 @@ impl Lesson {
         Lesson::Inverse,
         Lesson::Basis,
         Lesson::AxisAngle,
+        Lesson::Euler,
         Lesson::Explore,
     ];
 
@@ -67,6 +72,7 @@ impl Lesson {
             Lesson::Inverse => &inverse::Inverse,
             Lesson::Basis => &basis::Basis,
             Lesson::AxisAngle => &axis_angle::AxisAngle,
+            Lesson::Euler => &euler::Euler,
             Lesson::Explore => &explore::Explore,
         }
     }

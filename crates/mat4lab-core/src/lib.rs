@@ -39,6 +39,7 @@ pub mod options;
 pub mod parse;
 pub mod pipeline;
 pub mod rodrigues;
+pub mod rotation;
 
 pub use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 

@@ -326,6 +326,37 @@ fn catalog() -> Vec<Case> {
             json!({"kind": "translate"}),
             "expected a list of steps",
         ),
+        // Rotation forms (#32): quaternions, Euler orders, Euler angles.
+        case(aa, "quaternion", json!("0 0 0 0"), "the quaternion is zero"),
+        case(aa, "quaternion", json!([0, 0, 0, 0]), "the quaternion is zero"),
+        case(aa, "quaternion", json!("1 0 0"), "expected 4 numbers"),
+        case(aa, "quaternion", json!("1 0 0 inf"), "unknown name 'inf'"),
+        case(aa, "quaternion", json!([1, 0, 0, "NaN"]), "unknown name 'NaN'"),
+        case(aa, "quaternion", json!({"w": 1}), "expected 4 numbers"),
+        case(
+            "multiply",
+            "quaternion",
+            json!("1 0 0 0"),
+            "does not apply to the lesson multiply",
+        ),
+        case(
+            "basis",
+            "quaternion",
+            json!([1, 0, 0, 0]),
+            "does not apply to the lesson basis",
+        ),
+        case(aa, "euler_order", json!("XYZZ"), "is not an Euler order"),
+        case(aa, "euler_order", json!("XXY"), "twice in a row"),
+        case(aa, "euler_order", json!("XyZ"), "mixes cases"),
+        case(aa, "euler_order", json!("abc"), "is not an Euler order"),
+        case(aa, "euler_order", json!(3), "expected an Euler order"),
+        case("euler", "euler", json!("30deg 45deg"), "found 2 parts"),
+        case("euler", "euler", json!([0.1, 0.2]), "got 2 items"),
+        case("euler", "euler", json!("30 deg 45 deg 60 deg"), "without a space"),
+        case("euler", "euler", json!("30deg, 45furlongs, 60deg"), "angle 2 of 3"),
+        case("euler", "euler", json!([1, 2, "inf"]), "angle 3 of 3"),
+        case("euler", "euler", json!(1.0), "expected three angles"),
+        case(aa, "euler", json!("0 0 0"), "does not apply to the lesson axis-angle"),
     ]
 }
 

@@ -25,6 +25,7 @@ use serde_json::{Map, Value};
 use crate::basis::{BASIS_TOL, BasisError, BasisRotation, check_pair};
 use crate::pipeline::Step;
 use crate::rodrigues::{RodriguesParts, UnitAxis};
+use crate::rotation::EulerConvention;
 use values::describe;
 
 pub use crate::lessons::Lesson;
@@ -49,6 +50,19 @@ impl OptionError {
             key: short(key, 40),
             message: message.into(),
         }
+    }
+}
+
+/// The order keys given together are applied in (a stable sort keeps the
+/// given order within a rank): the lesson first, as it decides which keys
+/// apply; the Euler order before the angles read in it; a quaternion last, as
+/// it overwrites the lesson's inputs.
+fn apply_rank(key: &str) -> u8 {
+    match key {
+        "lesson" => 0,
+        "euler_order" => 1,
+        "quaternion" => 3,
+        _ => 2,
     }
 }
 
@@ -102,6 +116,10 @@ pub struct Options {
     pub editable: bool,
     /// Which panels are shown.
     pub panels: Vec<Panel>,
+    /// The Euler convention angles are read and shown in (`euler_order`).
+    pub euler_order: EulerConvention,
+    /// The Euler lesson's angles in radians, in the order of `euler_order`.
+    pub euler_rad: [f64; 3],
 }
 
 impl Default for Options {
@@ -130,6 +148,8 @@ impl Default for Options {
             animate: true,
             editable: true,
             panels: Panel::ALL.to_vec(),
+            euler_order: EulerConvention::default(),
+            euler_rad: [30f64.to_radians(), 20f64.to_radians(), 10f64.to_radians()],
         }
     }
 }
@@ -200,7 +220,7 @@ impl Options {
         pairs: impl IntoIterator<Item = (&'a str, &'a Value)>,
     ) -> Result<(), OptionError> {
         let mut pairs: Vec<(&str, &Value)> = pairs.into_iter().collect();
-        pairs.sort_by_key(|(k, _)| *k != "lesson");
+        pairs.sort_by_key(|(k, _)| apply_rank(k));
         let mut next = self.clone();
         for (key, value) in &pairs {
             next.set_alone(key, value)?;
@@ -276,7 +296,7 @@ impl Options {
         pairs: impl IntoIterator<Item = (&'a str, &'a Value)>,
     ) -> (Self, Vec<OptionError>) {
         let mut pairs: Vec<(&str, &Value)> = pairs.into_iter().collect();
-        pairs.sort_by_key(|(k, _)| *k != "lesson");
+        pairs.sort_by_key(|(k, _)| apply_rank(k));
         let mut options = Self::default();
         let mut errors = Vec::new();
         let mut basis_pairs = Vec::new();
@@ -383,6 +403,16 @@ impl Options {
     /// ```
     pub fn result(&self) -> Option<DMat4> {
         self.lesson.spec().result(self)
+    }
+
+    /// The rotation block of the lesson's result in every form, Euler angles
+    /// in `euler_order` (what `rotation()` reports); `None` without a
+    /// result, an error saying what the block does when it is no rotation.
+    pub fn rotation_forms(
+        &self,
+    ) -> Option<Result<crate::rotation::RotationForms, crate::rotation::NotRotation>> {
+        self.result()
+            .map(|m| crate::rotation::rotation_forms(&m, self.euler_order))
     }
 
     /// The lesson's result matrix, as `matrix()` reports it (rows: `[i][j]` is

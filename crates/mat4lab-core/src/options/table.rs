@@ -14,12 +14,13 @@ use serde_json::{Value, json};
 use super::choices::{AngleUnit, Panel, Theme};
 use super::steps::{json_steps, step_to_json};
 use super::values::{
-    describe, json_angle, json_bool, json_matrix, json_text, json_vec3, json_vector,
+    describe, json_angle, json_angles3, json_bool, json_matrix, json_text, json_vec3, json_vector,
 };
 use super::{OptionError, Options, short};
 use crate::lessons::Lesson;
 use crate::pipeline::Step;
 use crate::rodrigues::UnitAxis;
+use crate::rotation::EulerConvention;
 
 /// The kind of value a key takes: what its text looks like, and (for the
 /// accessible controls and the loader's types) what control edits it.
@@ -43,6 +44,10 @@ pub enum ValueKind {
     Choice(&'static [&'static str]),
     /// Some of the panels ([`PANELS`]), as a list or space-separated text.
     Panels,
+    /// Three angles: `[a, b, c]` or `"30deg 45deg 60deg"`.
+    Angles3,
+    /// A quaternion `[w, x, y, z]` (w first), non-zero.
+    Quaternion,
     /// Text the loader reads itself (a share link's state).
     Text,
 }
@@ -64,6 +69,8 @@ impl ValueKind {
                 .collect::<Vec<_>>()
                 .join(" | "),
             ValueKind::Panels => "PanelId[] | string".to_owned(),
+            ValueKind::Angles3 => "Angles3Option".to_owned(),
+            ValueKind::Quaternion => "QuaternionOption".to_owned(),
             ValueKind::Text => "string".to_owned(),
         }
     }
@@ -79,6 +86,8 @@ impl ValueKind {
             ValueKind::Boolean => "B",
             ValueKind::Choice(_) => "NAME",
             ValueKind::Panels => "LIST",
+            ValueKind::Angles3 => "A3",
+            ValueKind::Quaternion => "Q",
             ValueKind::Text => "TEXT",
         }
     }
@@ -164,7 +173,7 @@ impl OptionKey {
     }
 }
 
-use Lesson::{AxisAngle, Basis, Explore, Homogeneous, Inverse, Multiply};
+use Lesson::{AxisAngle, Basis, Euler, Explore, Homogeneous, Inverse, Multiply};
 
 /// The lessons with an axis and an angle.
 const ROTATING: &[Lesson] = &[AxisAngle, Homogeneous, Inverse];
@@ -194,6 +203,30 @@ const fn core(
     }
 }
 
+/// A core key that sets other keys' fields and is not reported by
+/// `state()` itself (those fields are).
+const fn input_only(
+    name: &'static str,
+    lessons: Option<&'static [Lesson]>,
+    kind: ValueKind,
+    label: &'static str,
+    help: &'static str,
+    default_text: &'static str,
+    set: Setter,
+) -> OptionKey {
+    OptionKey {
+        name,
+        lessons,
+        kind,
+        label,
+        help,
+        default_text,
+        handled_by: HandledBy::Core,
+        set: Some(set),
+        get: None,
+    }
+}
+
 /// A key that only the web reads.
 const fn web_only(
     name: &'static str,
@@ -220,6 +253,12 @@ const fn web_only(
 const THEMES: &[&str] = &["auto", "light", "dark"];
 /// The angle units' names.
 const ANGLE_UNITS: &[&str] = &["deg", "rad"];
+/// The 24 Euler conventions' names, as SciPy writes them: intrinsic (upper
+/// case), then extrinsic; in each the six Tait–Bryan, then the six proper.
+pub const EULER_ORDERS: &[&str] = &[
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "xyz",
+    "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
+];
 /// The panels' names, in order.
 pub const PANELS: &[&str] = &["matrix", "view", "text", "checks"];
 
@@ -392,6 +431,40 @@ pub static OPTION_KEYS: &[OptionKey] = &[
         |steps: &Vec<Step>| Value::Array(steps.iter().map(step_to_json).collect()),
     ),
     core(
+        "euler_order",
+        None,
+        ValueKind::Choice(EULER_ORDERS),
+        "Euler order",
+        "The Euler convention angles are read and shown in: upper case intrinsic (XYZ: M = Rx Ry Rz), lower case extrinsic (xyz: M = Rz Ry Rx)",
+        "ZYX",
+        |o, key, value| {
+            let name = json_text(key, value, "an Euler order such as \"ZYX\" or \"xyz\"")?;
+            o.euler_order =
+                EulerConvention::parse(name).map_err(|message| OptionError::new(key, message))?;
+            Ok(())
+        },
+        |o| json!(o.euler_order.name()),
+    ),
+    field_key!(
+        "euler",
+        Some(&[Euler]),
+        ValueKind::Angles3,
+        "Euler angles",
+        "The Euler lesson's three angles, in the order of euler_order",
+        "30° 20° 10°",
+        euler_rad,
+        json_angles3,
+    ),
+    input_only(
+        "quaternion",
+        Some(&[AxisAngle, Euler]),
+        ValueKind::Quaternion,
+        "Quaternion (w, x, y, z)",
+        "Sets the lesson's rotation from a quaternion w x y z (w first; normalized, with a note); state() reports the lesson's own inputs",
+        "none",
+        set_quaternion,
+    ),
+    core(
         "theme",
         None,
         ValueKind::Choice(THEMES),
@@ -529,6 +602,34 @@ fn set_lesson(o: &mut Options, key: &str, value: &Value) -> Result<(), OptionErr
     Ok(())
 }
 
+/// `quaternion`: the rotation of a quaternion `[w, x, y, z]`, written into
+/// the lesson's own inputs (the axis and angle, or the Euler angles in the
+/// current order). Not reported by `state()`: those inputs are.
+fn set_quaternion(o: &mut Options, key: &str, value: &Value) -> Result<(), OptionError> {
+    let wxyz = json_vector::<4>(key, value)?;
+    let (q, _normalized) =
+        crate::rotation::unit_quaternion(wxyz).map_err(|message| OptionError::new(key, message))?;
+    let m = crate::rotation::quaternion_matrix4(q);
+    match o.lesson {
+        Lesson::Euler => {
+            o.euler_rad = o
+                .euler_order
+                .angles(&glam::DMat3::from_mat4(m))
+                .map_err(|e| OptionError::new(key, e.to_string()))?;
+        }
+        _ => {
+            let aa = crate::convert::matrix_to_axis_angle(&glam::DMat3::from_mat4(m))
+                .map_err(|e| OptionError::new(key, e.to_string()))?;
+            // No turn has no axis: keep the one set.
+            if aa.angle_rad != 0.0 {
+                o.axis = aa.axis;
+            }
+            o.angle_rad = aa.angle_rad;
+        }
+    }
+    Ok(())
+}
+
 fn set_panels(o: &mut Options, key: &str, value: &Value) -> Result<(), OptionError> {
     let names: Vec<String> = match value {
         Value::String(s) => s
@@ -585,6 +686,8 @@ impl ValueKind {
             ValueKind::Boolean => "true or false".to_owned(),
             ValueKind::Choice(names) => names.join(" or "),
             ValueKind::Panels => format!("some of {}", PANELS.join(" ")),
+            ValueKind::Angles3 => "\"A B C\" (30deg 45deg 60deg) or A,B,C".to_owned(),
+            ValueKind::Quaternion => "\"W X Y Z\" (w first) or W,X,Y,Z".to_owned(),
             ValueKind::Text => "text".to_owned(),
         }
     }

@@ -138,3 +138,55 @@ pub(crate) fn json_angle(key: &str, value: &Value) -> Result<f64, OptionError> {
         )),
     }
 }
+
+/// Three angles: a list of three (numbers in radians, or angle text each), or
+/// one text of three angles split by commas or spaces (`"30deg 45deg 60deg"`).
+pub(crate) fn json_angles3(key: &str, value: &Value) -> Result<[f64; 3], OptionError> {
+    let expected = "three angles, as a list [a, b, c] or text such as \"30deg 45deg 60deg\" \
+                    or \"pi/6, 0, 1.2\"";
+    match value {
+        Value::String(s) => {
+            let has_comma = s.contains(',');
+            let parts: Vec<&str> = if has_comma {
+                s.split(',').map(str::trim).collect()
+            } else {
+                s.split_whitespace().collect()
+            };
+            if parts.len() != 3 {
+                let hint = if has_comma {
+                    ""
+                } else {
+                    " (write a unit without a space, as in 30deg, or split the angles by commas)"
+                };
+                return Err(OptionError::new(
+                    key,
+                    format!("expected {expected}, found {} parts{hint}", parts.len()),
+                ));
+            }
+            let mut out = [0.0; 3];
+            for (k, part) in parts.iter().enumerate() {
+                out[k] = parse::parse_angle(part).map_err(|e| {
+                    OptionError::new(key, format!("angle {} of 3: {e}", k + 1))
+                })?;
+            }
+            Ok(out)
+        }
+        Value::Array(items) if items.len() == 3 => {
+            let mut out = [0.0; 3];
+            for (k, item) in items.iter().enumerate() {
+                out[k] = json_angle(key, item).map_err(|e| {
+                    OptionError::new(key, format!("angle {} of 3: {}", k + 1, e.message))
+                })?;
+            }
+            Ok(out)
+        }
+        Value::Array(items) => Err(OptionError::new(
+            key,
+            format!("expected {expected}, got {} items", items.len()),
+        )),
+        other => Err(OptionError::new(
+            key,
+            format!("expected {expected}, got {}", describe(other)),
+        )),
+    }
+}
