@@ -2,7 +2,8 @@
 //!
 //! The 3D view of Mat4 Lab: a letter "F" model with its own axis arrows moving
 //! under the lesson's matrix, the world axes and grid, a translucent ghost of the
-//! model at the identity, and the rotation axis with its right-hand-rule arc.
+//! model at the identity, the rotation axis with its right-hand-rule arc, and
+//! the Euler lesson's gimbal (three nested rings, the locked pair highlighted).
 //!
 //! - [`SceneRenderer`] owns the GPU resources. [`SceneRenderer::render`] draws the
 //!   scene into its own 4× multisampled offscreen target (resolved to an
@@ -38,7 +39,10 @@ mod scene;
 pub use camera::{OrbitCamera, project_to_screen};
 #[cfg(not(target_arch = "wasm32"))]
 pub use headless::{Headless, find_lavapipe, read_texture};
-pub use mesh::{ARROW_COLORS, MARKER_RADIUS, MODEL_MARKERS, ROTATION_AXIS_COLOR, background_color};
+pub use mesh::{
+    ARROW_COLORS, GIMBAL_LOCK_COLOR, MARKER_RADIUS, MODEL_MARKERS, ROTATION_AXIS_COLOR,
+    background_color,
+};
 pub use scene::{OFFSCREEN_FORMAT, PaintTarget, SAMPLE_COUNT, SceneParams, SceneRenderer};
 
 /// Errors of the headless device and of reading renders back.

@@ -31,6 +31,12 @@ pub const ARROW_COLORS: [[f32; 3]; 3] =
 /// axis colors and the model's faces on dark and light backgrounds.
 pub const ROTATION_AXIS_COLOR: [f32; 3] = [0.86, 0.22, 0.80];
 
+/// Display color of the gimbal rings that lie in one plane when the gimbal is
+/// locked (the outer and the inner ring): amber, readable on both backgrounds.
+/// It has no blue at all, unlike every other color of the scene (the F's
+/// orange front included), so a test can tell it apart.
+pub const GIMBAL_LOCK_COLOR: [f32; 3] = [0.98, 0.64, 0.0];
+
 /// Background color (gamma-space RGB) for the dark or the light theme.
 pub fn background_color(dark_background: bool) -> [f32; 3] {
     if dark_background {
@@ -57,6 +63,14 @@ const ARC_RADIUS: f64 = 0.5;
 const ARC_TUBE_RADIUS: f64 = 0.02;
 const ARC_HEAD_LENGTH: f64 = 0.17;
 const ARC_HEAD_RADIUS: f64 = 0.06;
+
+/// The gimbal's rings are built at radius 1 and scaled by their radius, so their
+/// tube and knob grow with the ring: the tube's radius, the knob ball's radius,
+/// and the segments around the ring and around its tube.
+const GIMBAL_TUBE_RADIUS: f64 = 0.024;
+const GIMBAL_KNOB_RADIUS: f64 = 0.065;
+const GIMBAL_SEGMENTS: u32 = 96;
+const GIMBAL_TUBE_SIDES: u32 = 12;
 
 /// How much of a surface's color comes from lighting: 1 = fully lit solid, 0 = flat color.
 const SOLID_SHADING: f32 = 1.0;
@@ -290,6 +304,31 @@ impl Mesh {
         }
     }
 
+    /// A closed torus about the origin: the circle of radius 1 spanned by the
+    /// orthonormal `(u, v)`, swept by a tube of radius `tube_radius`.
+    fn torus(&mut self, (u, v): (DVec3, DVec3), tube_radius: f64, color: [f32; 4], shading: f32) {
+        let normal_axis = u.cross(v);
+        let first = self.vertices.len() as u32;
+        for segment in 0..=GIMBAL_SEGMENTS {
+            let t = TAU * f64::from(segment) / f64::from(GIMBAL_SEGMENTS);
+            let radial = u * t.cos() + v * t.sin();
+            for side in 0..=GIMBAL_TUBE_SIDES {
+                let s = TAU * f64::from(side) / f64::from(GIMBAL_TUBE_SIDES);
+                let n = radial * s.cos() + normal_axis * s.sin();
+                self.push_vertex(radial + n * tube_radius, n, color, shading);
+            }
+        }
+        let row = GIMBAL_TUBE_SIDES + 1;
+        for segment in 0..GIMBAL_SEGMENTS {
+            for side in 0..GIMBAL_TUBE_SIDES {
+                let i0 = first + segment * row + side;
+                let (i1, i2, i3) = (i0 + 1, i0 + row + 1, i0 + row);
+                self.triangle(i0, i1, i2);
+                self.triangle(i0, i2, i3);
+            }
+        }
+    }
+
     /// An arrow: a shaft from `from` to near `to`, and a cone head ending at `to`.
     fn arrow(
         &mut self,
@@ -439,6 +478,36 @@ pub(crate) fn model_mesh(highlight_column: Option<usize>) -> ModelMesh {
         mesh,
         body_index_count,
     }
+}
+
+/// The rings a gimbal may draw, all in one mesh built once: for each axis and
+/// for normal or locked, a ring of radius 1 about the origin perpendicular to
+/// that axis, with its knob (a ball) on the ring at the next axis (y for x, z
+/// for y, x for z), as the core's `GimbalRing` describes. A ring is drawn
+/// scaled by its radius under its frame, so only transforms change per frame.
+pub(crate) struct GimbalMesh {
+    pub mesh: Mesh,
+    /// The index range of each ring: `[axis index][locked as usize]`.
+    pub rings: [[std::ops::Range<u32>; 2]; 3],
+}
+
+/// The [`GimbalMesh`]: the tube in the axis color ([`ARROW_COLORS`]), or in
+/// [`GIMBAL_LOCK_COLOR`] for a locked ring; the knob always in the axis color,
+/// so a locked ring still says which axis it turns about.
+pub(crate) fn gimbal_mesh() -> GimbalMesh {
+    let mut mesh = Mesh::default();
+    let units = [DVec3::X, DVec3::Y, DVec3::Z];
+    let rings = std::array::from_fn(|axis| {
+        let (u, v) = (units[(axis + 1) % 3], units[(axis + 2) % 3]);
+        let axis_color = rgba(ARROW_COLORS[axis], 1.0);
+        [axis_color, rgba(GIMBAL_LOCK_COLOR, 1.0)].map(|tube_color| {
+            let start = mesh.index_count();
+            mesh.torus((u, v), GIMBAL_TUBE_RADIUS, tube_color, SOLID_SHADING);
+            mesh.sphere(u, GIMBAL_KNOB_RADIUS, axis_color, SOLID_SHADING);
+            start..mesh.index_count()
+        })
+    });
+    GimbalMesh { mesh, rings }
 }
 
 /// What the world mesh depends on, to rebuild it only when one of these changes.
@@ -644,6 +713,48 @@ mod tests {
             let n = (b - a).cross(c - a);
             let stored = Vec3::from_slice(&mesh.vertices[tri[0] as usize].normal_and_shading[..3]);
             assert!(n.dot(stored) > 0.0, "triangle {tri:?} is wound inward");
+        }
+    }
+
+    /// Each ring lies perpendicular to its axis at radius 1, its knob at the
+    /// next axis, its tube in the axis or the lock color.
+    #[test]
+    fn gimbal_rings_are_perpendicular_to_their_axis_with_the_knob_at_the_next() {
+        let gimbal = gimbal_mesh();
+        let units = [DVec3::X, DVec3::Y, DVec3::Z];
+        for (axis, ranges) in gimbal.rings.iter().enumerate() {
+            for (locked, range) in ranges.iter().enumerate() {
+                assert!(range.end > range.start + 1000, "axis {axis}: {range:?}");
+                let used: Vec<Vertex> = gimbal.mesh.indices
+                    [range.start as usize..range.end as usize]
+                    .iter()
+                    .map(|&i| gimbal.mesh.vertices[i as usize])
+                    .collect();
+                let knob = units[(axis + 1) % 3];
+                let tube_color = if locked == 1 {
+                    GIMBAL_LOCK_COLOR
+                } else {
+                    ARROW_COLORS[axis]
+                };
+                let (mut on_tube, mut on_knob) = (0, 0);
+                for v in &used {
+                    let p = Vec3::from(v.position).as_dvec3();
+                    if (p.distance(knob) - GIMBAL_KNOB_RADIUS).abs() <= 1e-6 {
+                        on_knob += 1;
+                        assert_eq!(v.color[..3], ARROW_COLORS[axis]);
+                    } else {
+                        on_tube += 1;
+                        assert!(p.dot(units[axis]).abs() <= GIMBAL_TUBE_RADIUS + 1e-6, "{p}");
+                        let in_plane = (p - units[axis] * p.dot(units[axis])).length();
+                        assert!((in_plane - 1.0).abs() <= GIMBAL_TUBE_RADIUS + 1e-6, "{p}");
+                        assert_eq!(v.color[..3], tube_color);
+                    }
+                }
+                assert!(
+                    on_tube > 0 && on_knob > 0,
+                    "axis {axis}: {on_tube} {on_knob}"
+                );
+            }
         }
     }
 

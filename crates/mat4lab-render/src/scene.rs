@@ -3,6 +3,8 @@
 use crate::camera::OrbitCamera;
 use crate::mesh::{self, Mesh, Vertex, WorldKey};
 use glam::{DMat3, DMat4, DVec3, Vec3};
+use mat4lab_core::convert::Axis;
+use mat4lab_core::lessons::{GimbalRing, GimbalScene};
 use std::sync::atomic::{AtomicBool, Ordering};
 use wgpu::util::DeviceExt as _;
 
@@ -33,6 +35,14 @@ pub struct SceneParams {
     /// 0, 1 or 2: emphasizes the image of model axis j (thicker, brighter arrow and
     /// marker). Other values highlight nothing.
     pub highlight_column: Option<usize>,
+    /// A gimbal of three nested rings (the Euler lesson), or `None` (the
+    /// default). Each ring is a thin torus of its radius perpendicular to its
+    /// axis in its frame, colored like that axis ([`crate::ARROW_COLORS`]),
+    /// with a knob at the frame's next axis; when `locked`, the outer and the
+    /// inner ring are drawn in [`crate::GIMBAL_LOCK_COLOR`] (their knobs keep
+    /// the axis color). A ring with a radius that is not finite and positive,
+    /// or a frame that is not finite, is not drawn.
+    pub gimbal: Option<GimbalScene>,
     /// The camera.
     pub camera: OrbitCamera,
     /// Dark (`true`) or light background, for the dark and light themes.
@@ -40,7 +50,8 @@ pub struct SceneParams {
 }
 
 impl Default for SceneParams {
-    /// The model at the identity, ghost on, no rotation axis, default camera, dark background.
+    /// The model at the identity, ghost on, no rotation axis, no gimbal,
+    /// default camera, dark background.
     fn default() -> Self {
         Self {
             world_from_model: DMat4::IDENTITY,
@@ -48,6 +59,7 @@ impl Default for SceneParams {
             rotation_axis: None,
             arc_angle_rad: None,
             highlight_column: None,
+            gimbal: None,
             camera: OrbitCamera::default(),
             dark_background: true,
         }
@@ -56,11 +68,12 @@ impl Default for SceneParams {
 
 impl SceneParams {
     /// Shows a lesson's scene (the core's [`mat4lab_core::lessons::LessonScene`]):
-    /// the model's transform, the rotation axis and its arc.
+    /// the model's transform, the rotation axis and its arc, the gimbal.
     pub fn show(&mut self, scene: &mat4lab_core::lessons::LessonScene) {
         self.world_from_model = scene.world_from_model;
         self.rotation_axis = scene.rotation_axis;
         self.arc_angle_rad = scene.arc_angle_rad;
+        self.gimbal = scene.gimbal;
     }
 }
 
@@ -208,26 +221,40 @@ impl GpuMesh {
         pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
     }
 
-    fn draw(&self, pass: &mut wgpu::RenderPass<'_>, indices: std::ops::Range<u32>) {
+    /// Binds this mesh and draws `indices` of it, if any; returns the draws
+    /// recorded (0 or 1).
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>, indices: std::ops::Range<u32>) -> u32 {
         if indices.is_empty() {
-            return;
+            return 0;
         }
         pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
         pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
         pass.draw_indexed(indices, 0, 0..1);
+        1
     }
 }
 
-/// The slots of the uniform buffer, one per draw: the world, the model, its ghost.
+/// The slots of the uniform buffer, one per draw: the world, the model, its
+/// ghost, the gimbal's rings.
 #[derive(Debug, Clone, Copy)]
 enum Slot {
     World = 0,
     Model = 1,
     Ghost = 2,
+    OuterRing = 3,
+    MiddleRing = 4,
+    InnerRing = 5,
+}
+
+impl Slot {
+    /// The slots of the gimbal's rings, outer first (as `GimbalScene::rings`).
+    const RINGS: [Slot; 3] = [Slot::OuterRing, Slot::MiddleRing, Slot::InnerRing];
 }
 
 /// The uniforms of every draw in one buffer, a slot per [`Slot`] at a dynamic
-/// offset, written with one `write_buffer` a frame, and only when they changed.
+/// offset, written with one `write_buffer` a frame, and only when they changed
+/// (from the first changed slot to the last: a scene without a gimbal leaves
+/// the ring slots alone and writes only the first three).
 ///
 /// On WebGPU each `write_buffer` is a call into JavaScript and a command for
 /// the GPU process; three buffers took three a frame.
@@ -244,7 +271,7 @@ struct Uniforms {
 }
 
 impl Uniforms {
-    const SLOTS: usize = 3;
+    const SLOTS: usize = 6;
 
     fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, offset_alignment: u32) -> Self {
         let size = size_of::<DrawUniforms>();
@@ -276,20 +303,33 @@ impl Uniforms {
         }
     }
 
-    /// Writes the slots (in [`Slot`] order) unless they equal the last write.
-    fn write(&mut self, queue: &wgpu::Queue, slots: &[DrawUniforms; Self::SLOTS]) {
-        let mut changed = false;
-        for (chunk, u) in self.bytes.chunks_exact_mut(self.stride).zip(slots) {
+    /// Writes the slots (in [`Slot`] order; `None` keeps a slot as it is)
+    /// unless they equal the last write.
+    fn write(&mut self, queue: &wgpu::Queue, slots: &[Option<DrawUniforms>; Self::SLOTS]) {
+        let mut changed: Option<(usize, usize)> = None;
+        for (i, (chunk, u)) in self
+            .bytes
+            .chunks_exact_mut(self.stride)
+            .zip(slots)
+            .enumerate()
+        {
+            let Some(u) = u else {
+                continue;
+            };
             let u = bytemuck::bytes_of(u);
             if let Some(head) = chunk.get_mut(..u.len())
                 && head != u
             {
                 head.copy_from_slice(u);
-                changed = true;
+                changed = Some(changed.map_or((i, i), |(first, _)| (first, i)));
             }
         }
-        if changed {
-            queue.write_buffer(&self.buffer, 0, &self.bytes);
+        if let Some((first, last)) = changed
+            && let Some(bytes) = self
+                .bytes
+                .get(first * self.stride..(last + 1) * self.stride)
+        {
+            queue.write_buffer(&self.buffer, (first * self.stride) as u64, bytes);
         }
     }
 
@@ -332,6 +372,10 @@ pub struct SceneRenderer {
     arc_key: WorldKey,
     /// The part of the arc that does not move with the angle, for `world_key`.
     arc_start: Mesh,
+    /// The gimbal's rings ([`mesh::gimbal_mesh`]) and the index range of each
+    /// ring in them (`[axis][locked]`), made at the first scene with a
+    /// gimbal: a renderer that never shows one makes no buffers for it.
+    gimbal_mesh: Option<(GpuMesh, [[std::ops::Range<u32>; 2]; 3])>,
     targets: Option<Targets>,
     /// The parameters and size of the last scene pass recorded. A frame that
     /// asks for the same again (a hover, a typed digit, egui's settling passes)
@@ -344,6 +388,8 @@ pub struct SceneRenderer {
     shown: AtomicBool,
     /// Scene passes recorded so far (see [`SceneRenderer::scene_passes`]).
     scene_passes: u64,
+    /// Draw calls of the last scene pass (see [`SceneRenderer::scene_draws`]).
+    scene_draws: u32,
     /// The device's largest 2D texture side, read once: on WebGPU each
     /// `device.limits()` reads every limit from JavaScript (tens of calls).
     max_texture_side: u32,
@@ -556,6 +602,7 @@ impl SceneRenderer {
             world_key,
             arc_key: world_key,
             arc_start: mesh::arc_start_mesh(&world_key),
+            gimbal_mesh: None,
             blit_layout,
             opaque_pipeline,
             ghost_pipeline,
@@ -565,6 +612,7 @@ impl SceneRenderer {
             recorded: None,
             shown: AtomicBool::new(false),
             scene_passes: 0,
+            scene_draws: 0,
             max_texture_side: limits.max_texture_dimension_2d.max(1),
         }
     }
@@ -612,12 +660,20 @@ impl SceneRenderer {
         let draw = |world_from_model: &DMat4, style| {
             DrawUniforms::new(clip_from_world, world_from_model, light, style)
         };
+        // The rings' slots are written only for a scene with a gimbal.
+        let ring = |i: usize| {
+            let ring = params.gimbal.as_ref()?.rings.get(i)?;
+            Some(draw(&ring_transform(ring)?, [1.0, 1.0]))
+        };
         self.uniforms.write(
             queue,
             &[
-                draw(&DMat4::IDENTITY, [1.0, 1.0]),
-                draw(&params.world_from_model, [1.0, 1.0]),
-                draw(&DMat4::IDENTITY, [GHOST_ALPHA, GHOST_SATURATION]),
+                Some(draw(&DMat4::IDENTITY, [1.0, 1.0])),
+                Some(draw(&params.world_from_model, [1.0, 1.0])),
+                Some(draw(&DMat4::IDENTITY, [GHOST_ALPHA, GHOST_SATURATION])),
+                ring(0),
+                ring(1),
+                ring(2),
             ],
         );
 
@@ -653,26 +709,57 @@ impl SceneRenderer {
         self.recorded = Some((params.clone(), size_px));
         self.shown.store(false, Ordering::Relaxed);
         self.scene_passes += 1;
-        // Opaque first: the world (grid, axes, rotation axis), then the model.
+        // Opaque first: the world (grid, axes, rotation axis), the gimbal,
+        // then the model.
+        let mut draws = 0;
         pass.set_pipeline(&self.opaque_pipeline);
         self.uniforms.bind(&mut pass, Slot::World);
-        self.world_mesh
+        draws += self
+            .world_mesh
             .draw(&mut pass, 0..self.world_mesh.index_count());
-        self.arc_mesh
+        draws += self
+            .arc_mesh
             .draw(&mut pass, 0..self.arc_mesh.index_count());
+        // The gimbal's rings: one mesh bound once, a draw of its range per ring.
+        if let (Some(gimbal), Some((gimbal_mesh, ranges))) = (&params.gimbal, &self.gimbal_mesh) {
+            let mut bound = false;
+            for (i, (ring, slot)) in gimbal.rings.iter().zip(Slot::RINGS).enumerate() {
+                if ring_transform(ring).is_none() {
+                    continue;
+                }
+                // Locked: the outer and inner rings lie in one plane.
+                let highlighted = gimbal.locked && i != 1;
+                let Some(range) = ranges
+                    .get(axis_index(ring.axis))
+                    .and_then(|r| r.get(usize::from(highlighted)))
+                else {
+                    continue;
+                };
+                if !bound {
+                    gimbal_mesh.bind(&mut pass);
+                    bound = true;
+                }
+                self.uniforms.bind(&mut pass, slot);
+                pass.draw_indexed(range.clone(), 0, 0..1);
+                draws += 1;
+            }
+        }
         self.uniforms.bind(&mut pass, Slot::Model);
         // The model and its ghost draw from the same buffers, bound once (they
         // stay bound across the pipeline change).
         self.model_mesh.bind(&mut pass);
         if self.model_mesh.index_count() > 0 {
             pass.draw_indexed(0..self.model_mesh.index_count(), 0, 0..1);
+            draws += 1;
         }
         // Then the translucent ghost: depth-tested against the opaque scene, not writing depth.
         if params.show_ghost && self.model_body_index_count > 0 {
             pass.set_pipeline(&self.ghost_pipeline);
             self.uniforms.bind(&mut pass, Slot::Ghost);
             pass.draw_indexed(0..self.model_body_index_count, 0, 0..1);
+            draws += 1;
         }
+        self.scene_draws = draws;
     }
 
     /// Draws the last rendered image as a full-viewport triangle into `pass`
@@ -710,6 +797,13 @@ impl SceneRenderer {
         self.scene_passes
     }
 
+    /// How many draw calls the last scene pass recorded (0 before the first):
+    /// one each for the world, the arc (when drawn), the model and its ghost
+    /// (when shown), and one per drawn ring of a gimbal.
+    pub fn scene_draws(&self) -> u32 {
+        self.scene_draws
+    }
+
     fn update_meshes(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, params: &SceneParams) {
         let highlight = params.highlight_column.filter(|&j| j < 3);
         if highlight != self.model_highlight {
@@ -741,6 +835,13 @@ impl SceneRenderer {
                 &mesh::arc_mesh_from(&self.arc_start, &arc_key),
             );
             self.arc_key = arc_key;
+        }
+        if params.gimbal.is_some() && self.gimbal_mesh.is_none() {
+            let gimbal = mesh::gimbal_mesh();
+            self.gimbal_mesh = Some((
+                GpuMesh::new(device, "mat4lab gimbal mesh", &gimbal.mesh),
+                gimbal.rings,
+            ));
         }
     }
 
@@ -814,6 +915,23 @@ impl SceneRenderer {
             resolved_view,
             blit_bind_group,
         });
+    }
+}
+
+/// Where a ring of radius 1 ([`mesh::gimbal_mesh`]) goes to draw `ring`: its
+/// frame, scaled by its radius. `None` (not drawn) for a radius that is not
+/// finite and positive or a frame that is not finite.
+fn ring_transform(ring: &GimbalRing) -> Option<DMat4> {
+    let drawable = ring.radius.is_finite() && ring.radius > 0.0 && ring.world_from_ring.is_finite();
+    drawable.then(|| ring.world_from_ring * DMat4::from_scale(DVec3::splat(ring.radius)))
+}
+
+/// The index (x 0, y 1, z 2) of `axis`.
+fn axis_index(axis: Axis) -> usize {
+    match axis {
+        Axis::X => 0,
+        Axis::Y => 1,
+        Axis::Z => 2,
     }
 }
 

@@ -6,6 +6,8 @@
     reason = "test helpers: a failed expect is a failed test, with its message"
 )]
 
+mod common;
+
 use mat4lab_render::{SceneParams, SceneRenderer};
 
 const SCENE_SIZE: [u32; 2] = [64, 48];
@@ -256,4 +258,39 @@ fn a_frame_that_asks_for_the_same_image_draws_no_scene_pass() {
     // Another size is a new image too.
     render_only(headless, &mut renderer, [40, 30], &still);
     assert_eq!(renderer.scene_passes(), 5);
+}
+
+/// The draws of a scene pass: the world, the model and its ghost; the arc when
+/// there is one; a gimbal adds one per ring and nothing when absent.
+#[test]
+fn a_gimbal_adds_a_draw_per_ring_and_only_when_shown() {
+    let headless = mat4lab_test_support::lavapipe();
+    let mut renderer = SceneRenderer::new(&headless.device, wgpu::TextureFormat::Rgba8Unorm);
+    assert_eq!(renderer.scene_draws(), 0, "before the first pass");
+    let plain = SceneParams::default();
+    render_only(headless, &mut renderer, SCENE_SIZE, &plain);
+    assert_eq!(renderer.scene_draws(), 3, "world, model, ghost");
+    let turning = SceneParams {
+        rotation_axis: Some(glam::DVec3::Z),
+        arc_angle_rad: Some(1.0),
+        ..SceneParams::default()
+    };
+    render_only(headless, &mut renderer, SCENE_SIZE, &turning);
+    assert_eq!(renderer.scene_draws(), 4, "world, arc, model, ghost");
+    for pitch_deg in [20.0, 90.0] {
+        let gimbal = common::gimbal_scene(common::ZYX, [30.0, pitch_deg, 40.0]);
+        render_only(headless, &mut renderer, SCENE_SIZE, &gimbal);
+        assert_eq!(
+            renderer.scene_draws(),
+            6,
+            "pitch {pitch_deg}°: world, 3 rings, model, ghost"
+        );
+    }
+    // Without the gimbal again, its draws are gone.
+    render_only(headless, &mut renderer, SCENE_SIZE, &plain);
+    assert_eq!(
+        renderer.scene_draws(),
+        3,
+        "world, model, ghost after a gimbal"
+    );
 }

@@ -6,6 +6,8 @@
     reason = "test helpers: a failed expect is a failed test, with its message"
 )]
 
+mod common;
+
 use glam::{DMat4, DVec3};
 use mat4lab_core::rodrigues::rotation;
 use mat4lab_render::SceneParams;
@@ -63,6 +65,22 @@ fn light_theme_translation_highlight_matches_reference() {
         ..SceneParams::default()
     };
     check("light_translate_scale_highlight_x", &params);
+}
+
+#[test]
+fn gimbal_zyx_30_20_40_matches_reference() {
+    check(
+        "gimbal_zyx_30_20_40",
+        &common::gimbal_scene(common::ZYX, [30.0, 20.0, 40.0]),
+    );
+}
+
+#[test]
+fn locked_gimbal_zyx_30_90_40_matches_reference() {
+    check(
+        "gimbal_zyx_30_90_40_locked",
+        &common::gimbal_scene(common::ZYX, [30.0, 90.0, 40.0]),
+    );
 }
 
 #[test]
