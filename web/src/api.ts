@@ -1,7 +1,7 @@
 // The public types of the loader, beside the option types generated from the
 // core (generated.ts). The shipped mat4lab.d.ts is made from these.
 
-import type { LOADER_KEYS, Lesson, Mat4LabOptions } from "./generated";
+import type { EulerOrder, LOADER_KEYS, Lesson, Mat4LabOptions } from "./generated";
 
 /** The state of a widget: JSON options that reproduce its view exactly (numbers bit for bit). */
 export type Mat4LabState = Omit<Mat4LabOptions, keyof typeof LOADER_KEYS> & { lesson: Lesson };
@@ -35,6 +35,20 @@ export interface Mat4LabFrameStats {
   paused: boolean;
 }
 
+/** A rotation in every form, as `rotation()` returns it. Angles in radians. */
+export interface Mat4LabRotation {
+  /** The unit axis (`[0, 0, 1]` for no rotation). */
+  axis: [number, number, number];
+  /** The angle about it, in [0, π]. */
+  angle: number;
+  /** The unit quaternion, **w first**: `[w, x, y, z]`, with w ≥ 0 (glam and three.js store x, y, z, w). */
+  quaternion: [number, number, number, number];
+  /** The Euler angles `[a, b, c]` in the widget's `euler_order` (SciPy's names: upper case intrinsic, lower case extrinsic). */
+  euler: { order: EulerOrder; angles: [number, number, number] };
+  /** Whether that decomposition is within 0.5° of its singularity (Tait–Bryan middle angle ±90°, proper Euler 0° or 180°). */
+  gimbal_lock: boolean;
+}
+
 /** A running widget. */
 export interface Mat4LabWidget {
   /** The element the widget lives in. */
@@ -44,6 +58,12 @@ export interface Mat4LabWidget {
    * values (not the animated ones); `null` for a lesson without a result yet.
    */
   matrix(): number[][] | null;
+  /**
+   * The rotation block (upper-left 3 × 3) of that matrix in every form, angles
+   * in radians; `null` when the block is not a rotation (it scales, shears,
+   * mirrors or flattens: the widget's "Rotation as …" section says which).
+   */
+  rotation(): Mat4LabRotation | null;
   /**
    * Sets options strictly. Throws an `Error` whose message names the key and what
    * was expected (e.g. `option 'angle': …`); on error nothing changes. Does not

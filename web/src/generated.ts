@@ -74,6 +74,8 @@ export type Step =
   | { kind: "inverse"; of: Step };
 /** A panel of the widget. */
 export type PanelId = "matrix" | "view" | "text" | "checks";
+/** An Euler convention, as SciPy writes it: upper case intrinsic, lower case extrinsic. */
+export type EulerOrder = "XYZ" | "XZY" | "YXZ" | "YZX" | "ZXY" | "ZYX" | "XYX" | "XZX" | "YXY" | "YZY" | "ZXZ" | "ZYZ" | "xyz" | "xzy" | "yxz" | "yzx" | "zxy" | "zyx" | "xyx" | "xzx" | "yxy" | "yzy" | "zxz" | "zyz";
 
 /** The options of a widget: what mount() and set() take (`state()` returns the core's). */
 export interface Mat4LabOptions {

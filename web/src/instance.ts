@@ -18,6 +18,8 @@ export interface RustWidget {
   backend(): "webgpu" | "webgl2";
   messages(): string[];
   matrix(): number[][] | null;
+  /** The rotation forms as JSON text, or undefined when the block is no rotation. */
+  rotation(): string | undefined;
   /** The checks as JSON: [name, value] pairs. */
   checks(): string;
   /** The state as JSON. */

@@ -23,14 +23,17 @@ import { datasetOptions, flag, prefersReducedMotion, splitOptions, splitQuery } 
 import { mountWith } from "./start";
 import { offerToIframes } from "./turns";
 
-export type { Mat4LabFrameStats, Mat4LabState, Mat4LabWidget } from "./api";
+export type { Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
 export type {
   AngleOption,
+  Angles3Option,
   BoolOption,
+  EulerOrder,
   Lesson,
   Mat4LabOptions,
   Mat4Option,
   PanelId,
+  QuaternionOption,
   Step,
   Vec3Option,
   Vec4Option,

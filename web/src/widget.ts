@@ -7,7 +7,7 @@
 // `on("change") -> other.set()` cannot loop. Listeners run in a microtask, so a
 // listener may call `set()` on any widget.
 
-import type { Mat4LabFrameStats, Mat4LabState, Mat4LabWidget } from "./api";
+import type { Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
 import { KEYBOARD_HINT, box, newCanvas, showCrash, showError, showMessages, showNotice } from "./dom";
 import { FrameOwner } from "./frames";
 import type { Mat4LabOptions } from "./generated";
@@ -426,6 +426,11 @@ export class Widget implements Mat4LabWidget, LiveWidget {
 
   matrix(): number[][] | null {
     return this.#api().matrix();
+  }
+
+  rotation(): Mat4LabRotation | null {
+    const text = this.#api().rotation();
+    return text == null ? null : (JSON.parse(text) as Mat4LabRotation);
   }
 
   set(options: Mat4LabOptions): void {

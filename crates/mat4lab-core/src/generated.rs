@@ -124,6 +124,15 @@ pub fn typescript() -> String {
         "/** A panel of the widget. */\nexport type PanelId = {};",
         panels.join(" | ")
     );
+    let orders: Vec<String> = crate::options::table::EULER_ORDERS
+        .iter()
+        .map(|o| js_string(o))
+        .collect();
+    let _ = writeln!(
+        out,
+        "/** An Euler convention, as SciPy writes it: upper case intrinsic, lower case extrinsic. */\nexport type EulerOrder = {};",
+        orders.join(" | ")
+    );
     out.push_str(
         "\n/** The options of a widget: what mount() and set() take (`state()` returns the core's). */\n\
          export interface Mat4LabOptions {\n",

@@ -134,7 +134,11 @@ impl EulerConvention {
     /// The matrix after the first `turns` turns (0 to 3) in time order: for
     /// intrinsic each later turn is about the moved axes (`R_A(a) R_B(b)`
     /// after two), for extrinsic about the fixed ones (`R_B(b) R_A(a)`).
-    pub fn partial(self, angles_rad: [f64; 3], turns: usize) -> Result<DMat3, convert::ConvertError> {
+    pub fn partial(
+        self,
+        angles_rad: [f64; 3],
+        turns: usize,
+    ) -> Result<DMat3, convert::ConvertError> {
         let mut kept = [0.0; 3];
         for (k, angle) in angles_rad.iter().enumerate().take(turns.min(3)) {
             kept[k] = *angle;
@@ -187,7 +191,9 @@ pub enum NotRotation {
     #[error("the matrix has an entry that is not a finite number")]
     NotFinite,
     /// `det = 0`: it flattens space.
-    #[error("det = {det:.4}: the block flattens space onto a plane or a line, which no rotation does")]
+    #[error(
+        "det = {det:.4}: the block flattens space onto a plane or a line, which no rotation does"
+    )]
     Singular {
         /// The determinant.
         det: f64,
@@ -240,6 +246,21 @@ pub struct RotationForms {
     pub round_trip_residual: f64,
 }
 
+impl RotationForms {
+    /// The forms as `rotation()` reports them: `{ axis, angle, quaternion:
+    /// [w, x, y, z], euler: { order, angles }, gimbal_lock }`, radians.
+    pub fn to_json(&self) -> serde_json::Value {
+        let q = self.quaternion;
+        serde_json::json!({
+            "axis": self.axis.to_array(),
+            "angle": self.angle_rad,
+            "quaternion": [q.w, q.x, q.y, q.z],
+            "euler": { "order": self.convention.name(), "angles": self.euler_rad },
+            "gimbal_lock": self.gimbal_lock,
+        })
+    }
+}
+
 /// The rotation block (upper-left 3 × 3) of `m` in every form, with the Euler
 /// angles in `convention`; or what the block does instead of rotating.
 ///
@@ -253,7 +274,10 @@ pub struct RotationForms {
 /// let scaled = DMat4::from_scale(DVec3::splat(2.0));
 /// assert!(matches!(rotation_forms(&scaled, EulerConvention::default()), Err(NotRotation::Scale { .. })));
 /// ```
-pub fn rotation_forms(m: &DMat4, convention: EulerConvention) -> Result<RotationForms, NotRotation> {
+pub fn rotation_forms(
+    m: &DMat4,
+    convention: EulerConvention,
+) -> Result<RotationForms, NotRotation> {
     let block = DMat3::from_mat4(*m);
     why_not_rotation(&block)?;
     let not_rotation = |_| NotRotation::NotFinite;
@@ -322,21 +346,147 @@ pub fn unit_quaternion(wxyz: [f64; 4]) -> Result<(DQuat, bool), String> {
         ));
     }
     let [w, x, y, z] = wxyz;
+    // Scaled by the largest entry first, so 1e308 entries do not overflow.
+    let largest = wxyz.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let q = DQuat::from_xyzw(x, y, z, w);
     let length = q.length();
-    if !(length > 1e-12) || !length.is_finite() {
+    if !(largest > 1e-12) {
         return Err(
             "the quaternion is zero (or too close to zero to give a direction); expected \
              w x y z not all 0, such as 1 0 0 0 for no rotation"
                 .to_owned(),
         );
     }
-    let normalized = (length - 1.0).abs() > 1e-12;
-    Ok((q / length, normalized))
+    let normalized = !((length - 1.0).abs() <= 1e-12);
+    Ok(((q / largest).normalize(), normalized))
 }
 
 /// The rotation of a unit quaternion as a homogeneous 4 × 4 matrix.
 pub fn quaternion_matrix4(q: DQuat) -> DMat4 {
     let m = convert::quat_to_matrix(q.normalize()).unwrap_or(DMat3::IDENTITY);
     crate::homogenize(&m)
+}
+
+/// Which form of a rotation is copied.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Form {
+    /// The unit axis and the angle.
+    AxisAngle,
+    /// The quaternion, w first.
+    Quaternion,
+    /// The Euler angles in the forms' convention.
+    Euler,
+}
+
+/// One form of `forms` in the export formats that have it, as
+/// `(format label, text)`: the widget's own text (what its fields read back),
+/// NumPy/SciPy, glam and three.js (three.js has no proper Euler orders, so
+/// those are left out). Every number is written so it parses back exactly.
+pub fn exports(forms: &RotationForms, form: Form) -> Vec<(&'static str, String)> {
+    let n = |v: f64| format!("{v:?}");
+    let [x, y, z] = forms.axis.to_array().map(n);
+    let angle = n(forms.angle_rad);
+    let q = forms.quaternion;
+    let (qw, qx, qy, qz) = (n(q.w), n(q.x), n(q.y), n(q.z));
+    let name = forms.convention.name();
+    let [ea, eb, ec] = forms.euler_rad.map(n);
+    match form {
+        Form::AxisAngle => vec![
+            (
+                "Text (axis; angle in radians)",
+                format!("{x} {y} {z}; {angle}"),
+            ),
+            (
+                "SciPy",
+                format!("Rotation.from_rotvec({angle} * np.array([{x}, {y}, {z}]))"),
+            ),
+            (
+                "glam",
+                format!("DQuat::from_axis_angle(DVec3::new({x}, {y}, {z}), {angle})"),
+            ),
+            (
+                "three.js",
+                format!(
+                    "new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3({x}, {y}, {z}), {angle})"
+                ),
+            ),
+        ],
+        Form::Quaternion => vec![
+            ("Text (w x y z, w first)", format!("{qw} {qx} {qy} {qz}")),
+            (
+                "SciPy (x, y, z, w: scalar last)",
+                format!("Rotation.from_quat([{qx}, {qy}, {qz}, {qw}])"),
+            ),
+            (
+                "glam (x, y, z, w)",
+                format!("DQuat::from_xyzw({qx}, {qy}, {qz}, {qw})"),
+            ),
+            (
+                "three.js (x, y, z, w)",
+                format!("new THREE.Quaternion({qx}, {qy}, {qz}, {qw})"),
+            ),
+        ],
+        Form::Euler => {
+            let mut out = vec![
+                (
+                    "Text (radians, in the order's sequence)",
+                    format!("{ea} {eb} {ec}"),
+                ),
+                (
+                    "SciPy",
+                    format!("Rotation.from_euler(\"{name}\", [{ea}, {eb}, {ec}])"),
+                ),
+            ];
+            let upper = forms.convention.order.name();
+            let glam_name = match forms.convention.frame {
+                EulerFrame::Intrinsic => upper.clone(),
+                EulerFrame::Extrinsic => format!("{upper}Ex"),
+            };
+            out.push((
+                "glam",
+                format!("DMat3::from_euler(EulerRot::{glam_name}, {ea}, {eb}, {ec})"),
+            ));
+            if let Some((order, [ax, ay, az])) = three_euler(forms.convention, forms.euler_rad) {
+                out.push((
+                    "three.js",
+                    format!(
+                        "new THREE.Euler({}, {}, {}, \"{order}\")",
+                        n(ax),
+                        n(ay),
+                        n(az)
+                    ),
+                ));
+            }
+            out
+        }
+    }
+}
+
+/// The same rotation as a three.js `Euler`: its order (intrinsic, as three.js
+/// means it) and its angles about x, y and z; `None` for a proper Euler order,
+/// which three.js does not have. An extrinsic order is the intrinsic one
+/// reversed with the same angles (`xyz` by a, b, c is `ZYX` by c, b, a).
+pub fn three_euler(conv: EulerConvention, angles_rad: [f64; 3]) -> Option<(String, [f64; 3])> {
+    if conv.is_proper() {
+        return None;
+    }
+    let EulerOrder(a, b, c) = conv.order;
+    let order = match conv.frame {
+        EulerFrame::Intrinsic => [a, b, c],
+        EulerFrame::Extrinsic => [c, b, a],
+    };
+    let name: String = order
+        .iter()
+        .map(|ax| letter(*ax).to_ascii_uppercase())
+        .collect();
+    let mut about = [0.0; 3];
+    for (k, axis) in [a, b, c].iter().enumerate() {
+        let slot = match axis {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        };
+        about[slot] = angles_rad[k];
+    }
+    Some((name, about))
 }

@@ -328,10 +328,20 @@ fn catalog() -> Vec<Case> {
         ),
         // Rotation forms (#32): quaternions, Euler orders, Euler angles.
         case(aa, "quaternion", json!("0 0 0 0"), "the quaternion is zero"),
-        case(aa, "quaternion", json!([0, 0, 0, 0]), "the quaternion is zero"),
+        case(
+            aa,
+            "quaternion",
+            json!([0, 0, 0, 0]),
+            "the quaternion is zero",
+        ),
         case(aa, "quaternion", json!("1 0 0"), "expected 4 numbers"),
         case(aa, "quaternion", json!("1 0 0 inf"), "unknown name 'inf'"),
-        case(aa, "quaternion", json!([1, 0, 0, "NaN"]), "unknown name 'NaN'"),
+        case(
+            aa,
+            "quaternion",
+            json!([1, 0, 0, "NaN"]),
+            "unknown name 'NaN'",
+        ),
         case(aa, "quaternion", json!({"w": 1}), "expected 4 numbers"),
         case(
             "multiply",
@@ -352,11 +362,26 @@ fn catalog() -> Vec<Case> {
         case(aa, "euler_order", json!(3), "expected an Euler order"),
         case("euler", "euler", json!("30deg 45deg"), "found 2 parts"),
         case("euler", "euler", json!([0.1, 0.2]), "got 2 items"),
-        case("euler", "euler", json!("30 deg 45 deg 60 deg"), "without a space"),
-        case("euler", "euler", json!("30deg, 45furlongs, 60deg"), "angle 2 of 3"),
+        case(
+            "euler",
+            "euler",
+            json!("30 deg 45 deg 60 deg"),
+            "without a space",
+        ),
+        case(
+            "euler",
+            "euler",
+            json!("30deg, 45furlongs, 60deg"),
+            "angle 2 of 3",
+        ),
         case("euler", "euler", json!([1, 2, "inf"]), "angle 3 of 3"),
         case("euler", "euler", json!(1.0), "expected three angles"),
-        case(aa, "euler", json!("0 0 0"), "does not apply to the lesson axis-angle"),
+        case(
+            aa,
+            "euler",
+            json!("0 0 0"),
+            "does not apply to the lesson axis-angle",
+        ),
     ]
 }
 

@@ -82,6 +82,13 @@ fn option_value() -> impl Strategy<Value = Value> {
         Just(json!("30deg")),
         Just(json!("explore")),
         Just(json!("basis")),
+        Just(json!("euler")),
+        Just(json!("ZXZ")),
+        Just(json!("xyZ")),
+        Just(json!("30deg 90deg 40deg")),
+        Just(json!([0, 0, 0, 0])),
+        Just(json!("1 0 0 0")),
+        Just(json!([1e308, 1e308, 0, 0])),
         Just(
             json!([{"kind": "inverse", "of": {"kind": "matrix", "m": "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 0"}}])
         ),

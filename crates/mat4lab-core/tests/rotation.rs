@@ -9,7 +9,7 @@
 
 use glam::{DMat3, DMat4, DQuat, DVec3};
 use mat4lab_core::approx::{ApproxEq as _, max_abs_diff3, max_abs_diff4};
-use mat4lab_core::convert::{Axis, EulerFrame, axis_rotation};
+use mat4lab_core::convert::{Axis, axis_rotation};
 use mat4lab_core::lessons::euler::{gimbal, locked_pair};
 use mat4lab_core::options::Options;
 use mat4lab_core::options::table::EULER_ORDERS;
@@ -31,7 +31,10 @@ fn rotation_of(axis: Axis, angle: f64) -> DMat3 {
 #[test]
 fn the_24_names_are_scipys_and_round_trip() {
     let names: Vec<String> = EulerConvention::all().iter().map(|c| c.name()).collect();
-    assert_eq!(names, EULER_ORDERS, "the option's choices are the 24 conventions");
+    assert_eq!(
+        names, EULER_ORDERS,
+        "the option's choices are the 24 conventions"
+    );
     for name in EULER_ORDERS {
         assert_eq!(EulerConvention::parse(name).unwrap().name(), *name);
     }
@@ -42,7 +45,10 @@ fn the_24_names_are_scipys_and_round_trip() {
     let want = rotation_of(Axis::X, a) * rotation_of(Axis::Y, b) * rotation_of(Axis::Z, c);
     assert!(m.approx_eq(&want, 1e-12));
     // Lower case: about the fixed axes, xyz = Rz Ry Rx.
-    let m = EulerConvention::parse("xyz").unwrap().to_matrix([a, b, c]).unwrap();
+    let m = EulerConvention::parse("xyz")
+        .unwrap()
+        .to_matrix([a, b, c])
+        .unwrap();
     let want = rotation_of(Axis::Z, c) * rotation_of(Axis::Y, b) * rotation_of(Axis::X, a);
     assert!(m.approx_eq(&want, 1e-12));
     // The default is aerospace's yaw, pitch, roll.
@@ -134,12 +140,15 @@ proptest! {
 
 #[test]
 fn the_lock_tolerance_is_half_a_degree() {
-    assert!(GIMBAL_LOCK_TOL_DEG <= 0.5);
+    const { assert!(GIMBAL_LOCK_TOL_DEG <= 0.5) };
     let zyx = EulerConvention::default();
     assert!(zyx.is_locked(90f64.to_radians()));
     assert!(zyx.is_locked(89.6f64.to_radians()));
     assert!(zyx.is_locked((-90.4f64).to_radians()));
-    assert!(zyx.is_locked(450f64.to_radians()), "a full turn more is the same angle");
+    assert!(
+        zyx.is_locked(450f64.to_radians()),
+        "a full turn more is the same angle"
+    );
     assert!(!zyx.is_locked(89.4f64.to_radians()));
     assert!(!zyx.is_locked(0.0));
     let zxz = EulerConvention::parse("ZXZ").unwrap();
@@ -161,7 +170,10 @@ fn a_block_that_is_no_rotation_says_what_it_does() {
         ),
         (DMat4::from_scale(DVec3::new(1.0, 1.0, -1.0)), "mirrors"),
         (DMat4::from_scale(DVec3::new(1.0, 1.0, 0.0)), "flattens"),
-        (DMat4::from_scale(DVec3::new(f64::NAN, 1.0, 1.0)), "not a finite number"),
+        (
+            DMat4::from_scale(DVec3::new(f64::NAN, 1.0, 1.0)),
+            "not a finite number",
+        ),
     ];
     for (m, needle) in cases {
         let e = rotation_forms(&m, conv).unwrap_err();
@@ -180,8 +192,12 @@ fn a_block_that_is_no_rotation_says_what_it_does() {
     let mut o = Options::default();
     o.set("lesson", &json!("multiply")).unwrap();
     assert!(o.rotation_forms().unwrap().is_ok());
-    o.set("m", &json!("2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1")).unwrap();
-    assert!(matches!(o.rotation_forms(), Some(Err(NotRotation::Scale { .. }))));
+    o.set("m", &json!("2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1"))
+        .unwrap();
+    assert!(matches!(
+        o.rotation_forms(),
+        Some(Err(NotRotation::Scale { .. }))
+    ));
 }
 
 #[test]
@@ -194,7 +210,10 @@ fn a_quaternion_sets_the_lessons_own_inputs() {
     assert_approx_eq!(o.angle_rad, 60f64.to_radians());
     assert_approx_eq!(o.axis, DVec3::Z);
     let state = o.to_json();
-    assert!(state.get("quaternion").is_none(), "state() reports the axis and angle: {state}");
+    assert!(
+        state.get("quaternion").is_none(),
+        "state() reports the axis and angle: {state}"
+    );
     // Not normalized: the same rotation.
     let mut scaled = Options::default();
     scaled
@@ -232,7 +251,7 @@ fn the_euler_lesson_keeps_its_angles_when_the_order_changes() {
     let angles = o.euler_rad;
     assert_approx_eq!(angles, [30f64, 45.0, 60.0].map(f64::to_radians));
     o.set("euler_order", &json!("XYZ")).unwrap();
-    assert_eq!(o.euler_rad, angles);
+    assert_approx_eq!(o.euler_rad, angles, 0.0);
     let want = rotation_of(Axis::X, angles[0])
         * rotation_of(Axis::Y, angles[1])
         * rotation_of(Axis::Z, angles[2]);
@@ -247,7 +266,11 @@ fn the_euler_lesson_keeps_its_angles_when_the_order_changes() {
 #[test]
 fn in_gimbal_lock_the_outer_and_inner_rings_share_an_axis() {
     for conv in EulerConvention::all() {
-        let middle = if conv.is_proper() { 0.0 } else { 90f64.to_radians() };
+        let middle = if conv.is_proper() {
+            0.0
+        } else {
+            90f64.to_radians()
+        };
         let angles = [0.4, middle, -0.9];
         let g = gimbal(conv, angles);
         assert!(g.locked, "{}", conv.name());
@@ -275,5 +298,75 @@ fn in_gimbal_lock_the_outer_and_inner_rings_share_an_axis() {
         // Away from it, nothing is shared.
         let free = gimbal(conv, [0.4, 0.7, -0.9]);
         assert!(!free.locked && locked_pair(conv, [0.4, 0.7, -0.9]).is_none());
+    }
+}
+
+#[test]
+fn huge_quaternions_are_normalized_without_overflow() {
+    let (q, normalized) = unit_quaternion([1e308, 1e308, 0.0, 0.0]).unwrap();
+    assert!(normalized);
+    assert!(q.is_finite() && (q.length() - 1.0).abs() <= 1e-12, "{q:?}");
+    assert!(
+        unit_quaternion([1e-13, 0.0, 0.0, 0.0])
+            .unwrap_err()
+            .contains("zero")
+    );
+}
+
+#[test]
+fn every_form_copies_in_every_format_with_its_storage_order() {
+    use mat4lab_core::rotation::{Form, exports, three_euler};
+    let m = EulerConvention::parse("xzy")
+        .unwrap()
+        .to_matrix([0.3, -0.5, 1.2])
+        .unwrap();
+    for conv in EulerConvention::all() {
+        let forms = rotation_forms(&homogenize(&m), conv).unwrap();
+        for form in [Form::AxisAngle, Form::Quaternion, Form::Euler] {
+            let out = exports(&forms, form);
+            assert!(out.len() >= 3, "{} {form:?}: {out:?}", conv.name());
+            assert!(out.iter().all(|(_, text)| !text.contains("NaN")));
+        }
+        // The quaternion's text is w first; glam's and three.js's are w last.
+        let q = exports(&forms, Form::Quaternion);
+        let w = format!("{:?}", forms.quaternion.w);
+        assert!(q[0].1.starts_with(&w), "{}", q[0].1);
+        assert!(q[2].1.ends_with(&format!("{w})")), "{}", q[2].1);
+        // The text form parses back to the same quaternion.
+        let back = mat4lab_core::parse::parse_vector::<4>(&q[0].1).unwrap();
+        assert_approx_eq!(
+            back,
+            [
+                forms.quaternion.w,
+                forms.quaternion.x,
+                forms.quaternion.y,
+                forms.quaternion.z
+            ],
+            0.0
+        );
+        // SciPy's name is ours; glam's is ours, with Ex for extrinsic.
+        let e = exports(&forms, Form::Euler);
+        assert!(e[1].1.contains(&format!("\"{}\"", conv.name())));
+        // three.js: the same matrix from its order and per-axis angles.
+        match three_euler(conv, forms.euler_rad) {
+            None => assert!(conv.is_proper()),
+            Some((order, about)) => {
+                let intrinsic = EulerConvention::parse(&order).unwrap();
+                let letters: Vec<char> = order.chars().collect();
+                let angles: [f64; 3] = std::array::from_fn(|k| {
+                    about[match letters[k] {
+                        'X' => 0,
+                        'Y' => 1,
+                        _ => 2,
+                    }]
+                });
+                let rebuilt = intrinsic.to_matrix(angles).unwrap();
+                assert!(
+                    max_abs_diff3(&rebuilt, &m) <= 1e-9,
+                    "{} → three.js {order}",
+                    conv.name()
+                );
+            }
+        }
     }
 }

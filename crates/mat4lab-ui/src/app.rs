@@ -73,6 +73,8 @@ pub struct Mat4LabApp {
     options: Options,
     /// Every lesson's view, in the order of [`Lesson::ALL`].
     views: Vec<Box<dyn LessonView>>,
+    /// The "Rotation as …" section under every lesson.
+    rotation: crate::rotation_ui::RotationSection,
     /// Whether the animation runs (starts from `options.animate`).
     playing: bool,
     /// Time into the animation, seconds.
@@ -139,6 +141,7 @@ impl Mat4LabApp {
     fn fresh(options: Options, has_gpu: bool, notes: Vec<String>) -> Self {
         let mut app = Self {
             views: Lesson::ALL.into_iter().map(lessons::view_for).collect(),
+            rotation: Default::default(),
             playing: options.animate,
             anim_time_s: 0.0,
             camera: OrbitCamera::default(),
@@ -167,6 +170,15 @@ impl Mat4LabApp {
     /// (not the animated ones).
     pub fn matrix_rows(&self) -> Option<[[f64; 4]; 4]> {
         self.options.result_rows()
+    }
+
+    /// The rotation block of the lesson's result in every form, as the web's
+    /// `rotation()` returns it; `None` (`null`) when the block is no rotation.
+    pub fn rotation(&self) -> Option<Value> {
+        match self.options.rotation_forms() {
+            Some(Ok(forms)) => Some(forms.to_json()),
+            _ => None,
+        }
     }
 
     /// Sets several options strictly: on any error nothing changes and the error
@@ -231,6 +243,7 @@ impl Mat4LabApp {
         for view in &mut self.views {
             view.refresh(&self.options);
         }
+        self.rotation.refresh();
     }
 
     fn changed(&mut self) {
@@ -505,10 +518,20 @@ impl Mat4LabApp {
             shown_angle_rad,
             animating,
         };
-        let changed = self
+        let mut changed = self
             .views
             .get_mut(lesson.index())
             .is_some_and(|view| view.ui(ui, &mut cx));
+        if cx.shows(Panel::Matrix) {
+            ui.separator();
+            if self.rotation.ui(ui, &mut cx) {
+                changed = true;
+                // The lesson's own fields show what the quaternion or order set.
+                if let Some(view) = self.views.get_mut(lesson.index()) {
+                    view.refresh(cx.options);
+                }
+            }
+        }
         if changed {
             self.changed();
         }

@@ -15,6 +15,7 @@ mod flash;
 pub mod fonts;
 mod lessons;
 mod matrix_ui;
+mod rotation_ui;
 mod view3d;
 
 pub use app::{ChangeListener, Mat4LabApp, NARROW_WIDTH, NOTICES_FILE, Notices, PngSink};

@@ -544,3 +544,95 @@ fn the_glyphs_of_every_lesson_fit_a_2048_by_32_atlas() {
         );
     }
 }
+
+fn euler_example(middle: &str) -> serde_json::Value {
+    json!({ "euler": format!("30deg {middle} 40deg"), "euler_order": "ZYX" })
+}
+
+#[test]
+fn snapshot_euler_away_from_gimbal_lock() {
+    snapshot("euler", euler_example("20deg"), BIG, "lesson_euler");
+}
+
+#[test]
+fn snapshot_euler_in_gimbal_lock() {
+    snapshot("euler", euler_example("90deg"), BIG, "lesson_euler_locked");
+}
+
+/// The Euler lesson shows its product and says when the gimbal locks, with
+/// what is lost; "Go to gimbal lock" takes it there.
+#[test]
+fn euler_lesson_shows_the_product_and_names_gimbal_lock() {
+    let mut h = harness(lesson("euler", euler_example("20deg")), BIG);
+    h.run();
+    let rows = result_rows(&h);
+    assert_shows(&h, "M", &rows);
+    assert_checks_pass(&h, 4);
+    assert!(h.query_by_label_contains("Gimbal lock:").is_none());
+    let changes = count_changes(&mut h);
+    h.get_by_label("Go to gimbal lock (b = 90°)").click();
+    h.run();
+    assert_eq!(changes.get(), 1);
+    assert_approx_eq!(h.state().options().euler_rad[1], 90f64.to_radians());
+    // The note under the angles, and the checks' fact.
+    let notes: Vec<String> = h
+        .query_all_by_label_contains("Gimbal lock: with b = 90.0°")
+        .filter_map(|n| n.accesskit_node().value().or(n.accesskit_node().label()))
+        .collect();
+    assert!(!notes.is_empty());
+    let text = notes.join("\n");
+    // ZYX at +90°: the outer ring turns about z, the inner about x, now the same axis.
+    assert!(text.contains("only a − c matters"), "{text}");
+    assert_checks_pass(&h, 4);
+    // The rotation forms say it too, in the lesson's order.
+    assert!(h.query_all_by_label_contains("Gimbal lock in ZYX").count() >= 1);
+}
+
+/// Tall enough that the "Rotation as …" section under a lesson is on screen.
+const TALL: [f32; 2] = [1100.0, 1500.0];
+
+/// Typing a quaternion (w first) in the axis-angle lesson sets its axis and angle.
+#[test]
+fn a_typed_quaternion_sets_the_axis_and_angle() {
+    let mut h = harness(lesson("axis-angle", json!({ "animate": false })), TALL);
+    h.run();
+    h.get_by_label("Rotation as …").click();
+    h.run();
+    let changes = count_changes(&mut h);
+    // 90° about x, not normalized: length 2.
+    let field = h.get_by_label("Type a quaternion (w x y z)");
+    field.focus();
+    field.type_text("1.41421356 1.41421356 0 0");
+    h.run();
+    assert!(changes.get() >= 1);
+    let o = h.state().options();
+    assert_approx_eq!(o.angle_rad, 90f64.to_radians(), 1e-6);
+    assert_approx_eq!(o.axis, mat4lab_core::DVec3::X, 1e-6);
+    h.get_by_label_contains("The quaternion has length 2.0000, so it is normalized.");
+    // The lesson's own angle field shows the new angle.
+    h.get_by_label_contains("(w, x, y, z) = (0.7071, 0.7071, 0.0000, 0.0000)");
+    // A zero quaternion is named and changes nothing.
+    let mut h = harness(lesson("axis-angle", json!({ "animate": false })), TALL);
+    h.run();
+    h.get_by_label("Rotation as …").click();
+    h.run();
+    let before = h.state().options().clone();
+    let field = h.get_by_label("Type a quaternion (w x y z)");
+    field.focus();
+    field.type_text("0 0 0 0");
+    h.run();
+    h.get_by_label_contains("the quaternion is zero");
+    assert_eq!(h.state().options(), &before);
+}
+
+/// A lesson whose matrix is no rotation says what it does instead.
+#[test]
+fn the_rotation_section_says_why_a_matrix_is_no_rotation() {
+    let m = "2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1";
+    let mut h = harness(lesson("multiply", json!({ "m": m })), TALL);
+    h.run();
+    h.get_by_label("Rotation as …").click();
+    h.run();
+    h.get_by_label_contains("is not a rotation: the columns have lengths 2.0000");
+    assert!(h.state().rotation().is_none());
+}

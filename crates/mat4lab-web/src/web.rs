@@ -474,6 +474,18 @@ impl Widget {
         Ok(app.app.matrix_rows().map_or(JsValue::NULL, rows_to_js))
     }
 
+    /// The rotation block of the lesson's result in every form, as JSON text
+    /// (`{ axis, angle, quaternion: [w, x, y, z], euler: { order, angles },
+    /// gimbal_lock }`), or `undefined` when the block is not a rotation.
+    pub fn rotation(&self) -> Result<Option<String>, JsError> {
+        let _running = Running::enter(self.shared.id);
+        let app = self
+            .runner
+            .app_mut::<WebApp>()
+            .ok_or_else(|| self.stopped())?;
+        Ok(app.app.rotation().map(|v| v.to_string()))
+    }
+
     /// Replaces every option, leniently, as a new widget would start with
     /// `options` (a bad one keeps its default); returns the messages about the
     /// rejected ones. Used by `reset()` and to restore a saved state.

@@ -29,7 +29,7 @@ const INFO: LessonInfo = LessonInfo {
 };
 
 /// The radii of the gimbal's rings, outer first.
-pub const RING_RADII: [f64; 3] = [1.6, 1.35, 1.1];
+pub const RING_RADII: [f64; 3] = [1.6, 1.38, 1.16];
 
 /// The three elementary rotations of `angles_rad` in `convention`, in the
 /// order of the product (left to right), each with its axis.
@@ -69,7 +69,10 @@ pub fn scene_of(convention: EulerConvention, angles_rad: [f64; 3]) -> LessonScen
 /// and inner angles' indices, and whether the two turn the same way about
 /// the shared axis (only `outer + inner` matters) or opposite ways
 /// (`outer − inner`). `None` away from the lock.
-pub fn locked_pair(convention: EulerConvention, angles_rad: [f64; 3]) -> Option<(usize, usize, f64)> {
+pub fn locked_pair(
+    convention: EulerConvention,
+    angles_rad: [f64; 3],
+) -> Option<(usize, usize, f64)> {
     let g = gimbal(convention, angles_rad);
     if !g.locked {
         return None;
@@ -138,10 +141,7 @@ impl LessonSpec for Euler {
                 "M is the product of the three turns, outer ring first",
                 crate::approx::max_abs_diff3(&product, &m),
             ),
-            Check::residual(
-                "M → Euler angles → M gives M back",
-                round_trip,
-            ),
+            Check::residual("M → Euler angles → M gives M back", round_trip),
             Check::residual(
                 "Mᵀ M = I (M is orthogonal)",
                 crate::approx::max_abs_diff3(&(m.transpose() * m), &DMat3::IDENTITY),

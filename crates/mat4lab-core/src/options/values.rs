@@ -165,9 +165,8 @@ pub(crate) fn json_angles3(key: &str, value: &Value) -> Result<[f64; 3], OptionE
             }
             let mut out = [0.0; 3];
             for (k, part) in parts.iter().enumerate() {
-                out[k] = parse::parse_angle(part).map_err(|e| {
-                    OptionError::new(key, format!("angle {} of 3: {e}", k + 1))
-                })?;
+                out[k] = parse::parse_angle(part)
+                    .map_err(|e| OptionError::new(key, format!("angle {} of 3: {e}", k + 1)))?;
             }
             Ok(out)
         }

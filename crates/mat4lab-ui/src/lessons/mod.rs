@@ -12,6 +12,7 @@
 
 pub(crate) mod axis_angle;
 pub(crate) mod basis;
+pub(crate) mod euler;
 pub(crate) mod explore;
 pub(crate) mod homogeneous;
 pub(crate) mod inverse;
@@ -55,6 +56,7 @@ pub(crate) fn view_for(lesson: Lesson) -> Box<dyn LessonView> {
         Lesson::Inverse => Box::<inverse::InverseLesson>::default(),
         Lesson::Basis => Box::<basis::BasisLesson>::default(),
         Lesson::AxisAngle => Box::<axis_angle::AxisAngleLesson>::default(),
+        Lesson::Euler => Box::<euler::EulerLesson>::default(),
         Lesson::Explore => Box::<explore::ExploreLesson>::default(),
     }
 }
