@@ -94,11 +94,12 @@ describe(`rotation forms in Chromium (${GPU})`, () => {
       const main = document.getElementById("sandbox");
       main.insertAdjacentHTML(
         "beforeend",
-        `<div id="e1" class="widget" data-mat4lab data-lesson="euler" data-euler="30deg 45deg 60deg" data-euler-order="XYZ"></div>
-         <div id="e2" class="widget" data-mat4lab data-lesson="euler" data-euler="30deg 90deg 40deg"></div>`,
+        `<div id="e1" class="widget" data-mat4lab data-lazy="false" data-lesson="euler" data-euler="30deg 45deg 60deg" data-euler-order="XYZ"></div>
+         <div id="e2" class="widget" data-mat4lab data-lazy="false" data-lesson="euler" data-euler="30deg 90deg 40deg"></div>`,
       );
       const { autoMount } = await import("./mat4lab.js");
-      await autoMount(main);
+      // Not awaited: it resolves once every widget of the page has started.
+      void autoMount(main);
     });
     for (const id of ["e1", "e2"]) await waitForWidget(page, `#${id}`);
     const r = await page.evaluate(() => ["e1", "e2"].map((id) => {
