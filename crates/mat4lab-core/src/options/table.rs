@@ -205,26 +205,8 @@ const fn core(
 
 /// A core key that sets other keys' fields and is not reported by
 /// `state()` itself (those fields are).
-const fn input_only(
-    name: &'static str,
-    lessons: Option<&'static [Lesson]>,
-    kind: ValueKind,
-    label: &'static str,
-    help: &'static str,
-    default_text: &'static str,
-    set: Setter,
-) -> OptionKey {
-    OptionKey {
-        name,
-        lessons,
-        kind,
-        label,
-        help,
-        default_text,
-        handled_by: HandledBy::Core,
-        set: Some(set),
-        get: None,
-    }
+const fn input_only(key: OptionKey) -> OptionKey {
+    OptionKey { get: None, ..key }
 }
 
 /// A key that only the web reads.
@@ -455,7 +437,7 @@ pub static OPTION_KEYS: &[OptionKey] = &[
         euler_rad,
         json_angles3,
     ),
-    input_only(
+    input_only(core(
         "quaternion",
         Some(&[AxisAngle, Euler]),
         ValueKind::Quaternion,
@@ -463,7 +445,8 @@ pub static OPTION_KEYS: &[OptionKey] = &[
         "Sets the lesson's rotation from a quaternion w x y z (w first; normalized, with a note); state() reports the lesson's own inputs",
         "none",
         set_quaternion,
-    ),
+        |_| Value::Null,
+    )),
     core(
         "theme",
         None,

@@ -2,7 +2,6 @@
 //! angle and translation fields the homogeneous and inverse lessons share.
 
 use egui::{RichText, Ui};
-use mat4lab_core::lessons::{DEFAULT_POINT, Moment};
 use mat4lab_core::options::{AngleUnit, Options, Panel};
 use mat4lab_core::parse;
 use mat4lab_core::rodrigues::{RodriguesParts, UnitAxis};
@@ -190,17 +189,7 @@ fn lesson_ui(fields: &mut RigidFields, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> b
             hl,
         );
     }
-    if cx.shows(Panel::Checks) {
-        ui.separator();
-        super::lesson_checks_ui(
-            ui,
-            cx.options,
-            &Moment {
-                angle_rad: cx.shown_angle_rad,
-                point: DEFAULT_POINT,
-            },
-        );
-    }
+    super::checks_at_shown_angle_ui(ui, cx);
     changed
 }
 

@@ -3,7 +3,6 @@
 
 use egui::{RichText, Ui};
 use mat4lab_core::lessons::euler::{factors, lock_text, scene_of};
-use mat4lab_core::lessons::{DEFAULT_POINT, Moment};
 use mat4lab_core::options::{AngleUnit, Options, Panel};
 use mat4lab_core::parse;
 use mat4lab_core::rotation::{EulerConvention, letter};
@@ -182,17 +181,7 @@ impl LessonView for EulerLesson {
                 );
             }
         }
-        if cx.shows(Panel::Checks) {
-            ui.separator();
-            super::lesson_checks_ui(
-                ui,
-                cx.options,
-                &Moment {
-                    angle_rad: cx.shown_angle_rad,
-                    point: DEFAULT_POINT,
-                },
-            );
-        }
+        super::checks_at_shown_angle_ui(ui, cx);
         changed
     }
 

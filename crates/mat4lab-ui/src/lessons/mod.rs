@@ -112,6 +112,22 @@ pub(crate) fn lesson_checks_ui(ui: &mut Ui, options: &Options, moment: &Moment) 
     }
 }
 
+/// The checks panel of a lesson whose checks follow the shown angle (the
+/// default vector p), after a separator; nothing when the panel is hidden.
+pub(crate) fn checks_at_shown_angle_ui(ui: &mut Ui, cx: &LessonCtx<'_>) {
+    if cx.shows(Panel::Checks) {
+        ui.separator();
+        lesson_checks_ui(
+            ui,
+            cx.options,
+            &Moment {
+                angle_rad: cx.shown_angle_rad,
+                point: DEFAULT_POINT,
+            },
+        );
+    }
+}
+
 /// The color of a passed check.
 pub(crate) fn pass_color() -> egui::Color32 {
     egui::Color32::from_rgb(40, 160, 70)
