@@ -490,3 +490,36 @@ pub fn three_euler(conv: EulerConvention, angles_rad: [f64; 3]) -> Option<(Strin
     }
     Some((name, about))
 }
+
+/// Three Euler angles typed as text, as the `euler` option reads them
+/// (`"30deg 45deg 60deg"`, `"pi/6, 0, 1"`); the error says what was wrong.
+pub fn parse_euler_angles(text: &str) -> Result<[f64; 3], String> {
+    crate::options::values::json_angles3("euler", &serde_json::Value::String(text.to_owned()))
+        .map_err(|e| e.message)
+}
+
+/// An axis and an angle typed as `"x y z; angle"` (`"0 0 1; 30deg"`), as a
+/// unit quaternion `[w, x, y, z]`; the error says which part was wrong.
+pub fn parse_axis_angle_quaternion(text: &str) -> Result<[f64; 4], String> {
+    let Some((axis_text, angle_text)) = text.split_once(';') else {
+        return Err("expected the axis, a ';' and the angle, such as 0 0 1; 30deg".to_owned());
+    };
+    let axis = crate::parse::parse_vector::<3>(axis_text).map_err(|e| format!("the axis: {e}"))?;
+    let angle = crate::parse::parse_angle(angle_text).map_err(|e| format!("the angle: {e}"))?;
+    let unit = crate::rodrigues::UnitAxis::new(DVec3::from_array(axis))
+        .map_err(|e| format!("the axis: {e}"))?;
+    let q = DQuat::from_axis_angle(unit.get(), angle);
+    Ok([q.w, q.x, q.y, q.z])
+}
+
+/// The unit quaternion `[w, x, y, z]` of Euler angles in `convention`.
+pub fn euler_quaternion(
+    convention: EulerConvention,
+    angles_rad: [f64; 3],
+) -> Result<[f64; 4], String> {
+    let m = convention
+        .to_matrix(angles_rad)
+        .map_err(|e| e.to_string())?;
+    let q = matrix_to_quat(&m).map_err(|e| e.to_string())?;
+    Ok([q.w, q.x, q.y, q.z])
+}

@@ -370,3 +370,39 @@ fn every_form_copies_in_every_format_with_its_storage_order() {
         }
     }
 }
+
+#[test]
+fn typed_forms_become_quaternions_or_say_what_is_wrong() {
+    use mat4lab_core::rotation::{
+        euler_quaternion, parse_axis_angle_quaternion, parse_euler_angles,
+    };
+    let q = parse_axis_angle_quaternion("0 0 2; 60deg").unwrap();
+    assert_approx_eq!(
+        q,
+        [30f64.to_radians().cos(), 0.0, 0.0, 30f64.to_radians().sin()]
+    );
+    assert!(
+        parse_axis_angle_quaternion("0 0 1")
+            .unwrap_err()
+            .contains("';'")
+    );
+    assert!(
+        parse_axis_angle_quaternion("0 0 0; 1")
+            .unwrap_err()
+            .starts_with("the axis")
+    );
+    assert!(
+        parse_axis_angle_quaternion("0 0 1; 30 furlongs")
+            .unwrap_err()
+            .starts_with("the angle")
+    );
+    let angles = parse_euler_angles("0, 0, 90deg").unwrap();
+    let q = euler_quaternion(EulerConvention::default(), angles).unwrap();
+    let half = 45f64.to_radians();
+    assert_approx_eq!(q, [half.cos(), half.sin(), 0.0, 0.0]);
+    assert!(
+        parse_euler_angles("1 2")
+            .unwrap_err()
+            .contains("found 2 parts")
+    );
+}

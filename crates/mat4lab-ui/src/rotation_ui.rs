@@ -6,7 +6,10 @@
 use egui::{RichText, Ui};
 use mat4lab_core::lessons::{CHECK_TOL, Lesson};
 use mat4lab_core::options::table::key;
-use mat4lab_core::rotation::{Form, RotationForms, exports, letter, unit_quaternion};
+use mat4lab_core::rotation::{
+    Form, RotationForms, euler_quaternion, exports, letter, parse_axis_angle_quaternion,
+    parse_euler_angles, unit_quaternion,
+};
 use serde_json::json;
 
 use crate::fields::{ParsedField, note};
@@ -16,6 +19,10 @@ use crate::lessons::{LessonCtx, angle_label, check_row, error_text};
 #[derive(Default)]
 pub(crate) struct RotationSection {
     quaternion: ParsedField,
+    /// "x y z; angle", in a lesson whose own inputs are not an axis and angle.
+    axis_angle: ParsedField,
+    /// Three Euler angles in the order shown, where the lesson's inputs are not Euler angles.
+    euler: ParsedField,
     /// The length of the last quaternion typed, when it was not 1.
     normalized_from: Option<f64>,
 }
@@ -24,6 +31,8 @@ impl RotationSection {
     /// Rewrites the field from the options.
     pub fn refresh(&mut self) {
         self.quaternion = ParsedField::default();
+        self.axis_angle = ParsedField::default();
+        self.euler = ParsedField::default();
         self.normalized_from = None;
     }
 
@@ -72,6 +81,32 @@ impl RotationSection {
                     Err(e) => self.quaternion.error = Some(e),
                 }
             }
+            // The other forms, typed, set the same inputs through the quaternion.
+            let typed = if cx.options.lesson == Lesson::Euler {
+                self.axis_angle.ui(
+                    ui,
+                    "Type an axis and angle (x y z; angle)",
+                    180.0,
+                    true,
+                    parse_axis_angle_quaternion,
+                )
+            } else {
+                let conv = cx.options.euler_order;
+                self.euler.ui(
+                    ui,
+                    &format!("Type Euler angles in {} (a b c)", conv.name()),
+                    180.0,
+                    true,
+                    |t| parse_euler_angles(t).and_then(|angles| euler_quaternion(conv, angles)),
+                )
+            };
+            if let Some(wxyz) = typed {
+                match cx.set("quaternion", json!(wxyz)) {
+                    Ok(()) => changed = true,
+                    Err(e) if cx.options.lesson == Lesson::Euler => self.axis_angle.error = Some(e),
+                    Err(e) => self.euler.error = Some(e),
+                }
+            }
             if let Some(length) = self.normalized_from {
                 note(
                     ui,
@@ -81,8 +116,8 @@ impl RotationSection {
             note(
                 ui,
                 match cx.options.lesson {
-                    Lesson::Euler => "It sets the three angles to the same rotation.",
-                    _ => "It sets the axis and the angle to the same rotation.",
+                    Lesson::Euler => "Each sets the three angles to the same rotation.",
+                    _ => "Each sets the axis and the angle to the same rotation.",
                 },
             );
         }

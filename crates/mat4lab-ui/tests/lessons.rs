@@ -636,3 +636,66 @@ fn the_rotation_section_says_why_a_matrix_is_no_rotation() {
     h.get_by_label_contains("is not a rotation: the columns have lengths 2.0000");
     assert!(h.state().rotation().is_none());
 }
+
+/// Hovering an entry of the Euler lesson's M writes it out as its three
+/// products of R1 R2 and R3.
+#[test]
+fn euler_hover_expands_an_entry_into_its_three_products() {
+    let mut h = harness(lesson("euler", euler_example("20deg")), TALL);
+    h.run();
+    h.get_by_label_contains("Hover an entry of M:");
+    h.get_by_label_contains("M row 0 column 2: ").hover();
+    h.run();
+    let shown: Vec<String> = h
+        .query_all_by_label_contains("M₀₂ = (R1R2)₀₀ R3₀₂ + (R1R2)₀₁ R3₁₂ + (R1R2)₀₂ R3₂₂")
+        .filter_map(|n| n.accesskit_node().value().or(n.accesskit_node().label()))
+        .collect();
+    assert_eq!(shown.len(), 1, "the expansion is written out");
+    let m = result_rows(&h);
+    let total = h
+        .query_all_by_label_contains(&format!("= {}", mat4lab_ui::format_entry(m[0][2])))
+        .count();
+    assert!(total >= 1, "the sum is M₀₂ = {}", m[0][2]);
+}
+
+/// In gimbal lock, Sweep turns the model without changing the set angles.
+#[test]
+fn euler_sweep_moves_the_model_not_the_options() {
+    let mut h = harness(lesson("euler", euler_example("90deg")), TALL);
+    h.run();
+    let before = h.state().options().clone();
+    h.get_by_label("Sweep a").click();
+    h.step();
+    h.step();
+    // While it runs, both buttons wait, and the options are as set.
+    assert!(h.get_by_label("Sweep c").accesskit_node().is_disabled());
+    assert_eq!(h.state().options(), &before);
+    h.get_by_label_contains("only a − c counts now");
+}
+
+/// Euler angles typed in the axis-angle lesson's Rotation as … set its axis
+/// and angle; an axis and angle typed in the Euler lesson set its angles.
+#[test]
+fn typed_forms_set_the_lessons_inputs() {
+    let mut h = harness(lesson("axis-angle", json!({ "animate": false })), TALL);
+    h.run();
+    h.get_by_label("Rotation as …").click();
+    h.run();
+    let field = h.get_by_label("Type Euler angles in ZYX (a b c)");
+    field.focus();
+    field.type_text("0 0 90deg");
+    h.run();
+    let o = h.state().options();
+    assert_approx_eq!(o.angle_rad, 90f64.to_radians(), 1e-9);
+    assert_approx_eq!(o.axis, mat4lab_core::DVec3::X, 1e-9);
+
+    let mut h = harness(lesson("euler", euler_example("20deg")), TALL);
+    h.run();
+    let field = h.get_by_label("Type an axis and angle (x y z; angle)");
+    field.focus();
+    field.type_text("0 0 2; 60deg");
+    h.run();
+    let o = h.state().options();
+    assert_approx_eq!(o.euler_rad, [60f64.to_radians(), 0.0, 0.0], 1e-9);
+    assert_eq!(o.euler_order.name(), "ZYX");
+}
