@@ -111,16 +111,23 @@ const LESSONS = {
         basis([1, 0, 0], [0, 1, 0], [0, 1, 0], [0, 0, 1]),
       ].reduce((composite, step) => mul(step, composite), I4()),
   },
+  // k = 6: the order from commonKeys is "ZXZ" (intrinsic): M = Rz(a) Rx(b) Rz(c).
+  euler: {
+    text: { euler: "30deg 45deg 60deg" },
+    json: { euler: ["30deg", "45deg", "60deg"] },
+    state: {},
+    expected: () => mul(mul(rodrigues([0, 0, 1], 30 * DEG), rodrigues([1, 0, 0], Math.PI / 4)), rodrigues([0, 0, 1], 60 * DEG)),
+  },
 };
 /** The keys of every lesson, in both forms (alternating values across lessons). */
 function commonKeys(k) {
   return k % 2 === 0
-    ? { text: { theme: "dark", angle_unit: "rad", animate: "false", editable: "false", panels: "matrix checks" },
-        json: { theme: "dark", angle_unit: "rad", animate: false, editable: false, panels: ["matrix", "checks"] },
-        state: { theme: "dark", angle_unit: "rad", animate: false, editable: false, panels: ["matrix", "checks"] } }
-    : { text: { theme: "light", angle_unit: "deg", animate: "true", editable: "true", panels: "view,text" },
-        json: { theme: "light", angle_unit: "deg", animate: true, editable: true, panels: ["view", "text"] },
-        state: { theme: "light", angle_unit: "deg", animate: true, editable: true, panels: ["view", "text"] } };
+    ? { text: { theme: "dark", angle_unit: "rad", animate: "false", editable: "false", panels: "matrix checks", euler_order: "ZXZ" },
+        json: { theme: "dark", angle_unit: "rad", animate: false, editable: false, panels: ["matrix", "checks"], euler_order: "ZXZ" },
+        state: { theme: "dark", angle_unit: "rad", animate: false, editable: false, panels: ["matrix", "checks"], euler_order: "ZXZ" } }
+    : { text: { theme: "light", angle_unit: "deg", animate: "true", editable: "true", panels: "view,text", euler_order: "xyz" },
+        json: { theme: "light", angle_unit: "deg", animate: true, editable: true, panels: ["view", "text"], euler_order: "xyz" },
+        state: { theme: "light", angle_unit: "deg", animate: true, editable: true, panels: ["view", "text"], euler_order: "xyz" } };
 }
 
 /** Starts one widget of `lesson` through each way in, on `page`; returns their state() and matrix(). */
