@@ -36,6 +36,7 @@ export const CORE_KEYS = [
   "quaternion",
   "theme",
   "angle_unit",
+  "text_scale",
   "animate",
   "editable",
   "panels",
@@ -113,6 +114,8 @@ export interface Mat4LabOptions {
   theme?: "auto" | "light" | "dark";
   /** The unit angles are shown in (typed angles are read in either). All lessons. Default: deg. */
   angle_unit?: "deg" | "rad";
+  /** The size of the widget's text, as a factor of the normal size (for a projector: 1.5 or 2). All lessons. Default: 1. */
+  text_scale?: 1 | "1" | 1.25 | "1.25" | 1.5 | "1.5" | 2 | "2";
   /** Whether a lesson that animates (axis-angle) plays its sweep. All lessons. Default: true (false under prefers-reduced-motion unless set). */
   animate?: BoolOption;
   /** Whether the student may edit the values (false: read-only). All lessons. Default: true. */

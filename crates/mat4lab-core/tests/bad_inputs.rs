@@ -326,6 +326,26 @@ fn catalog() -> Vec<Case> {
             json!({"kind": "translate"}),
             "expected a list of steps",
         ),
+        // Text size (#34).
+        case(
+            aa,
+            "text_scale",
+            json!(3),
+            "expected 1, 1.25, 1.5 or 2, got 3",
+        ),
+        case(
+            aa,
+            "text_scale",
+            json!("big"),
+            "expected 1, 1.25, 1.5 or 2, got \"big\"",
+        ),
+        case(
+            aa,
+            "text_scale",
+            json!(true),
+            "expected 1, 1.25, 1.5 or 2, got the boolean",
+        ),
+        case(aa, "text_scale", json!(0), "got 0"),
         // Rotation forms (#32): quaternions, Euler orders, Euler angles.
         case(aa, "quaternion", json!("0 0 0 0"), "the quaternion is zero"),
         case(

@@ -24,8 +24,8 @@ const SETTLE_FRAMES: u64 = 5;
 /// Frames a scripted window screenshot waits for the image before failing.
 const SCREENSHOT_PATIENCE_FRAMES: u64 = 600;
 
-/// Zoom factor of presentation mode: everything 1.6× larger, for a projector.
-const PRESENTATION_ZOOM: f32 = 1.6;
+/// The text size of presentation mode (the `text_scale` option), for a projector.
+const PRESENTATION_TEXT_SCALE: f64 = 2.0;
 
 const OPEN: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::O);
 const SAVE: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::S);
@@ -138,6 +138,8 @@ pub struct DesktopApp {
     scripted_waiting: bool,
     /// Whether the settings are written on exit (not for scripted screenshots).
     persist: bool,
+    /// The text size before presentation mode, restored after it.
+    text_scale_before: f64,
     failure: Arc<Mutex<Option<String>>>,
     quit_sent: bool,
     started: bool,
@@ -174,6 +176,7 @@ impl DesktopApp {
             frames: 0,
             quit_after_frames: config.quit_after_frames,
             persist: config.window_screenshot.is_none(),
+            text_scale_before: 1.0,
             scripted_screenshot: config.window_screenshot,
             scripted_waiting: false,
             failure: config.failure,
@@ -226,7 +229,20 @@ impl DesktopApp {
     }
 
     fn set_presentation(&mut self, ctx: &egui::Context, on: bool) {
-        ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
+        // The state's own text size, kept to go back to.
+        let scale = if on {
+            let now = self.inner.options().text_scale;
+            // A state saved in presentation mode keeps its 2: go back to 1 then.
+            if !mat4lab_core::approx::approx_eq(now, PRESENTATION_TEXT_SCALE, 1e-12) {
+                self.text_scale_before = now;
+            }
+            PRESENTATION_TEXT_SCALE
+        } else {
+            self.text_scale_before
+        };
+        if let Err(e) = self.inner.set(&serde_json::json!({ "text_scale": scale })) {
+            self.complain(e.to_string());
+        }
         ctx.send_viewport_cmd(ViewportCommand::Fullscreen(on));
         self.settings.presentation = on;
     }

@@ -86,6 +86,12 @@ pub struct Mat4LabApp {
     on_change: Option<ChangeListener>,
     hovered_column: Option<usize>,
     theme_applied: Option<Theme>,
+    /// The text scale the style was last set to, and egui's own text
+    /// styles it scales (taken at the first frame).
+    text_scale_applied: Option<(
+        f64,
+        std::collections::BTreeMap<egui::TextStyle, egui::FontId>,
+    )>,
     /// False while the widget is off screen or its page hidden: no animation frames.
     visible: bool,
     /// Where saved PNGs of the view go (`None`: no "Save view as PNG").
@@ -150,6 +156,7 @@ impl Mat4LabApp {
             on_change: None,
             hovered_column: None,
             theme_applied: None,
+            text_scale_applied: None,
             visible: true,
             png_sink: None,
             shot: Shot::Idle,
@@ -274,6 +281,29 @@ impl Mat4LabApp {
         self.theme_applied = Some(self.options.theme);
     }
 
+    /// Sets every text style to the `text_scale` factor of egui's own size
+    /// (the fields and buttons grow with their text).
+    fn apply_text_scale(&mut self, ctx: &egui::Context) {
+        use mat4lab_core::approx::approx_eq;
+        let scale = self.options.text_scale;
+        let base = match &self.text_scale_applied {
+            Some((applied, _)) if approx_eq(*applied, scale, 1e-12) => return,
+            Some((_, base)) => base.clone(),
+            None => ctx.global_style().text_styles.clone(),
+        };
+        let scaled = base
+            .iter()
+            .map(|(style, font)| {
+                // f32 is egui's unit for sizes; the factors are 1 to 2.
+                #[allow(clippy::cast_possible_truncation)]
+                let size = font.size * scale as f32;
+                (style.clone(), egui::FontId::new(size, font.family.clone()))
+            })
+            .collect();
+        ctx.all_styles_mut(|style| style.text_styles.clone_from(&scaled));
+        self.text_scale_applied = Some((scale, base));
+    }
+
     fn top_bar_ui(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("Mat4 Lab").strong());
@@ -361,6 +391,24 @@ impl Mat4LabApp {
             }
         }
         // After "Save view as PNG": the browser test Tabs to it with fixed counts.
+        ui.separator();
+        ui.label(RichText::new("Text size").strong());
+        let mut scale = self.options.text_scale;
+        let approx_eq = mat4lab_core::approx::approx_eq;
+        ui.horizontal_wrapped(|ui| {
+            for s in mat4lab_core::options::table::TEXT_SCALES {
+                let label = format!("{:.0} %", s * 100.0);
+                if ui.radio(approx_eq(scale, *s, 1e-12), label).clicked() {
+                    scale = *s;
+                }
+            }
+        });
+        if !approx_eq(scale, self.options.text_scale, 1e-12) {
+            match self.options.set("text_scale", &serde_json::json!(scale)) {
+                Ok(()) => self.changed(),
+                Err(e) => self.notes.push(e.to_string()),
+            }
+        }
         self.about_ui(ui);
     }
 
@@ -664,6 +712,7 @@ impl eframe::App for Mat4LabApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.apply_theme(&ctx);
+        self.apply_text_scale(&ctx);
         self.shot_step(&ctx);
         if self.is_animating() {
             let dt = ctx.input(|i| i.stable_dt).min(0.1);

@@ -116,6 +116,8 @@ pub struct Options {
     pub editable: bool,
     /// Which panels are shown.
     pub panels: Vec<Panel>,
+    /// The size of the text, a factor of the normal one (`text_scale`).
+    pub text_scale: f64,
     /// The Euler convention angles are read and shown in (`euler_order`).
     pub euler_order: EulerConvention,
     /// The Euler lesson's angles in radians, in the order of `euler_order`.
@@ -148,6 +150,7 @@ impl Default for Options {
             animate: true,
             editable: true,
             panels: Panel::ALL.to_vec(),
+            text_scale: 1.0,
             euler_order: EulerConvention::default(),
             euler_rad: [30f64.to_radians(), 20f64.to_radians(), 10f64.to_radians()],
         }

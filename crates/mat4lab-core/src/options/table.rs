@@ -48,6 +48,8 @@ pub enum ValueKind {
     Angles3,
     /// A quaternion `[w, x, y, z]` (w first), non-zero.
     Quaternion,
+    /// One of [`TEXT_SCALES`], as a number or its text.
+    TextScale,
     /// Text the loader reads itself (a share link's state).
     Text,
 }
@@ -71,6 +73,11 @@ impl ValueKind {
             ValueKind::Panels => "PanelId[] | string".to_owned(),
             ValueKind::Angles3 => "Angles3Option".to_owned(),
             ValueKind::Quaternion => "QuaternionOption".to_owned(),
+            ValueKind::TextScale => TEXT_SCALES
+                .iter()
+                .flat_map(|s| [format!("{s}"), format!("\"{s}\"")])
+                .collect::<Vec<_>>()
+                .join(" | "),
             ValueKind::Text => "string".to_owned(),
         }
     }
@@ -88,6 +95,7 @@ impl ValueKind {
             ValueKind::Panels => "LIST",
             ValueKind::Angles3 => "A3",
             ValueKind::Quaternion => "Q",
+            ValueKind::TextScale => "S",
             ValueKind::Text => "TEXT",
         }
     }
@@ -241,6 +249,8 @@ pub const EULER_ORDERS: &[&str] = &[
     "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "xyz",
     "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz",
 ];
+/// The text sizes, as factors of the normal size (a projector wants 1.5 or 2).
+pub const TEXT_SCALES: &[f64] = &[1.0, 1.25, 1.5, 2.0];
 /// The panels' names, in order.
 pub const PANELS: &[&str] = &["matrix", "view", "text", "checks"];
 
@@ -492,6 +502,41 @@ pub static OPTION_KEYS: &[OptionKey] = &[
         },
         |o| json!(o.angle_unit.id()),
     ),
+    core(
+        "text_scale",
+        None,
+        ValueKind::TextScale,
+        "Text size",
+        "The size of the widget's text, as a factor of the normal size (for a projector: 1.5 or 2)",
+        "1",
+        |o, key, value| {
+            let expected = "1, 1.25, 1.5 or 2";
+            let scale = match value {
+                Value::Number(_) => super::values::json_number(key, value, "the text size")?,
+                Value::String(s) => s.trim().parse::<f64>().map_err(|_| {
+                    OptionError::new(
+                        key,
+                        format!("expected {expected}, got \"{}\"", short(s, 40)),
+                    )
+                })?,
+                other => {
+                    return Err(OptionError::new(
+                        key,
+                        format!("expected {expected}, got {}", describe(other)),
+                    ));
+                }
+            };
+            o.text_scale = TEXT_SCALES
+                .iter()
+                .copied()
+                .find(|s| crate::approx::approx_eq(*s, scale, 1e-12))
+                .ok_or_else(|| {
+                    OptionError::new(key, format!("expected {expected}, got {scale}"))
+                })?;
+            Ok(())
+        },
+        |o| json!(o.text_scale),
+    ),
     field_key!(
         "animate",
         None,
@@ -671,6 +716,11 @@ impl ValueKind {
             ValueKind::Panels => format!("some of {}", PANELS.join(" ")),
             ValueKind::Angles3 => "\"A B C\" (30deg 45deg 60deg) or A,B,C".to_owned(),
             ValueKind::Quaternion => "\"W X Y Z\" (w first) or W,X,Y,Z".to_owned(),
+            ValueKind::TextScale => TEXT_SCALES
+                .iter()
+                .map(|s| format!("{s}"))
+                .collect::<Vec<_>>()
+                .join(", "),
             ValueKind::Text => "text".to_owned(),
         }
     }

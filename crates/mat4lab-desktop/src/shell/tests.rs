@@ -13,7 +13,7 @@ use mat4lab_test_support::{copied_texts, lavapipe_setup};
 use mat4lab_ui::Mat4LabApp;
 use serde_json::json;
 
-use super::{DesktopApp, PRESENTATION_ZOOM, ShellConfig};
+use super::{DesktopApp, PRESENTATION_TEXT_SCALE, ShellConfig};
 use crate::settings::Settings;
 
 fn scratch_dir(name: &str) -> PathBuf {
@@ -160,7 +160,7 @@ fn copy_matrix_puts_every_export_format_on_the_clipboard() {
 }
 
 #[test]
-fn presentation_mode_zooms_and_goes_full_screen() {
+fn presentation_mode_doubles_the_text_and_goes_full_screen() {
     let dir = scratch_dir("present");
     let mut h = harness(still(), &dir);
     click_menu(&mut h, "View", "Presentation mode");
@@ -170,12 +170,22 @@ fn presentation_mode_zooms_and_goes_full_screen() {
         root_commands(&h)
     );
     h.run_ok();
-    mat4lab_core::assert_approx_eq!(f64::from(h.ctx.zoom_factor()), f64::from(PRESENTATION_ZOOM));
+    mat4lab_core::assert_approx_eq!(
+        h.state().inner.options().text_scale,
+        PRESENTATION_TEXT_SCALE
+    );
+    let body = h
+        .ctx
+        .global_style()
+        .text_styles
+        .get(&egui::TextStyle::Body)
+        .map_or(0.0, |f| f.size);
+    assert!(body >= 2.0 * 12.0, "the body text is {body} points");
     assert!(h.state().settings.presentation);
     click_menu(&mut h, "View", "Presentation mode");
     assert!(root_commands(&h).contains(&ViewportCommand::Fullscreen(false)));
     h.run_ok();
-    mat4lab_core::assert_approx_eq!(f64::from(h.ctx.zoom_factor()), 1.0);
+    mat4lab_core::assert_approx_eq!(h.state().inner.options().text_scale, 1.0);
 }
 
 #[test]
