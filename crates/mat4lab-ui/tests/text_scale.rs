@@ -1,6 +1,11 @@
 //! Text size (#34): the `text_scale` option scales every text style, the
 //! Settings menu sets it, `state()` keeps it; a snapshot at 150 % on lavapipe.
 
+#![allow(
+    clippy::expect_used,
+    reason = "test helpers: a failed expect is a failed test, with its message"
+)]
+
 mod common;
 
 use common::{harness, lesson};
