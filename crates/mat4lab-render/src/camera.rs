@@ -10,9 +10,10 @@ const MAX_PITCH_RAD: f32 = 1.47;
 const NEAR: f32 = 0.05;
 const FAR: f32 = 200.0;
 
-/// Orbit camera looking at the origin.
+/// Orbit camera looking at a target point (the origin unless the view was
+/// framed to show a model that moved away from it).
 ///
-/// The eye sits at `distance` from the origin, at longitude `yaw_rad` and latitude
+/// The eye sits at `distance` from the target, at longitude `yaw_rad` and latitude
 /// `pitch_rad`: yaw 0 and pitch 0 look from +z toward the origin with +x right and
 /// +y up; positive yaw moves the eye toward +x, positive pitch moves it up.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,6 +26,8 @@ pub struct OrbitCamera {
     pub distance: f32,
     /// Vertical field of view (radians).
     pub vertical_fov_rad: f32,
+    /// The point looked at (world space); orbiting turns about it.
+    pub target: Vec3,
 }
 
 impl Default for OrbitCamera {
@@ -37,6 +40,7 @@ impl Default for OrbitCamera {
             pitch_rad: 24_f32.to_radians(),
             distance: 5.6,
             vertical_fov_rad: 40_f32.to_radians(),
+            target: Vec3::ZERO,
         }
     }
 }
@@ -44,15 +48,20 @@ impl Default for OrbitCamera {
 impl OrbitCamera {
     /// The eye position in world space.
     pub fn eye_in_world(&self) -> Vec3 {
+        self.target + self.distance * self.back()
+    }
+
+    /// The unit direction from the target toward the eye.
+    fn back(&self) -> Vec3 {
         let (sin_yaw, cos_yaw) = self.yaw_rad.sin_cos();
         let (sin_pitch, cos_pitch) = self.pitch_rad.sin_cos();
-        self.distance * Vec3::new(cos_pitch * sin_yaw, sin_pitch, cos_pitch * cos_yaw)
+        Vec3::new(cos_pitch * sin_yaw, sin_pitch, cos_pitch * cos_yaw)
     }
 
     /// The view matrix: world space to the camera's right-handed view space
     /// (looking down −z, y up).
     pub fn view_from_world(&self) -> Mat4 {
-        Mat4::look_at_rh(self.eye_in_world(), Vec3::ZERO, Vec3::Y)
+        Mat4::look_at_rh(self.eye_in_world(), self.target, Vec3::Y)
     }
 
     /// The camera's projection times view: world space to wgpu clip space
@@ -88,10 +97,64 @@ impl OrbitCamera {
 
     /// The unit directions right, up and back (toward the eye) of the camera, in world space.
     pub(crate) fn basis_in_world(&self) -> (Vec3, Vec3, Vec3) {
-        let back = self.eye_in_world().normalize_or(Vec3::Z);
+        let back = self.back().normalize_or(Vec3::Z);
         let right = Vec3::Y.cross(back).normalize_or(Vec3::X);
         let up = back.cross(right);
         (right, up, back)
+    }
+}
+
+impl OrbitCamera {
+    /// Whether every point of `points` is inside the view at `aspect`
+    /// (width / height), with `margin` of the half-extent to spare
+    /// (0.1: within 90 % of the way from the center to each edge).
+    pub fn sees_all(&self, points: &[DVec3], aspect: f32, margin: f32) -> bool {
+        let clip_from_world = self.clip_from_world(aspect).as_dmat4();
+        let limit = f64::from(1.0 - margin);
+        points.iter().all(|p| {
+            let clip = clip_from_world * DVec4::from((*p, 1.0));
+            clip.w > 1e-9 && (clip.x / clip.w).abs() <= limit && (clip.y / clip.w).abs() <= limit
+        })
+    }
+
+    /// This camera's direction, looking at the center of `points` from far
+    /// enough that all of them fit the view at `aspect` with 10 % to spare;
+    /// never closer than `self` (a small scene keeps its size). Non-finite
+    /// points are left out; with none left, `self` is returned.
+    pub fn framing(&self, points: &[DVec3], aspect: f32) -> OrbitCamera {
+        let finite: Vec<Vec3> = points
+            .iter()
+            .filter(|p| p.is_finite())
+            .map(|p| p.as_vec3())
+            .collect();
+        let Some(first) = finite.first() else {
+            return *self;
+        };
+        let (lo, hi) = finite
+            .iter()
+            .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let center = (lo + hi) * 0.5;
+        let radius = finite
+            .iter()
+            .map(|p| p.distance(center))
+            .fold(0.0_f32, f32::max);
+        let aspect = if aspect.is_finite() && aspect > 0.0 {
+            aspect
+        } else {
+            1.0
+        };
+        // The narrower of the two fields of view decides.
+        let half_v = self.vertical_fov_rad * 0.5;
+        let half_h = (half_v.tan() * aspect).atan();
+        let half = half_v.min(half_h).max(0.05);
+        let needed = radius / half.sin() / 0.9;
+        OrbitCamera {
+            target: center,
+            distance: needed
+                .max(self.distance)
+                .clamp(DISTANCE_RANGE.0, DISTANCE_RANGE.1),
+            ..*self
+        }
     }
 }
 

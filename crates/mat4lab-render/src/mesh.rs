@@ -48,6 +48,16 @@ pub fn background_color(dark_background: bool) -> [f32; 3] {
 
 /// Length of the model's axis arrows (model units), to the marker centers.
 const ARROW_LENGTH: f64 = 1.2;
+/// Model-space points the model does not reach beyond: the corners of the
+/// F's outline, front and back, and the far side of each arrow's ball.
+pub(crate) fn model_extent_points() -> Vec<DVec3> {
+    let reach = (ARROW_LENGTH + MARKER_RADIUS) / ARROW_LENGTH;
+    F_OUTLINE
+        .iter()
+        .flat_map(|[x, y]| [-F_HALF_DEPTH, F_HALF_DEPTH].map(|z| DVec3::new(*x, *y, z)))
+        .chain(MODEL_MARKERS.iter().map(|m| *m * reach))
+        .collect()
+}
 /// Radius of the model's arrow shafts; the highlighted one is thicker.
 const ARROW_RADIUS: f64 = 0.026;
 const HIGHLIGHT_ARROW_RADIUS: f64 = 0.05;

@@ -67,6 +67,35 @@ impl Default for SceneParams {
 }
 
 impl SceneParams {
+    /// The world points the view must show: the model's extreme points (the
+    /// F's corners, its arrows' tips) under its transform, the ghost's at the
+    /// identity, and the gimbal's rings.
+    pub fn points_to_frame(&self) -> Vec<DVec3> {
+        let corners = crate::mesh::model_extent_points();
+        let mut points: Vec<DVec3> = corners
+            .iter()
+            .map(|c| self.world_from_model.project_point3(*c))
+            .collect();
+        if self.show_ghost {
+            points.extend(corners.iter().copied());
+        }
+        if let Some(g) = &self.gimbal {
+            let r = g.rings.iter().map(|ring| ring.radius).fold(0.0, f64::max);
+            points.extend(
+                [
+                    DVec3::X,
+                    DVec3::Y,
+                    DVec3::Z,
+                    -DVec3::X,
+                    -DVec3::Y,
+                    -DVec3::Z,
+                ]
+                .map(|d| d * r),
+            );
+        }
+        points
+    }
+
     /// Shows a lesson's scene (the core's [`mat4lab_core::lessons::LessonScene`]):
     /// the model's transform, the rotation axis and its arc, the gimbal.
     pub fn show(&mut self, scene: &mat4lab_core::lessons::LessonScene) {

@@ -72,3 +72,31 @@ fn yaw_turns_about_y() {
     assert_approx_eq!(f64::from(turned.y), f64::from(eye.y), 1e-5);
     assert_approx_eq!(f64::from(turned.z), f64::from(-eye.z), 1e-5);
 }
+
+#[test]
+fn framing_fits_every_point_and_never_comes_closer() {
+    use glam::DVec3;
+    let camera = OrbitCamera::default();
+    let near = [DVec3::ZERO, DVec3::new(0.5, 0.5, 0.0)];
+    for aspect in [0.5_f32, 1.0, 1.6, 3.0] {
+        // A small scene: the framing keeps the distance (it only looks at its center).
+        let small = camera.framing(&near, aspect);
+        assert!((small.distance - camera.distance).abs() < 1e-6);
+        assert!(small.sees_all(&near, aspect, 0.0));
+        // A far one: everything in view, 10 % to spare.
+        let far = [
+            DVec3::new(6.0, 1.0, 0.0),
+            DVec3::new(-3.0, 2.0, 1.0),
+            DVec3::new(0.0, -2.0, 4.0),
+        ];
+        assert!(!camera.sees_all(&far, aspect, 0.0));
+        let framed = camera.framing(&far, aspect);
+        assert!(framed.sees_all(&far, aspect, 0.09), "{aspect}: {framed:?}");
+        assert_eq!(
+            (framed.yaw_rad, framed.pitch_rad),
+            (camera.yaw_rad, camera.pitch_rad)
+        );
+    }
+    // Non-finite points are left out; none at all keeps the camera.
+    assert_eq!(camera.framing(&[DVec3::NAN], 1.0), camera);
+}

@@ -80,6 +80,9 @@ pub struct Mat4LabApp {
     /// Time into the animation, seconds.
     anim_time_s: f64,
     camera: OrbitCamera,
+    /// Whether the student has orbited or zoomed since the last reset: then
+    /// the camera stays theirs and is not framed.
+    camera_moved: bool,
     has_gpu: bool,
     /// Messages about options that were rejected at start (shown until dismissed).
     notes: Vec<String>,
@@ -151,6 +154,7 @@ impl Mat4LabApp {
             playing: options.animate,
             anim_time_s: 0.0,
             camera: OrbitCamera::default(),
+            camera_moved: false,
             has_gpu,
             notes,
             on_change: None,
@@ -326,6 +330,7 @@ impl Mat4LabApp {
             }
             if ui.button("⟲ Reset view").clicked() {
                 self.camera = OrbitCamera::default();
+                self.camera_moved = false;
             }
             // No hover text: after "Save view as PNG" the pointer rests here,
             // and a tooltip could reach into the saved view.
@@ -596,7 +601,9 @@ impl Mat4LabApp {
             .default_size(narrow_view_height(ui.available_width(), height))
             .size_range(NARROW_VIEW_MIN..=(height - NARROW_PANEL_MIN).max(NARROW_VIEW_MIN))
             .show(ui, |ui| {
+                let before = self.camera;
                 let r = view_ui(ui, &mut self.camera, &params, self.has_gpu);
+                self.note_camera_input(before);
                 self.hovered_column = r.hovered_column;
                 self.view_rect = Some(r.rect);
             });
@@ -607,9 +614,62 @@ impl Mat4LabApp {
         });
     }
 
+    /// After the view's own input: an orbit or a zoom makes the camera the
+    /// student's; a reset (to the default) hands it back to the framing.
+    fn note_camera_input(&mut self, before: OrbitCamera) {
+        if self.camera != before {
+            self.camera_moved = self.camera != OrbitCamera::default();
+        }
+    }
+
+    /// Frames the scene: while the student has not moved the camera, it
+    /// eases to look at the model, its ghost and the gimbal whenever the
+    /// default view would cut one of them, and back to the default when
+    /// that shows them all.
+    fn frame_camera(&mut self, ctx: &egui::Context) {
+        const EASE_S: f32 = 0.3;
+        if self.camera_moved {
+            return;
+        }
+        let Some(rect) = self.view_rect else {
+            return;
+        };
+        let aspect = rect.width() / rect.height().max(1.0);
+        let points = self.scene_points();
+        let home = OrbitCamera::default();
+        let goal = if home.sees_all(&points, aspect, 0.05) {
+            home
+        } else {
+            home.framing(&points, aspect)
+        };
+        let id = egui::Id::unique("mat4lab_camera_framing");
+        let animate = |k: &str, value: f32| ctx.animate_value_with_time(id.with(k), value, EASE_S);
+        self.camera.target = glam::Vec3::new(
+            animate("x", goal.target.x),
+            animate("y", goal.target.y),
+            animate("z", goal.target.z),
+        );
+        self.camera.distance = animate("distance", goal.distance);
+    }
+
     fn scene_params(&self, ctx: &egui::Context) -> SceneParams {
+        self.scene_params_on(ctx.global_style().visuals.dark_mode)
+    }
+
+    /// The camera the 3D view draws with now (framed, or the student's).
+    pub fn camera(&self) -> OrbitCamera {
+        self.camera
+    }
+
+    /// The world points the view frames now: the model's extreme points, its
+    /// ghost's and the gimbal's (see [`SceneParams::points_to_frame`]).
+    pub fn scene_points(&self) -> Vec<glam::DVec3> {
+        self.scene_params_on(true).points_to_frame()
+    }
+
+    fn scene_params_on(&self, dark_background: bool) -> SceneParams {
         let mut params = SceneParams {
-            dark_background: ctx.global_style().visuals.dark_mode,
+            dark_background,
             camera: self.camera,
             highlight_column: self.hovered_column,
             show_ghost: true,
@@ -713,6 +773,7 @@ impl eframe::App for Mat4LabApp {
         let ctx = ui.ctx().clone();
         self.apply_theme(&ctx);
         self.apply_text_scale(&ctx);
+        self.frame_camera(&ctx);
         self.shot_step(&ctx);
         if self.is_animating() {
             let dt = ctx.input(|i| i.stable_dt).min(0.1);
@@ -754,7 +815,9 @@ impl eframe::App for Mat4LabApp {
         if show_view {
             let params = self.scene_params(&ctx);
             egui::CentralPanel::default().show(ui, |ui| {
+                let before = self.camera;
                 let r = view_ui(ui, &mut self.camera, &params, self.has_gpu);
+                self.note_camera_input(before);
                 self.hovered_column = r.hovered_column;
                 self.view_rect = Some(r.rect);
             });
