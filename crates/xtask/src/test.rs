@@ -27,6 +27,9 @@ const SYSTEM_PACKAGES: [(&str, &str); 3] = [
     ("xvfb", "/usr/bin/Xvfb"),
 ];
 
+/// The browser test of the package, run by the package step, not with the others.
+const PACKAGE_TEST: &str = "package.test.mjs";
+
 struct Outcome {
     name: String,
     ok: bool,
@@ -136,6 +139,18 @@ pub fn test() -> anyhow::Result<ExitCode> {
             url = crate::serve::spawn(root.join("dist"))?;
             Ok(url.clone())
         });
+    // Issue #31: the npm package and the zip (read back and checked), a Vite
+    // production build of an app importing the packed tgz, and the zip under a
+    // course subpath, drawn in Chromium on each backend.
+    run("package: tgz, zip, Vite app (browser)", &mut || {
+        if !built {
+            bail!("skipped: the build failed");
+        }
+        if !have_system || !have_npm {
+            bail!("skipped: chromium or playwright-core is missing (see above)");
+        }
+        crate::package::test_step(&root)
+    });
     for gpu in crate::build::BACKENDS {
         let name = format!("browser tests ({gpu})");
         run(&name, &mut || {
@@ -208,7 +223,11 @@ fn system_packages() -> anyhow::Result<String> {
 /// The browser tests against `url`, with Chromium's flags for `gpu`.
 fn browser_tests(root: &Path, url: &str, gpu: &str) -> anyhow::Result<String> {
     let dir = root.join("tests");
-    let files = crate::process::files_ending(&dir, ".test.mjs")?;
+    // package.test.mjs runs in the package step, on what it builds.
+    let files: Vec<_> = crate::process::files_ending(&dir, ".test.mjs")?
+        .into_iter()
+        .filter(|f| !f.ends_with(PACKAGE_TEST))
+        .collect();
     let mut c = Command::new("node");
     c.current_dir(&dir)
         .arg("--test")
