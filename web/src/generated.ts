@@ -110,8 +110,8 @@ export interface Mat4LabOptions {
   euler?: Angles3Option;
   /** Sets the lesson's rotation from a quaternion w x y z (w first; normalized, with a note); state() reports the lesson's own inputs. Lessons: axis-angle, euler. Default: none. */
   quaternion?: QuaternionOption;
-  /** Light, dark, or auto (follows the system). All lessons. Default: auto. */
-  theme?: "auto" | "light" | "dark";
+  /** Light, dark, high contrast, or auto (follows the system, and its contrast preference on the web). All lessons. Default: auto. */
+  theme?: "auto" | "light" | "dark" | "contrast";
   /** The unit angles are shown in (typed angles are read in either). All lessons. Default: deg. */
   angle_unit?: "deg" | "rad";
   /** The size of the widget's text, as a factor of the normal size (for a projector: 1.5 or 2). All lessons. Default: 1. */

@@ -29,6 +29,7 @@ export interface RustWidget {
   replaceFromQuery(query: string): string[];
   shareQuery(): string;
   setVisible(visible: boolean): void;
+  setPrefersContrast(prefers: boolean): void;
   requestRepaint(): void;
   setChangeListener(listener: ((stateJson: string) => void) | null): void;
   setFrameListener(listener: ((wantsMore: boolean) => void) | null): void;

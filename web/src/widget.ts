@@ -36,6 +36,11 @@ export interface WidgetStart {
   onFirstFrame?: (() => void) | null;
 }
 
+/** The page's contrast preference; `theme: "auto"` follows it (the high-contrast theme). */
+const contrastQueries: MediaQueryList[] =
+  typeof matchMedia === "function" ? [matchMedia("(prefers-contrast: more)"), matchMedia("(forced-colors: active)")] : [];
+const prefersContrast = (): boolean => contrastQueries.some((q) => q.matches);
+
 export class Widget implements Mat4LabWidget, LiveWidget {
   readonly element: Element;
   /** The Rust Widget (null while restarting, after a crash, after destroy()). */
@@ -72,6 +77,9 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   #onInput = (): void => this.#frames.release();
   /** Paused after losing its WebGL context to the browser's limit (see GL_CONTEXT_LIMIT). */
   #paused = false;
+  #onContrastChange = (): void => {
+    if (this.#alive()) this.#w!.setPrefersContrast(prefersContrast());
+  };
   #onContextLost = (): void => {
     if (!this.#alive() || this.#restarting || this.#paused) return;
     // This widget counts too: more than the limit means the browser dropped the oldest.
@@ -151,6 +159,9 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#agent = agent instanceof HTMLInputElement ? agent : null;
     if (this.#agent) this.#agent.tabIndex = -1;
     if (!onScreen) w.setVisible(false);
+    // `theme: "auto"` follows the page's contrast preference, as it follows its colour scheme.
+    w.setPrefersContrast(prefersContrast());
+    for (const q of contrastQueries) q.addEventListener("change", this.#onContrastChange);
     w.requestRepaint();
     // Lost while it started (before the listener above): handled the same way.
     if (this.#backend === "webgl2" && canvas.getContext("webgl2")?.isContextLost()) queueMicrotask(this.#onContextLost);
@@ -512,6 +523,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#destroyed = true;
     this.#firstFrameDone();
     this.#listeners.clear();
+    for (const q of contrastQueries) q.removeEventListener("change", this.#onContrastChange);
     this.#guards.detach();
     this.#resize?.disconnect();
     visibility?.unobserve(this.element);

@@ -155,13 +155,13 @@ fn catalog() -> Vec<Case> {
             aa,
             "theme",
             json!("<b>dark</b>"),
-            "expected auto, light or dark",
+            "expected auto, light, dark or contrast",
         ),
         case(
             aa,
             "theme",
             json!(null),
-            "expected auto, light or dark, got null",
+            "expected auto, light, dark or contrast, got null",
         ),
         case(aa, "animate", json!("yes"), "expected true or false"),
         case(

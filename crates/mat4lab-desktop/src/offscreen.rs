@@ -16,6 +16,7 @@ pub fn scene_params(options: &Options) -> SceneParams {
     let mut params = SceneParams {
         show_ghost: true,
         dark_background: options.theme != Theme::Light,
+        high_contrast: options.theme == Theme::Contrast,
         ..SceneParams::default()
     };
     params.show(

@@ -63,7 +63,7 @@ fn catalog() -> Vec<Case> {
         ),
         case(
             &["--theme", "<b>dark</b>"],
-            "option 'theme': expected auto, light or dark",
+            "option 'theme': expected auto, light, dark or contrast",
         ),
         case(
             &["--animate", "yes"],

@@ -172,7 +172,7 @@ fn bad_arguments_exit_nonzero_and_say_what_was_wrong() {
         (vec!["--state", &not_object], "expected a JSON object"),
         (
             vec!["--theme", "<b>dark</b>"],
-            "expected auto, light or dark, got \"<b>dark</b>\"",
+            "expected auto, light, dark or contrast, got \"<b>dark</b>\"",
         ),
         (
             vec!["--lesson", "<script>alert(1)</script>"],

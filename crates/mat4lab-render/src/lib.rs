@@ -41,7 +41,7 @@ pub use camera::{OrbitCamera, project_to_screen};
 pub use headless::{Headless, find_lavapipe, read_texture};
 pub use mesh::{
     ARROW_COLORS, GIMBAL_LOCK_COLOR, MARKER_RADIUS, MODEL_MARKERS, ROTATION_AXIS_COLOR,
-    background_color,
+    backdrop_color, background_color, grid_line_color,
 };
 pub use scene::{OFFSCREEN_FORMAT, PaintTarget, SAMPLE_COUNT, SceneParams, SceneRenderer};
 

@@ -39,6 +39,15 @@ pub const GIMBAL_LOCK_COLOR: [f32; 3] = [0.98, 0.64, 0.0];
 
 /// Background color (gamma-space RGB) for the dark or the light theme.
 pub fn background_color(dark_background: bool) -> [f32; 3] {
+    backdrop_color(dark_background, false)
+}
+
+/// The view's background for a theme: [`background_color`], or black in the
+/// high-contrast theme.
+pub fn backdrop_color(dark_background: bool, high_contrast: bool) -> [f32; 3] {
+    if high_contrast {
+        return [0.0; 3];
+    }
     if dark_background {
         [0.105, 0.114, 0.133]
     } else {
@@ -520,12 +529,27 @@ pub(crate) fn gimbal_mesh() -> GimbalMesh {
     GimbalMesh { mesh, rings }
 }
 
+/// The ground grid's line colour: faint on the light and dark backgrounds;
+/// in the high-contrast theme bright enough for WCAG AAA (7:1) on black.
+pub fn grid_line_color(dark_background: bool, high_contrast: bool) -> [f32; 3] {
+    let background = backdrop_color(dark_background, high_contrast);
+    if high_contrast {
+        mix(background, [1.0; 3], 0.7)
+    } else if dark_background {
+        mix(background, [1.0; 3], 0.12)
+    } else {
+        mix(background, [0.0; 3], 0.12)
+    }
+}
+
 /// What the world mesh depends on, to rebuild it only when one of these changes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct WorldKey {
     pub rotation_axis: Option<DVec3>,
     pub arc_angle_rad: Option<f64>,
     pub dark_background: bool,
+    /// The high-contrast theme: a black backdrop and bright grid lines.
+    pub high_contrast: bool,
 }
 
 /// The world-space geometry: the grid on the y = 0 plane, the world axes, and the
@@ -533,14 +557,10 @@ pub(crate) struct WorldKey {
 /// is not used here).
 pub(crate) fn world_mesh(key: &WorldKey) -> Mesh {
     let mut mesh = Mesh::default();
-    let background = background_color(key.dark_background);
+    let background = backdrop_color(key.dark_background, key.high_contrast);
 
     // The ground grid, every 0.5 units; the lines through the origin are the axes.
-    let grid_color = if key.dark_background {
-        mix(background, [1.0; 3], 0.12)
-    } else {
-        mix(background, [0.0; 3], 0.12)
-    };
+    let grid_color = grid_line_color(key.dark_background, key.high_contrast);
     let half_width = 0.006;
     for step in -4_i32..=4 {
         if step == 0 {
@@ -626,7 +646,7 @@ pub(crate) fn arc_start_mesh(key: &WorldKey) -> Mesh {
         let start = arc_point(axis, 0.0);
         let color = rgba(ROTATION_AXIS_COLOR, 1.0);
         mesh.sphere(start, ARC_TUBE_RADIUS, color, ARROW_SHADING);
-        let spoke = arc_spoke_color(background_color(key.dark_background));
+        let spoke = arc_spoke_color(backdrop_color(key.dark_background, key.high_contrast));
         let center = axis * ARC_CENTER_DISTANCE;
         mesh.cylinder(center, start, ARC_TUBE_RADIUS * 0.45, spoke, FLAT);
     }
@@ -651,7 +671,7 @@ pub(crate) fn arc_mesh_from(start: &Mesh, key: &WorldKey) -> Mesh {
         &mut mesh,
         axis,
         angle_rad,
-        background_color(key.dark_background),
+        backdrop_color(key.dark_background, key.high_contrast),
     );
     mesh
 }
@@ -792,6 +812,7 @@ mod tests {
             rotation_axis: None,
             arc_angle_rad: Some(1.0),
             dark_background: true,
+            high_contrast: false,
         };
         let with_axis = WorldKey {
             rotation_axis: Some(DVec3::Z),
@@ -838,6 +859,7 @@ mod tests {
                     rotation_axis: Some(axis),
                     arc_angle_rad: Some(angle),
                     dark_background,
+                    high_contrast: false,
                 };
                 let start = arc_start_mesh(&WorldKey {
                     arc_angle_rad: None,

@@ -47,6 +47,8 @@ pub struct SceneParams {
     pub camera: OrbitCamera,
     /// Dark (`true`) or light background, for the dark and light themes.
     pub dark_background: bool,
+    /// The high-contrast theme: a black background and bright grid lines.
+    pub high_contrast: bool,
 }
 
 impl Default for SceneParams {
@@ -62,6 +64,7 @@ impl Default for SceneParams {
             gimbal: None,
             camera: OrbitCamera::default(),
             dark_background: true,
+            high_contrast: false,
         }
     }
 }
@@ -611,6 +614,7 @@ impl SceneRenderer {
             rotation_axis: None,
             arc_angle_rad: None,
             dark_background: true,
+            high_contrast: false,
         };
         Self {
             uniforms: Uniforms::new(
@@ -709,7 +713,8 @@ impl SceneRenderer {
         let Some(targets) = &self.targets else {
             return;
         };
-        let [r, g, b] = mesh::background_color(params.dark_background).map(f64::from);
+        let [r, g, b] =
+            mesh::backdrop_color(params.dark_background, params.high_contrast).map(f64::from);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("mat4lab scene pass"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -845,6 +850,7 @@ impl SceneRenderer {
             rotation_axis: params.rotation_axis,
             arc_angle_rad: None,
             dark_background: params.dark_background,
+            high_contrast: params.high_contrast,
         };
         if world_key != self.world_key {
             self.world_mesh
@@ -975,6 +981,7 @@ fn arc_capacity() -> [u64; 2] {
             rotation_axis: Some(DVec3::Z),
             arc_angle_rad: Some(std::f64::consts::TAU),
             dark_background: true,
+            high_contrast: false,
         });
         [
             std::mem::size_of_val(full_turn.vertices.as_slice()) as u64,

@@ -89,6 +89,10 @@ pub struct Mat4LabApp {
     on_change: Option<ChangeListener>,
     hovered_column: Option<usize>,
     theme_applied: Option<Theme>,
+    /// egui's dark visuals, taken before the high-contrast theme replaces them.
+    dark_visuals: Option<egui::Visuals>,
+    /// Whether the page prefers more contrast (web: set by the loader).
+    prefers_contrast: bool,
     /// The text scale the style was last set to, and egui's own text
     /// styles it scales (taken at the first frame).
     text_scale_applied: Option<(
@@ -160,6 +164,8 @@ impl Mat4LabApp {
             on_change: None,
             hovered_column: None,
             theme_applied: None,
+            dark_visuals: None,
+            prefers_contrast: false,
             text_scale_applied: None,
             visible: true,
             png_sink: None,
@@ -273,16 +279,46 @@ impl Mat4LabApp {
         }
     }
 
+    /// The theme shown: the option's, with `auto` taken as high contrast
+    /// when the page asks for it ([`Self::set_prefers_contrast`]).
+    pub fn effective_theme(&self) -> Theme {
+        match self.options.theme {
+            Theme::Auto if self.prefers_contrast => Theme::Contrast,
+            theme => theme,
+        }
+    }
+
+    /// Tells the app whether the page prefers more contrast (`prefers-contrast:
+    /// more` or `forced-colors: active`): `theme: "auto"` then shows the
+    /// high-contrast theme. `state()` keeps `auto`.
+    pub fn set_prefers_contrast(&mut self, prefers: bool) {
+        self.prefers_contrast = prefers;
+    }
+
     fn apply_theme(&mut self, ctx: &egui::Context) {
-        if self.theme_applied == Some(self.options.theme) {
+        let theme = self.effective_theme();
+        if self.theme_applied == Some(theme) {
             return;
         }
-        ctx.set_theme(match self.options.theme {
+        // egui's dark visuals (with the app's corners), kept to restore after contrast.
+        let dark = self
+            .dark_visuals
+            .get_or_insert_with(|| ctx.style_of(egui::Theme::Dark).visuals.clone())
+            .clone();
+        let contrast = theme == Theme::Contrast;
+        ctx.style_mut_of(egui::Theme::Dark, |style| {
+            style.visuals = if contrast {
+                crate::contrast::visuals(&dark)
+            } else {
+                dark.clone()
+            };
+        });
+        ctx.set_theme(match theme {
             Theme::Auto => egui::ThemePreference::System,
             Theme::Light => egui::ThemePreference::Light,
-            Theme::Dark => egui::ThemePreference::Dark,
+            Theme::Dark | Theme::Contrast => egui::ThemePreference::Dark,
         });
-        self.theme_applied = Some(self.options.theme);
+        self.theme_applied = Some(theme);
     }
 
     /// Sets every text style to the `text_scale` factor of egui's own size
@@ -397,6 +433,19 @@ impl Mat4LabApp {
         }
         // After "Save view as PNG": the browser test Tabs to it with fixed counts.
         ui.separator();
+        let mut contrast = self.options.theme == Theme::Contrast;
+        if ui
+            .checkbox(&mut contrast, "High contrast")
+            .on_hover_text("White on black, for low vision and projectors")
+            .changed()
+        {
+            let theme = if contrast {
+                Theme::Contrast
+            } else {
+                Theme::Auto
+            };
+            self.set_option("theme", theme.id());
+        }
         ui.label(RichText::new("Text size").strong());
         let mut scale = self.options.text_scale;
         let approx_eq = mat4lab_core::approx::approx_eq;
@@ -670,6 +719,7 @@ impl Mat4LabApp {
     fn scene_params_on(&self, dark_background: bool) -> SceneParams {
         let mut params = SceneParams {
             dark_background,
+            high_contrast: self.effective_theme() == Theme::Contrast,
             camera: self.camera,
             highlight_column: self.hovered_column,
             show_ghost: true,

@@ -108,10 +108,15 @@ impl ParsedField {
 
 /// A small colored note (for "the axis was normalized" and such).
 pub fn note(ui: &mut Ui, text: &str) {
-    let color = if ui.visuals().dark_mode {
+    let color = note_color(ui.visuals());
+    ui.label(RichText::new(text).color(color).small());
+}
+
+/// The colour of a note: light blue on dark backgrounds, dark blue on light.
+pub fn note_color(visuals: &egui::Visuals) -> Color32 {
+    if visuals.dark_mode {
         Color32::from_rgb(150, 190, 255)
     } else {
         Color32::from_rgb(20, 80, 170)
-    };
-    ui.label(RichText::new(text).color(color).small());
+    }
 }

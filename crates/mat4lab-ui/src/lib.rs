@@ -10,6 +10,7 @@
 
 mod app;
 mod batch;
+pub mod contrast;
 mod fields;
 mod flash;
 pub mod fonts;

@@ -544,6 +544,23 @@ impl Widget {
         Ok(())
     }
 
+    /// Whether the page prefers more contrast (`prefers-contrast: more` or
+    /// `forced-colors: active`): `theme: "auto"` then shows the high-contrast
+    /// theme (the state keeps `auto`).
+    #[wasm_bindgen(js_name = setPrefersContrast)]
+    pub fn set_prefers_contrast(&self, prefers: bool) -> Result<(), JsError> {
+        let _running = Running::enter(self.shared.id);
+        {
+            let mut app = self
+                .runner
+                .app_mut::<WebApp>()
+                .ok_or_else(|| self.stopped())?;
+            app.app.set_prefers_contrast(prefers);
+        }
+        self.shared.request_repaint();
+        Ok(())
+    }
+
     /// Asks for one more frame (after the loader lets held frames go).
     #[wasm_bindgen(js_name = requestRepaint)]
     pub fn request_repaint(&self) {

@@ -10,6 +10,10 @@ pub enum Theme {
     Light,
     /// Always dark.
     Dark,
+    /// High contrast: white on black, for low vision and forced colours
+    /// (text and lines at WCAG AAA contrast). `auto` becomes it on the web
+    /// under `prefers-contrast: more` or `forced-colors: active`.
+    Contrast,
 }
 
 impl Theme {
@@ -19,6 +23,7 @@ impl Theme {
             Theme::Auto => "auto",
             Theme::Light => "light",
             Theme::Dark => "dark",
+            Theme::Contrast => "contrast",
         }
     }
 }

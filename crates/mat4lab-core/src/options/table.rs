@@ -240,7 +240,7 @@ const fn web_only(
 }
 
 /// The themes' names.
-const THEMES: &[&str] = &["auto", "light", "dark"];
+const THEMES: &[&str] = &["auto", "light", "dark", "contrast"];
 /// The angle units' names.
 const ANGLE_UNITS: &[&str] = &["deg", "rad"];
 /// The 24 Euler conventions' names, as SciPy writes them: intrinsic (upper
@@ -462,17 +462,21 @@ pub static OPTION_KEYS: &[OptionKey] = &[
         None,
         ValueKind::Choice(THEMES),
         "Theme",
-        "Light, dark, or auto (follows the system)",
+        "Light, dark, high contrast, or auto (follows the system, and its contrast preference on the web)",
         "auto",
         |o, key, value| {
-            o.theme = match json_text(key, value, "auto, light or dark")? {
+            o.theme = match json_text(key, value, "auto, light, dark or contrast")? {
                 "auto" => Theme::Auto,
                 "light" => Theme::Light,
                 "dark" => Theme::Dark,
+                "contrast" => Theme::Contrast,
                 other => {
                     return Err(OptionError::new(
                         key,
-                        format!("expected auto, light or dark, got \"{}\"", short(other, 40)),
+                        format!(
+                            "expected auto, light, dark or contrast, got \"{}\"",
+                            short(other, 40)
+                        ),
                     ));
                 }
             };

@@ -138,7 +138,12 @@ pub(crate) fn check_row(ui: &mut Ui, statement: &str, residual: f64, tol: f64) {
     // `!(residual > tol)` would pass NaN; a NaN residual must fail.
     let ok = residual <= tol;
     let (mark, color) = if ok {
-        ("✔", pass_color())
+        let color = if crate::contrast::is_on(ui.visuals()) {
+            crate::contrast::PASS
+        } else {
+            pass_color()
+        };
+        ("✔", color)
     } else {
         ("✘", ui.visuals().error_fg_color)
     };
