@@ -17,7 +17,7 @@ async function blackShare(page, id) {
     for (let x = 2; x < img.width * 0.3; x += 4) {
       const k = (y * img.width + x) * 4;
       all++;
-      if (img.data[k] === 0 && img.data[k + 1] === 0 && img.data[k + 2] === 0) black++;
+      if (img.pixels[k] === 0 && img.pixels[k + 1] === 0 && img.pixels[k + 2] === 0) black++;
     }
   }
   return black / all;
