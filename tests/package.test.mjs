@@ -137,16 +137,11 @@ describe(`the package (${GPU})`, () => {
     assert.ok(wasm[0].startsWith("/courses/cg/week3/mat4lab/mat4lab_web_"), `under the subpath: ${wasm[0]}`);
   });
 
-  // Today the loader builds its files' URLs at run time (web/src/build.ts
-  // glueUrl(), wasmFile(), used at build.ts:237-238 and instance.ts:79), so
-  // Vite copies none of them and vite.config.js's plugin does;
-  // `new URL("./", import.meta.url)` (build.ts:159, SHARE_KEY) makes Vite copy
-  // mat4lab.js as a stray asset, and `embed.html${…}` (widget.ts:462,
-  // shareLink()) becomes an import.meta.glob left in the bundle, so
-  // shareLink() throws in a Vite app. Passes once the loader names each
-  // build's glue and wasm as a literal `new URL("./mat4lab_web_<build>….", import.meta.url)`
-  // and the other two take import.meta.url through a variable.
-  it("Vite copies the loader's files on its own (no plugin)", { ...TIMEOUT, todo: "needs literal URLs in web/src (see the comment)" }, async () => {
+  // The loader names each build's glue and wasm with a literal
+  // `new URL("./…", import.meta.url)` (web/src/build.ts FILES), and passes
+  // import.meta.url through a variable elsewhere, so Vite copies those files
+  // on its own and leaves no import.meta.glob in the bundle.
+  it("Vite copies the loader's files on its own (no plugin)", TIMEOUT, async () => {
     const assets = join(required("MAT4LAB_VITE_OUT"), "..", "dist-noplugin", "assets");
     const files = await readdir(assets);
     assert.equal(files.filter((f) => f.endsWith(".wasm")).length, 3, `three wasm files in ${files}`);

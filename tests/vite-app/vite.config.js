@@ -1,10 +1,10 @@
 // Vite config of the scratch app (tests/package.test.mjs builds it), and the
 // one docs/authoring.md gives authors.
 //
-// The mat4lab loader finds its wasm, glue and embed.html beside itself, by
-// URLs it builds at run time (relative to import.meta.url). Vite bundles the
-// loader into assets/ but cannot see those URLs, so it copies none of the
-// files: this plugin copies them from the installed package to assets/.
+// Vite copies the loader's wasm and glue files into assets/ by itself (the
+// loader names each with a literal new URL(…, import.meta.url)). This plugin
+// also copies the rest of the package there, for shareLink(): its links point
+// at embed.html beside the loader. Without it everything but those links works.
 // In `vite dev`, the loader is served from the package's folder as it is
 // (optimizeDeps.exclude), so its files are beside it there.
 import { cpSync, readdirSync } from "node:fs";

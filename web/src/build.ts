@@ -139,24 +139,53 @@ export function chosenBuild(): Promise<Build> {
 }
 
 /**
+ * The loader's own URL, through a variable: a bundler (Vite) rewrites a
+ * literal `new URL("…", import.meta.url)` into a copied asset, which only the
+ * glue and wasm files below should be.
+ */
+export const LOADER_URL: string = import.meta.url;
+
+/**
+ * Each build's glue and wasm beside the loader, as literal URLs: a bundler
+ * such as Vite copies the files named this way into its output (and rewrites
+ * the URLs to the copies), so an app that imports the npm package works there.
+ */
+const FILES: Record<Build, { glue: URL; wasm: URL }> = {
+  webgpu: {
+    glue: new URL("./mat4lab_web_webgpu.js", import.meta.url),
+    wasm: new URL("./mat4lab_web_webgpu_bg.wasm", import.meta.url),
+  },
+  webgl2: {
+    glue: new URL("./mat4lab_web_webgl2.js", import.meta.url),
+    wasm: new URL("./mat4lab_web_webgl2_bg.wasm", import.meta.url),
+  },
+  webgl2_nosimd: {
+    glue: new URL("./mat4lab_web_webgl2_nosimd.js", import.meta.url),
+    wasm: new URL("./mat4lab_web_webgl2_nosimd_bg.wasm", import.meta.url),
+  },
+};
+
+/**
  * The glue module of `build` for wasm instance `n`. The first instance has the
  * plain URL (what the bench imports to read its memory); each later one its
  * own, so its module globals are new.
  */
-export function glueUrl(build: Build, n: number): string {
-  return `./mat4lab_web_${build}.js${n === 0 ? "" : `?instance=${n}`}`;
+export function glueUrl(build: Build, n: number): URL {
+  const url = new URL(FILES[build].glue);
+  if (n !== 0) url.searchParams.set("instance", String(n));
+  return url;
 }
 
 /** The wasm file of `build`. */
-export function wasmFile(build: Build): string {
-  return `./mat4lab_web_${build}_bg.wasm`;
+export function wasmUrl(build: Build): URL {
+  return new URL(FILES[build].wasm);
 }
 
 /**
  * Where a page's loader offers its compiled wasm to the iframes of the same
  * origin that load this same loader (embed.html): one key per folder of files.
  */
-export const SHARE_KEY = Symbol.for(`mat4lab.compiled ${new URL("./", import.meta.url).href}`);
+export const SHARE_KEY = Symbol.for(`mat4lab.compiled ${new URL("./", LOADER_URL).href}`);
 
 /** The page's offer under SHARE_KEY: its compiled wasm and its start turns. */
 export type Share = () => Promise<Compiled>;
@@ -234,8 +263,8 @@ export function compileWasm(): Promise<void> {
     // The first instance's glue JS loads while the wasm streams in (loadWasm()
     // imports the same URL, which the module map then has), rather than after
     // the compile. A failure shows there.
-    import(/* @vite-ignore */ new URL(glueUrl(build, 0), import.meta.url).href).catch(() => {});
-    const url = new URL(wasmFile(build), import.meta.url);
+    import(/* @vite-ignore */ glueUrl(build, 0).href).catch(() => {});
+    const url = wasmUrl(build);
     let response: Response;
     try {
       response = await fetchWithProgress(url);

@@ -77,7 +77,7 @@ export function loadWasm(): Promise<Instance> {
       const compiled = compiledNow();
       const n = instanceCount++;
       // Relative to this module (the loader), wherever it is hosted.
-      const url = new URL(glueUrl(compiled.build, n), import.meta.url);
+      const url = glueUrl(compiled.build, n);
       let glue: Glue;
       try {
         glue = (await import(/* @vite-ignore */ url.href)) as Glue;

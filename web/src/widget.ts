@@ -9,6 +9,7 @@
 
 import type { Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
 import { KEYBOARD_HINT, box, newCanvas, showCrash, showError, showMessages, showNotice } from "./dom";
+import { LOADER_URL } from "./build";
 import { FrameOwner } from "./frames";
 import type { Mat4LabOptions } from "./generated";
 import { InputGuards } from "./guards";
@@ -470,7 +471,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   }
 
   shareLink(): string {
-    return new URL(`embed.html${this.#api().shareQuery()}`, import.meta.url).href;
+    return new URL(`embed.html${this.#api().shareQuery()}`, LOADER_URL).href;
   }
 
   async copyLink(): Promise<string> {

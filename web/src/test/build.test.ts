@@ -3,7 +3,7 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 
-import { type BuildProbe, SIMD_PROBE, fetchFailure, glueUrl, pickBuild, readBackend, wasmFile, wasmTypeProblem } from "../build";
+import { type BuildProbe, LOADER_URL, SIMD_PROBE, fetchFailure, glueUrl, pickBuild, readBackend, wasmTypeProblem, wasmUrl } from "../build";
 
 /** A probe that answers `simd` and gives an adapter (or throws, or has no WebGPU), counting the requests. */
 function probe(simd: boolean, adapter: "yes" | "no" | "throws" | "no-gpu"): BuildProbe & { requests: number } {
@@ -50,11 +50,16 @@ test("no SIMD: the WebGL2 build without it, and no adapter is asked for", async 
 });
 
 test("each build fetches its own wasm and glue; later instances import the glue under their own URL", () => {
-  assert.equal(wasmFile("webgpu"), "./mat4lab_web_webgpu_bg.wasm");
-  assert.equal(wasmFile("webgl2_nosimd"), "./mat4lab_web_webgl2_nosimd_bg.wasm");
-  assert.equal(glueUrl("webgl2", 0), "./mat4lab_web_webgl2.js");
-  assert.equal(glueUrl("webgl2", 2), "./mat4lab_web_webgl2.js?instance=2");
-  assert.notEqual(glueUrl("webgpu", 1), glueUrl("webgpu", 0));
+  // Beside the loader, whatever its URL.
+  const beside = (file: string) => new URL(`./${file}`, LOADER_URL).href;
+  assert.equal(wasmUrl("webgpu").href, beside("mat4lab_web_webgpu_bg.wasm"));
+  assert.equal(wasmUrl("webgl2_nosimd").href, beside("mat4lab_web_webgl2_nosimd_bg.wasm"));
+  assert.equal(glueUrl("webgl2", 0).href, beside("mat4lab_web_webgl2.js"));
+  assert.equal(glueUrl("webgl2", 2).href, `${beside("mat4lab_web_webgl2.js")}?instance=2`);
+  assert.notEqual(glueUrl("webgpu", 1).href, glueUrl("webgpu", 0).href);
+  // A caller changing its copy does not change the next one.
+  glueUrl("webgpu", 0).searchParams.set("x", "1");
+  assert.equal(glueUrl("webgpu", 0).search, "");
 });
 
 test("the backend choice: the page's query, else the script's data-backend, else the global, else auto", () => {
