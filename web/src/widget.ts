@@ -79,7 +79,10 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   /** Paused after losing its WebGL context to the browser's limit (see GL_CONTEXT_LIMIT). */
   #paused = false;
   #onContrastChange = (): void => {
-    if (this.#alive()) this.#w!.setPrefersContrast(prefersContrast());
+    if (!this.#alive()) return;
+    this.#w!.setPrefersContrast(prefersContrast());
+    // An idle widget holds its frames: let the one that shows the new theme go.
+    this.#frames.release();
   };
   #onContextLost = (): void => {
     if (!this.#alive() || this.#restarting || this.#paused) return;
