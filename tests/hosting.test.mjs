@@ -14,22 +14,14 @@ import { createServer } from "node:http";
 import { readFile } from "node:fs/promises";
 import { dirname, extname, join, normalize, sep } from "node:path";
 import { fileURLToPath } from "node:url";
-import { browserForTests, watch, waitForFirstFrames, waitForWidget, GPU, decodePng, pixelStats, rodrigues } from "./lib.mjs";
+import { browserForTests, watch, waitForFirstFrames, waitForWidget, GPU, decodePng, pixelStats, rodrigues, CONTENT_TYPES } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const DIST = process.env.MAT4LAB_DIST ?? join(dirname(fileURLToPath(import.meta.url)), "..", "dist");
 const SUBPATH = "/courses/cg/week3/mat4lab/";
 const browser = browserForTests();
 
-const TYPES = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript; charset=utf-8",
-  ".css": "text/css; charset=utf-8",
-  ".wasm": "application/wasm",
-  ".svg": "image/svg+xml",
-  ".json": "application/json",
-  ".ts": "text/plain; charset=utf-8",
-};
+const TYPES = CONTENT_TYPES;
 
 /** serve.rs's CSP, with `others` (origins) allowed to give scripts and to be fetched. */
 function csp(others = []) {

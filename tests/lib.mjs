@@ -418,3 +418,14 @@ export async function gpuWorkOver(page, ms, widget = null) {
   }
   return { calls, bytes: b.bytes - a.bytes, frames: b.frames - a.frames };
 }
+
+/** The Content-Type of each file a test server sends, by extension (as serve.rs sends them). */
+export const CONTENT_TYPES = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript; charset=utf-8",
+  ".css": "text/css; charset=utf-8",
+  ".wasm": "application/wasm",
+  ".svg": "image/svg+xml",
+  ".json": "application/json",
+  ".ts": "text/plain; charset=utf-8",
+};

@@ -14,20 +14,13 @@ import assert from "node:assert/strict";
 import { createServer } from "node:http";
 import { readFile, readdir } from "node:fs/promises";
 import { extname, join, normalize, sep } from "node:path";
-import { browserForTests, watch, waitForWidget, GPU, decodePng, pixelStats, rodrigues } from "./lib.mjs";
+import { browserForTests, watch, waitForWidget, GPU, decodePng, pixelStats, rodrigues, CONTENT_TYPES } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const CSP =
   "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; " +
   "style-src 'self'; img-src 'self' blob: data:; frame-src 'self'; object-src 'none'";
-const TYPES = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript; charset=utf-8",
-  ".css": "text/css; charset=utf-8",
-  ".wasm": "application/wasm",
-  ".svg": "image/svg+xml",
-  ".json": "application/json",
-};
+const TYPES = CONTENT_TYPES;
 
 function required(name) {
   const value = process.env[name];
