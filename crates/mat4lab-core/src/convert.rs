@@ -259,11 +259,21 @@ pub enum Axis {
 }
 
 impl Axis {
-    fn index(self) -> usize {
+    /// Its place in a vector: 0, 1, 2.
+    pub fn index(self) -> usize {
         match self {
             Axis::X => 0,
             Axis::Y => 1,
             Axis::Z => 2,
+        }
+    }
+
+    /// Its lower-case letter: `'x'`, `'y'`, `'z'`.
+    pub fn letter(self) -> char {
+        match self {
+            Axis::X => 'x',
+            Axis::Y => 'y',
+            Axis::Z => 'z',
         }
     }
 
@@ -317,11 +327,7 @@ impl EulerOrder {
     pub fn name(self) -> String {
         [self.0, self.1, self.2]
             .iter()
-            .map(|a| match a {
-                Axis::X => 'X',
-                Axis::Y => 'Y',
-                Axis::Z => 'Z',
-            })
+            .map(|a| a.letter().to_ascii_uppercase())
             .collect()
     }
 

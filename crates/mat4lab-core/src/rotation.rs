@@ -131,21 +131,6 @@ impl EulerConvention {
         matrix_to_euler(m, self.order, self.frame)
     }
 
-    /// The matrix after the first `turns` turns (0 to 3) in time order: for
-    /// intrinsic each later turn is about the moved axes (`R_A(a) R_B(b)`
-    /// after two), for extrinsic about the fixed ones (`R_B(b) R_A(a)`).
-    pub fn partial(
-        self,
-        angles_rad: [f64; 3],
-        turns: usize,
-    ) -> Result<DMat3, convert::ConvertError> {
-        let mut kept = [0.0; 3];
-        for (k, angle) in angles_rad.iter().enumerate().take(turns.min(3)) {
-            kept[k] = *angle;
-        }
-        self.to_matrix(kept)
-    }
-
     /// Whether angles with this middle angle are at the singularity, within
     /// [`GIMBAL_LOCK_TOL_DEG`]: `|cos b|` (Tait–Bryan) or `|sin b|` (proper)
     /// at most `sin 0.5°`, which holds for any multiple of the turn too.
@@ -162,7 +147,7 @@ impl EulerConvention {
     /// What the convention means, in one line, with its product.
     pub fn describe(self) -> String {
         let EulerOrder(a, b, c) = self.order;
-        let (la, lb, lc) = (letter(a), letter(b), letter(c));
+        let (la, lb, lc) = (a.letter(), b.letter(), c.letter());
         match self.frame {
             EulerFrame::Intrinsic => format!(
                 "intrinsic: about {la}, then the new {lb}, then the newer {lc}; M = R{la}(a) R{lb}(b) R{lc}(c)"
@@ -171,15 +156,6 @@ impl EulerConvention {
                 "extrinsic: about the fixed {la}, then the fixed {lb}, then the fixed {lc}; M = R{lc}(c) R{lb}(b) R{la}(a)"
             ),
         }
-    }
-}
-
-/// An axis's lower-case letter.
-pub fn letter(axis: Axis) -> char {
-    match axis {
-        Axis::X => 'x',
-        Axis::Y => 'y',
-        Axis::Z => 'z',
     }
 }
 
@@ -477,16 +453,11 @@ pub fn three_euler(conv: EulerConvention, angles_rad: [f64; 3]) -> Option<(Strin
     };
     let name: String = order
         .iter()
-        .map(|ax| letter(*ax).to_ascii_uppercase())
+        .map(|ax| ax.letter().to_ascii_uppercase())
         .collect();
     let mut about = [0.0; 3];
     for (k, axis) in [a, b, c].iter().enumerate() {
-        let slot = match axis {
-            Axis::X => 0,
-            Axis::Y => 1,
-            Axis::Z => 2,
-        };
-        about[slot] = angles_rad[k];
+        about[axis.index()] = angles_rad[k];
     }
     Some((name, about))
 }

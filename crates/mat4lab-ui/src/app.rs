@@ -644,7 +644,8 @@ impl Mat4LabApp {
     /// below it.
     fn narrow_ui(&mut self, ui: &mut Ui, ctx: &egui::Context) {
         let height = ui.available_height();
-        let params = self.scene_params(ctx);
+        let mut params = self.scene_params(ctx);
+        self.frame_camera(ctx, &mut params);
         egui::Panel::top("mat4lab_view_narrow")
             .resizable(true)
             .default_size(narrow_view_height(ui.available_width(), height))
@@ -675,7 +676,10 @@ impl Mat4LabApp {
     /// eases to look at the model, its ghost and the gimbal whenever the
     /// default view would cut one of them, and back to the default when
     /// that shows them all.
-    fn frame_camera(&mut self, ctx: &egui::Context) {
+    ///
+    /// Takes the frame's scene and gives it the framed camera, so the scene
+    /// is computed once a frame.
+    fn frame_camera(&mut self, ctx: &egui::Context, params: &mut SceneParams) {
         const EASE_S: f32 = 0.3;
         if self.camera_moved {
             return;
@@ -684,7 +688,7 @@ impl Mat4LabApp {
             return;
         };
         let aspect = rect.width() / rect.height().max(1.0);
-        let points = self.scene_points();
+        let points = params.points_to_frame();
         let home = OrbitCamera::default();
         let goal = if home.sees_all(&points, aspect, 0.05) {
             home
@@ -699,6 +703,7 @@ impl Mat4LabApp {
             animate("z", goal.target.z),
         );
         self.camera.distance = animate("distance", goal.distance);
+        params.camera = self.camera;
     }
 
     fn scene_params(&self, ctx: &egui::Context) -> SceneParams {
@@ -823,7 +828,6 @@ impl eframe::App for Mat4LabApp {
         let ctx = ui.ctx().clone();
         self.apply_theme(&ctx);
         self.apply_text_scale(&ctx);
-        self.frame_camera(&ctx);
         self.shot_step(&ctx);
         if self.is_animating() {
             let dt = ctx.input(|i| i.stable_dt).min(0.1);
@@ -863,7 +867,8 @@ impl eframe::App for Mat4LabApp {
             self.view_rect = None;
         }
         if show_view {
-            let params = self.scene_params(&ctx);
+            let mut params = self.scene_params(&ctx);
+            self.frame_camera(&ctx, &mut params);
             egui::CentralPanel::default().show(ui, |ui| {
                 let before = self.camera;
                 let r = view_ui(ui, &mut self.camera, &params, self.has_gpu);

@@ -7,7 +7,7 @@ use egui::{RichText, Ui};
 use mat4lab_core::lessons::{CHECK_TOL, Lesson};
 use mat4lab_core::options::table::key;
 use mat4lab_core::rotation::{
-    Form, RotationForms, euler_quaternion, exports, letter, parse_axis_angle_quaternion,
+    Form, RotationForms, euler_quaternion, exports, parse_axis_angle_quaternion,
     parse_euler_angles, unit_quaternion,
 };
 use serde_json::json;
@@ -158,7 +158,7 @@ fn forms_ui(ui: &mut Ui, cx: &LessonCtx<'_>, forms: &RotationForms) {
         "Written w first, as here; glam and three.js store (x, y, z, w).",
     );
     let conv = forms.convention;
-    let letters = [conv.order.0, conv.order.1, conv.order.2].map(letter);
+    let letters = [conv.order.0, conv.order.1, conv.order.2].map(|a| a.letter());
     let e = forms.euler_rad;
     form_row(
         ui,

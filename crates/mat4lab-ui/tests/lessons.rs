@@ -609,7 +609,7 @@ fn a_typed_quaternion_sets_the_axis_and_angle() {
     assert_approx_eq!(o.angle_rad, 90f64.to_radians(), 1e-6);
     assert_approx_eq!(o.axis, mat4lab_core::DVec3::X, 1e-6);
     h.get_by_label_contains("The quaternion has length 2.0000, so it is normalized.");
-    // The lesson's own angle field shows the new angle.
+    // The forms show the new rotation, w first.
     h.get_by_label_contains("(w, x, y, z) = (0.7071, 0.7071, 0.0000, 0.0000)");
     // A zero quaternion is named and changes nothing.
     let mut h = harness(lesson("axis-angle", json!({ "animate": false })), TALL);

@@ -7,7 +7,7 @@ use super::{Check, GimbalRing, GimbalScene, LessonInfo, LessonScene, LessonSpec,
 use crate::convert::{Axis, EulerFrame, axis_rotation};
 use crate::exercise::{Mistake, Part, grid3, grid4};
 use crate::options::Options;
-use crate::rotation::{EulerConvention, letter};
+use crate::rotation::EulerConvention;
 
 /// Euler angles: three turns about coordinate axes, and the gimbal that locks.
 pub(crate) struct Euler;
@@ -53,6 +53,13 @@ pub fn gimbal(convention: EulerConvention, angles_rad: [f64; 3]) -> GimbalScene 
         rings: [ring(0), ring(1), ring(2)],
         locked: convention.is_locked(angles_rad[1]),
     }
+}
+
+/// The angles after the first `turns` turns (1 to 3) in time order, the
+/// later ones still at 0: the first angles of the name, whichever the frame
+/// (intrinsic turns the outer rings first, extrinsic the inner ones).
+pub fn after_turns(angles_rad: [f64; 3], turns: usize) -> [f64; 3] {
+    std::array::from_fn(|k| if k < turns { angles_rad[k] } else { 0.0 })
 }
 
 /// The scene of `angles_rad` in `convention`: the model in the inner ring.
@@ -101,8 +108,8 @@ pub fn lock_text(convention: EulerConvention, angles_rad: [f64; 3]) -> Option<St
          matters: changing {} does what changing {} does, and one freedom is lost. The matrix \
          is still a rotation; its Euler angles are no longer unique.",
         angles_rad[1].to_degrees(),
-        letter(nest[2].0),
-        letter(nest[0].0),
+        nest[2].0.letter(),
+        nest[0].0.letter(),
         names[outer],
         names[inner],
         names[inner],

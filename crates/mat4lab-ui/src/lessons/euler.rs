@@ -2,10 +2,10 @@
 //! they turn, the product of the three turns, and gimbal lock.
 
 use egui::{RichText, Ui};
-use mat4lab_core::lessons::euler::{factors, lock_text, locked_pair, scene_of};
+use mat4lab_core::lessons::euler::{after_turns, factors, lock_text, locked_pair, scene_of};
 use mat4lab_core::options::{AngleUnit, Options, Panel};
 use mat4lab_core::parse;
-use mat4lab_core::rotation::{EulerConvention, letter};
+use mat4lab_core::rotation::EulerConvention;
 use mat4lab_render::SceneParams;
 use serde_json::json;
 
@@ -74,7 +74,7 @@ impl EulerLesson {
         let unit = cx.options.angle_unit;
         let editable = cx.editable();
         let names = ["a", "b", "c"];
-        let letters = [conv.order.0, conv.order.1, conv.order.2].map(letter);
+        let letters = [conv.order.0, conv.order.1, conv.order.2].map(|a| a.letter());
         let mut changed = false;
         for k in 0..3 {
             let label = format!("Angle {} (about {})", names[k], letters[k]);
@@ -149,7 +149,7 @@ impl EulerLesson {
                 let caption = format!(
                     "R{}: about {} by {}",
                     k + 1,
-                    letter(*axis),
+                    axis.letter(),
                     super::angle_label(*angle, cx.options.angle_unit)
                 );
                 let marks = if k == 2 { col_mark } else { Marks::default() };
@@ -328,15 +328,8 @@ impl LessonView for EulerLesson {
             angles[k] += offset;
             params.show(&scene_of(options.euler_order, angles));
         } else if self.turns < 3 {
-            let conv = options.euler_order;
-            let mut angles = [0.0; 3];
-            // The first `turns` in time order: the outer rings for intrinsic,
-            // the inner ones (the first angles) for extrinsic; either way the
-            // first angles of the name.
-            for (k, a) in angles.iter_mut().enumerate().take(self.turns) {
-                *a = options.euler_rad[k];
-            }
-            params.show(&scene_of(conv, angles));
+            let angles = after_turns(options.euler_rad, self.turns);
+            params.show(&scene_of(options.euler_order, angles));
         }
     }
 }
