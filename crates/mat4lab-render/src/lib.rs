@@ -2,8 +2,9 @@
 //!
 //! The 3D view of Mat4 Lab: a letter "F" model with its own axis arrows moving
 //! under the lesson's matrix, the world axes and grid, a translucent ghost of the
-//! model at the identity, the rotation axis with its right-hand-rule arc, and
-//! the Euler lesson's gimbal (three nested rings, the locked pair highlighted).
+//! model at the identity, a task's target pose (a white-ish translucent outline
+//! of the F), the rotation axis with its right-hand-rule arc, and the Euler
+//! lesson's gimbal (three nested rings, the locked pair highlighted).
 //!
 //! - [`SceneRenderer`] owns the GPU resources. [`SceneRenderer::render`] draws the
 //!   scene into its own 4× multisampled offscreen target (resolved to an

@@ -61,10 +61,19 @@ const ARROW_LENGTH: f64 = 1.2;
 /// F's outline, front and back, and the far side of each arrow's ball.
 pub(crate) fn model_extent_points() -> Vec<DVec3> {
     let reach = (ARROW_LENGTH + MARKER_RADIUS) / ARROW_LENGTH;
+    body_corners()
+        .into_iter()
+        .chain(MODEL_MARKERS.iter().map(|m| *m * reach))
+        .collect()
+}
+
+/// The corners of the F's outline in model space, front (`+z`) and back: the
+/// points the model's body (what the ghost and the target draw) does not reach
+/// beyond.
+pub(crate) fn body_corners() -> Vec<DVec3> {
     F_OUTLINE
         .iter()
         .flat_map(|[x, y]| [-F_HALF_DEPTH, F_HALF_DEPTH].map(|z| DVec3::new(*x, *y, z)))
-        .chain(MODEL_MARKERS.iter().map(|m| *m * reach))
         .collect()
 }
 /// Radius of the model's arrow shafts; the highlighted one is thicker.
@@ -497,6 +506,48 @@ pub(crate) fn model_mesh(highlight_column: Option<usize>) -> ModelMesh {
         mesh,
         body_index_count,
     }
+}
+
+/// The gray of the target's faces, before lighting.
+const TARGET_BODY_GRAY: f32 = 0.9;
+/// The opacity of the target's faces (its edges are opaque), before the draw's
+/// alpha multiplier.
+const TARGET_BODY_ALPHA: f32 = 0.4;
+/// The radius of the target's edges.
+const TARGET_EDGE_RADIUS: f64 = 0.014;
+
+/// The target pose's model: the F's body in a light gray, faint (alpha
+/// [`TARGET_BODY_ALPHA`]), with every edge of it (the outline front and back
+/// and the edges between them) as a thin opaque white tube, so it reads as an
+/// outline and not as a second model or its colored ghost. No arrows.
+pub(crate) fn target_mesh() -> Mesh {
+    let mut mesh = Mesh::default();
+    letter_f(&mut mesh);
+    for vertex in &mut mesh.vertices {
+        vertex.color = rgba([TARGET_BODY_GRAY; 3], TARGET_BODY_ALPHA);
+    }
+    let edge = rgba([1.0; 3], 1.0);
+    let z = F_HALF_DEPTH;
+    for (i, [x0, y0]) in F_OUTLINE.iter().copied().enumerate() {
+        let [x1, y1] = F_OUTLINE[(i + 1) % F_OUTLINE.len()];
+        for zc in [-z, z] {
+            mesh.cylinder(
+                DVec3::new(x0, y0, zc),
+                DVec3::new(x1, y1, zc),
+                TARGET_EDGE_RADIUS,
+                edge,
+                FLAT,
+            );
+        }
+        mesh.cylinder(
+            DVec3::new(x0, y0, -z),
+            DVec3::new(x0, y0, z),
+            TARGET_EDGE_RADIUS,
+            edge,
+            FLAT,
+        );
+    }
+    mesh
 }
 
 /// The rings a gimbal may draw, all in one mesh built once: for each axis and

@@ -18,6 +18,22 @@ pub const SAMPLE_COUNT: u32 = 4;
 /// How faint the ghost is: its alpha, and how much of its colors' saturation stays.
 const GHOST_ALPHA: f32 = 0.38;
 const GHOST_SATURATION: f32 = 0.75;
+/// The style of an opaque draw: colors as they are.
+const PLAIN_STYLE: [f32; 4] = [1.0, 1.0, 0.0, 0.0];
+/// The ghost's style: faint, its colors a little muted.
+const GHOST_STYLE: [f32; 4] = [GHOST_ALPHA, GHOST_SATURATION, 0.0, 0.0];
+
+/// The target's style ([`mesh::target_mesh`], white-ish already): its alpha
+/// multiplier, no saturation; on the light background (where white would not
+/// show) its grays are pulled most of the way to a dark gray.
+fn target_style(dark_background: bool, high_contrast: bool) -> [f32; 4] {
+    const ALPHA: f32 = 0.75;
+    if dark_background || high_contrast {
+        [ALPHA, 0.0, 0.0, 0.0]
+    } else {
+        [ALPHA, 0.0, 0.8, 0.15]
+    }
+}
 
 /// What to draw. All transforms in f64 from the core; converted to f32 here.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,6 +42,15 @@ pub struct SceneParams {
     pub world_from_model: DMat4,
     /// Draws a faint, translucent copy of the model (the F, without arrows) at the identity.
     pub show_ghost: bool,
+    /// The pose a task asks for: the model's body drawn at this transform as
+    /// a distinct translucent outline, white-ish/desaturated (not the colored
+    /// faint ghost), so a student tells target, ghost and model apart.
+    ///
+    /// The F without arrows, its faces a faint light gray and its edges thin
+    /// white tubes (dark gray on the light background), drawn after the ghost,
+    /// translucent and depth-tested against the opaque scene. `None` (the
+    /// default) or a matrix with a non-finite entry draws nothing.
+    pub target_pose: Option<DMat4>,
     /// Unit axis drawn as a magenta line through the origin (both directions), with
     /// a head at its + end. It is normalized here; a zero axis draws nothing.
     pub rotation_axis: Option<DVec3>,
@@ -52,12 +77,13 @@ pub struct SceneParams {
 }
 
 impl Default for SceneParams {
-    /// The model at the identity, ghost on, no rotation axis, no gimbal,
-    /// default camera, dark background.
+    /// The model at the identity, ghost on, no target, no rotation axis, no
+    /// gimbal, default camera, dark background.
     fn default() -> Self {
         Self {
             world_from_model: DMat4::IDENTITY,
             show_ghost: true,
+            target_pose: None,
             rotation_axis: None,
             arc_angle_rad: None,
             highlight_column: None,
@@ -72,7 +98,8 @@ impl Default for SceneParams {
 impl SceneParams {
     /// The world points the view must show: the model's extreme points (the
     /// F's corners, its arrows' tips) under its transform, the ghost's at the
-    /// identity, and the gimbal's rings.
+    /// identity, the target's (the F's corners) at its pose when it is drawn,
+    /// and the gimbal's rings.
     pub fn points_to_frame(&self) -> Vec<DVec3> {
         let corners = crate::mesh::model_extent_points();
         let mut points: Vec<DVec3> = corners
@@ -81,6 +108,13 @@ impl SceneParams {
             .collect();
         if self.show_ghost {
             points.extend(corners.iter().copied());
+        }
+        if let Some(target) = self.drawn_target_pose() {
+            points.extend(
+                crate::mesh::body_corners()
+                    .into_iter()
+                    .map(|c| target.project_point3(c)),
+            );
         }
         if let Some(g) = &self.gimbal {
             let r = g.rings.iter().map(|ring| ring.radius).fold(0.0, f64::max);
@@ -97,6 +131,11 @@ impl SceneParams {
             );
         }
         points
+    }
+
+    /// The target pose when it is drawn: `target_pose` if all its entries are finite.
+    fn drawn_target_pose(&self) -> Option<DMat4> {
+        self.target_pose.filter(DMat4::is_finite)
     }
 
     /// Shows a lesson's scene (the core's [`mat4lab_core::lessons::LessonScene`]):
@@ -148,7 +187,7 @@ impl DrawUniforms {
         clip_from_world: glam::Mat4,
         world_from_model: &DMat4,
         light: Vec3,
-        style: [f32; 2],
+        style: [f32; 4],
     ) -> Self {
         // Normals transform by the inverse transpose of the 3×3 block; a singular
         // block (a projection onto a plane) keeps the block itself, which is as good
@@ -165,7 +204,7 @@ impl DrawUniforms {
             world_from_model: world_from_model.as_mat4().to_cols_array_2d(),
             normal_from_model: DMat4::from_mat3(normal_block).as_mat4().to_cols_array_2d(),
             light_dir_in_world: [light.x, light.y, light.z, 0.0],
-            style: [style[0], style[1], 0.0, 0.0],
+            style,
         }
     }
 }
@@ -267,15 +306,16 @@ impl GpuMesh {
 }
 
 /// The slots of the uniform buffer, one per draw: the world, the model, its
-/// ghost, the gimbal's rings.
+/// ghost, the target pose, the gimbal's rings.
 #[derive(Debug, Clone, Copy)]
 enum Slot {
     World = 0,
     Model = 1,
     Ghost = 2,
-    OuterRing = 3,
-    MiddleRing = 4,
-    InnerRing = 5,
+    Target = 3,
+    OuterRing = 4,
+    MiddleRing = 5,
+    InnerRing = 6,
 }
 
 impl Slot {
@@ -286,7 +326,8 @@ impl Slot {
 /// The uniforms of every draw in one buffer, a slot per [`Slot`] at a dynamic
 /// offset, written with one `write_buffer` a frame, and only when they changed
 /// (from the first changed slot to the last: a scene without a gimbal leaves
-/// the ring slots alone and writes only the first three).
+/// the ring slots alone, and one without a target too, and writes only the
+/// first three).
 ///
 /// On WebGPU each `write_buffer` is a call into JavaScript and a command for
 /// the GPU process; three buffers took three a frame.
@@ -303,7 +344,7 @@ struct Uniforms {
 }
 
 impl Uniforms {
-    const SLOTS: usize = 6;
+    const SLOTS: usize = 7;
 
     fn new(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, offset_alignment: u32) -> Self {
         let size = size_of::<DrawUniforms>();
@@ -408,6 +449,9 @@ pub struct SceneRenderer {
     /// ring in them (`[axis][locked]`), made at the first scene with a
     /// gimbal: a renderer that never shows one makes no buffers for it.
     gimbal_mesh: Option<(GpuMesh, [[std::ops::Range<u32>; 2]; 3])>,
+    /// The target pose's model ([`mesh::target_mesh`]), made at the first
+    /// scene with a target.
+    target_mesh: Option<GpuMesh>,
     targets: Option<Targets>,
     /// The parameters and size of the last scene pass recorded. A frame that
     /// asks for the same again (a hover, a typed digit, egui's settling passes)
@@ -520,6 +564,7 @@ impl SceneRenderer {
         let opaque_pipeline = scene_pipeline("mat4lab scene opaque pipeline", true, None, None);
         // The ghost is always at the identity, so culling back faces is safe, and it
         // keeps the translucent F from showing its far side through its near side.
+        // The target pose draws with it too (see `render` for a mirroring pose).
         let ghost_pipeline = scene_pipeline(
             "mat4lab scene ghost pipeline",
             false,
@@ -636,6 +681,7 @@ impl SceneRenderer {
             arc_key: world_key,
             arc_start: mesh::arc_start_mesh(&world_key),
             gimbal_mesh: None,
+            target_mesh: None,
             blit_layout,
             opaque_pipeline,
             ghost_pipeline,
@@ -696,14 +742,18 @@ impl SceneRenderer {
         // The rings' slots are written only for a scene with a gimbal.
         let ring = |i: usize| {
             let ring = params.gimbal.as_ref()?.rings.get(i)?;
-            Some(draw(&ring_transform(ring)?, [1.0, 1.0]))
+            Some(draw(&ring_transform(ring)?, PLAIN_STYLE))
         };
+        // The target's slot too, only for a scene with a (drawn) target.
+        let target_pose = params.drawn_target_pose();
+        let target_style = target_style(params.dark_background, params.high_contrast);
         self.uniforms.write(
             queue,
             &[
-                Some(draw(&DMat4::IDENTITY, [1.0, 1.0])),
-                Some(draw(&params.world_from_model, [1.0, 1.0])),
-                Some(draw(&DMat4::IDENTITY, [GHOST_ALPHA, GHOST_SATURATION])),
+                Some(draw(&DMat4::IDENTITY, PLAIN_STYLE)),
+                Some(draw(&params.world_from_model, PLAIN_STYLE)),
+                Some(draw(&DMat4::IDENTITY, GHOST_STYLE)),
+                target_pose.map(|pose| draw(&pose, target_style)),
                 ring(0),
                 ring(1),
                 ring(2),
@@ -787,11 +837,26 @@ impl SceneRenderer {
             draws += 1;
         }
         // Then the translucent ghost: depth-tested against the opaque scene, not writing depth.
+        let mut ghost_pipeline_set = false;
         if params.show_ghost && self.model_body_index_count > 0 {
             pass.set_pipeline(&self.ghost_pipeline);
+            ghost_pipeline_set = true;
             self.uniforms.bind(&mut pass, Slot::Ghost);
             pass.draw_indexed(0..self.model_body_index_count, 0, 0..1);
             draws += 1;
+        }
+        // Then the target pose, with the ghost's pipeline: translucent, tested
+        // against the opaque scene's depth. (The pipeline culls back faces; a
+        // mirroring pose swaps them, which shows the F's far faces instead of
+        // its near ones: the same outline, lit a little differently.)
+        if let (Some(_), Some(target_mesh)) = (target_pose, &self.target_mesh)
+            && target_mesh.index_count() > 0
+        {
+            if !ghost_pipeline_set {
+                pass.set_pipeline(&self.ghost_pipeline);
+            }
+            self.uniforms.bind(&mut pass, Slot::Target);
+            draws += target_mesh.draw(&mut pass, 0..target_mesh.index_count());
         }
         self.scene_draws = draws;
     }
@@ -832,8 +897,9 @@ impl SceneRenderer {
     }
 
     /// How many draw calls the last scene pass recorded (0 before the first):
-    /// one each for the world, the arc (when drawn), the model and its ghost
-    /// (when shown), and one per drawn ring of a gimbal.
+    /// one each for the world, the arc (when drawn), the model, its ghost
+    /// (when shown) and the target pose (when drawn), and one per drawn ring
+    /// of a gimbal.
     pub fn scene_draws(&self) -> u32 {
         self.scene_draws
     }
@@ -876,6 +942,13 @@ impl SceneRenderer {
             self.gimbal_mesh = Some((
                 GpuMesh::new(device, "mat4lab gimbal mesh", &gimbal.mesh),
                 gimbal.rings,
+            ));
+        }
+        if params.drawn_target_pose().is_some() && self.target_mesh.is_none() {
+            self.target_mesh = Some(GpuMesh::new(
+                device,
+                "mat4lab target mesh",
+                &mesh::target_mesh(),
             ));
         }
     }

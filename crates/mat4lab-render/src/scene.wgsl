@@ -13,7 +13,8 @@ struct DrawUniforms {
     normal_from_model: mat4x4<f32>,
     // Unit direction toward the light, in world space (w unused).
     light_dir_in_world: vec4<f32>,
-    // x: alpha multiplier, y: saturation (1 = as is, 0 = gray), zw: unused.
+    // x: alpha multiplier, y: saturation (1 = as is, 0 = gray), z: how much
+    // of the color is replaced by the gray level w (0 = none).
     style: vec4<f32>,
 };
 
@@ -61,5 +62,6 @@ fn fs_main(in: VertexOutput) -> @location(0) vec4<f32> {
     var rgb = in.color.rgb * light;
     let gray = dot(rgb, vec3<f32>(0.299, 0.587, 0.114));
     rgb = mix(vec3<f32>(gray), rgb, u.style.y);
+    rgb = mix(rgb, vec3<f32>(u.style.w), u.style.z);
     return vec4<f32>(clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0)), in.color.a * u.style.x);
 }

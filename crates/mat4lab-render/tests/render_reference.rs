@@ -68,6 +68,23 @@ fn light_theme_translation_highlight_matches_reference() {
 }
 
 #[test]
+fn target_pose_beside_a_turned_model_matches_reference() {
+    // The model turned 30° about z (its ghost shows at the identity), the
+    // target pose turned -40° about y and moved 2.5 along x, the view framed.
+    let mut params = SceneParams {
+        world_from_model: rotation(DVec3::Z, 30_f64.to_radians()).expect("a valid axis"),
+        target_pose: Some(
+            DMat4::from_translation(DVec3::new(2.5, 0.0, 0.0))
+                * rotation(DVec3::Y, (-40_f64).to_radians()).expect("a valid axis"),
+        ),
+        ..SceneParams::default()
+    };
+    let aspect = SIZE[0] as f32 / SIZE[1] as f32;
+    params.camera = params.camera.framing(&params.points_to_frame(), aspect);
+    check("target_pose_beside_rot_z_30deg", &params);
+}
+
+#[test]
 fn gimbal_zyx_30_20_40_matches_reference() {
     check(
         "gimbal_zyx_30_20_40",
