@@ -40,6 +40,14 @@ export const CORE_KEYS = [
   "animate",
   "editable",
   "panels",
+  "task",
+  "answer",
+  "seed",
+  "progress",
+  "report_to",
+  "tour",
+  "tour_step",
+  "caption",
 ] as const;
 
 /** The option keys the loader handles itself (never in `state()`), with their defaults. */
@@ -65,6 +73,44 @@ export type Angles3Option = [AngleOption, AngleOption, AngleOption] | string;
 export type QuaternionOption = [number, number, number, number] | string;
 /** A boolean, or its text. */
 export type BoolOption = boolean | "true" | "false";
+
+/** A task's random value for one key: a range (numbers, angles or lists of them) or a list of choices. */
+export type RandomOption = { from: AngleOption | AngleOption[]; to: AngleOption | AngleOption[]; step: AngleOption } | unknown[];
+/** A task for the student (the `task` option); see the README's "Exercises and tours". */
+export interface TaskOption {
+  prompt: string;
+  mode: "pose" | "entries";
+  /** Pose mode: the target pose, as steps in time order. */
+  target?: Step[];
+  /** Entries mode: the lesson's part asked for (default: the lesson's result). */
+  of?: string;
+  /** Entries mode: the entries the student fills, `[row, column]` from 0 (default: all). */
+  blanks?: [number, number][];
+  /** How far an entry may be off, per entry (default 1e-3). */
+  tolerance?: number;
+  /** One more is shown after each wrong check. */
+  hints?: string[];
+  /** Offer "Show solution" after three wrong checks. */
+  reveal?: boolean;
+  /** Values for the lesson's keys, drawn with the option `seed`. */
+  random?: Record<string, RandomOption>;
+}
+/** An entries task's answer: 4 rows of 4 entries, `null` where a blank is unfilled. */
+export type AnswerOption = (number | string | null)[][];
+/** One step of a tour: its caption, and options applied on top of the author's. */
+export interface TourStepOption {
+  caption: string;
+  set?: Record<string, unknown>;
+}
+/** A student's progress on a task. */
+export interface ProgressOption {
+  attempts: number;
+  wrong: number;
+  solved: boolean;
+  revealed: boolean;
+}
+/** The mistakes a check names. */
+export type MistakeId = "transposed" | "order" | "opposite-angle" | "translation-not-rotated" | "degrees-as-radians";
 
 /** One step of the explore lesson, in time order. */
 export type Step =
@@ -122,6 +168,22 @@ export interface Mat4LabOptions {
   editable?: BoolOption;
   /** Which parts are shown. All lessons. Default: all four. */
   panels?: PanelId[] | string;
+  /** A task for the student: {prompt, mode: pose | entries, target, of, blanks, tolerance, hints, reveal, random}; null clears it. All lessons. Default: none. */
+  task?: TaskOption | string | null;
+  /** The student's answer of an entries task: 4 rows of 4, null where a blank is unfilled (entries that are not blanks are ignored). All lessons. Default: none. */
+  answer?: AnswerOption | string;
+  /** The seed of a task's random values: the same seed gives the same problem (a shell picks one when a task draws without it). All lessons. Default: none (0). */
+  seed?: number | string;
+  /** The student's progress on the task: {attempts, wrong, solved, revealed} (kept in state()). All lessons. Default: none. */
+  progress?: ProgressOption | string;
+  /** The origin embed.html posts its ready and check messages to (its parent's, exactly); none: no message is posted. All lessons. Default: none. */
+  report_to?: string;
+  /** A guided tour: a list of {caption, set}; each step shows its caption and applies its set on top of the author's options; null ends it. All lessons. Default: none. */
+  tour?: TourStepOption[] | string | null;
+  /** The tour step shown, from 0. All lessons. Default: 0. */
+  tour_step?: number | string;
+  /** The author's own text in place of the lesson's "What to look at" (plain text, never markup); null: the lesson's. All lessons. Default: none. */
+  caption?: string;
   /** Loader only (not in state()). Keep the state in localStorage across reloads (keyed by the page path and the element's id or index). All lessons. Default: true. */
   persist?: BoolOption;
   /** Loader only (not in state()). Start when scrolled near the viewport (in an iframe, near the top page's viewport). All lessons. Default: false for mount() and mountFromQuery(), true for data-* and embed.html. */

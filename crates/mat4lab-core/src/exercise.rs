@@ -56,11 +56,46 @@ pub struct Part {
     pub grid: Grid,
 }
 
+/// The classic mistakes a task's check reports by name (its `mistake`): the
+/// ids of the exercise contract.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, strum::EnumIter)]
+pub enum MistakeKind {
+    /// The transpose of the expected matrix, or of its 3 × 3 block.
+    Transposed,
+    /// The product in the other order.
+    Order,
+    /// The rotation by −α about the same axis (the left-hand rule).
+    OppositeAngle,
+    /// An inverse whose last column is −t instead of −Mᵀ t (or a shift that
+    /// was not turned with the rotation).
+    TranslationNotRotated,
+    /// Degrees read as radians, or the other way round.
+    DegreesAsRadians,
+}
+
+impl MistakeKind {
+    /// The id a check reports: `"transposed"`, `"order"`, `"opposite-angle"`,
+    /// `"translation-not-rotated"` or `"degrees-as-radians"`.
+    pub fn id(self) -> &'static str {
+        match self {
+            MistakeKind::Transposed => "transposed",
+            MistakeKind::Order => "order",
+            MistakeKind::OppositeAngle => "opposite-angle",
+            MistakeKind::TranslationNotRotated => "translation-not-rotated",
+            MistakeKind::DegreesAsRadians => "degrees-as-radians",
+        }
+    }
+}
+
 /// A classic mistake: what a student who made it would write for a part.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mistake {
-    /// A stable name for the mistake (`"transposed"`, `"order"`).
+    /// A stable name for the mistake itself (`"transposed"`,
+    /// `"axis-not-normalized"`), reported as a check's `cause`.
     pub id: &'static str,
+    /// Which of the contract's mistakes it is, if one: reported as a check's
+    /// `mistake` (`None`: a mistake of its own, reported by its cause alone).
+    pub kind: Option<MistakeKind>,
     /// What went wrong and what is right, for the student.
     pub feedback: &'static str,
     /// The entries a student who made it would write.
@@ -72,10 +107,32 @@ impl Mistake {
     pub fn transposed(part: &Grid) -> Self {
         Mistake {
             id: "transposed",
+            kind: Some(MistakeKind::Transposed),
             feedback: "Your matrix is the transpose of the right one: its rows are the right \
                        matrix's columns. Entry M_ij sits in row i, column j.",
             grid: transposed(part),
         }
+    }
+
+    /// A 4 × 4 part with its 3 × 3 block transposed and the rest kept: the
+    /// block's rows written as its columns (`None` for another shape).
+    pub fn block_transposed(part: &Grid) -> Option<Self> {
+        if part.len() != 4 || part.iter().any(|row| row.len() != 4) {
+            return None;
+        }
+        let mut grid = part.clone();
+        for (i, row) in grid.iter_mut().enumerate().take(3) {
+            for (j, x) in row.iter_mut().enumerate().take(3) {
+                *x = part[j][i];
+            }
+        }
+        Some(Mistake {
+            id: "block-transposed",
+            kind: Some(MistakeKind::Transposed),
+            feedback: "The 3 × 3 block is transposed: its rows are the right block's columns. \
+                       Column j of the block is where the matrix takes axis j.",
+            grid,
+        })
     }
 }
 
@@ -91,8 +148,10 @@ pub enum Verdict {
     },
     /// The answer is what a known mistake gives.
     Mistake {
-        /// The mistake's id.
+        /// The mistake's own name (the check's `cause`).
         id: &'static str,
+        /// The contract's id, if it is one of those mistakes.
+        kind: Option<MistakeKind>,
         /// What went wrong, for the student.
         feedback: &'static str,
         /// The blanks that are wrong.
@@ -183,6 +242,7 @@ pub fn check(
         if explains && distinct {
             return Verdict::Mistake {
                 id: m.id,
+                kind: m.kind,
                 feedback: m.feedback,
                 wrong,
             };

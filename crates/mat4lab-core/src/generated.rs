@@ -30,6 +30,44 @@ export type QuaternionOption = [number, number, number, number] | string;
 /** A boolean, or its text. */
 export type BoolOption = boolean | "true" | "false";
 
+/** A task's random value for one key: a range (numbers, angles or lists of them) or a list of choices. */
+export type RandomOption = { from: AngleOption | AngleOption[]; to: AngleOption | AngleOption[]; step: AngleOption } | unknown[];
+/** A task for the student (the `task` option); see the README's "Exercises and tours". */
+export interface TaskOption {
+  prompt: string;
+  mode: "pose" | "entries";
+  /** Pose mode: the target pose, as steps in time order. */
+  target?: Step[];
+  /** Entries mode: the lesson's part asked for (default: the lesson's result). */
+  of?: string;
+  /** Entries mode: the entries the student fills, `[row, column]` from 0 (default: all). */
+  blanks?: [number, number][];
+  /** How far an entry may be off, per entry (default 1e-3). */
+  tolerance?: number;
+  /** One more is shown after each wrong check. */
+  hints?: string[];
+  /** Offer "Show solution" after three wrong checks. */
+  reveal?: boolean;
+  /** Values for the lesson's keys, drawn with the option `seed`. */
+  random?: Record<string, RandomOption>;
+}
+/** An entries task's answer: 4 rows of 4 entries, `null` where a blank is unfilled. */
+export type AnswerOption = (number | string | null)[][];
+/** One step of a tour: its caption, and options applied on top of the author's. */
+export interface TourStepOption {
+  caption: string;
+  set?: Record<string, unknown>;
+}
+/** A student's progress on a task. */
+export interface ProgressOption {
+  attempts: number;
+  wrong: number;
+  solved: boolean;
+  revealed: boolean;
+}
+/** The mistakes a check names. */
+export type MistakeId = "transposed" | "order" | "opposite-angle" | "translation-not-rotated" | "degrees-as-radians";
+
 /** One step of the explore lesson, in time order. */
 export type Step =
   | { kind: "axis-angle"; axis: Vec3Option; angle: AngleOption }

@@ -40,6 +40,7 @@ pub mod parse;
 pub mod pipeline;
 pub mod rodrigues;
 pub mod rotation;
+pub mod task;
 
 pub use glam::{DMat3, DMat4, DQuat, DVec3, DVec4};
 

@@ -644,6 +644,12 @@ fn markup_in_every_string_option_stays_plain_text() {
             let value = json!(markup);
             let mut o = before(lesson);
             let was = o.clone();
+            if key == "caption" && markup.chars().count() <= mat4lab_core::task::MAX_TEXT_CHARS {
+                // A caption is the author's plain text: kept as typed, never markup.
+                o.set(key, &value).expect("a caption is any short text");
+                assert_eq!(o.caption_text(), Some(markup));
+                continue;
+            }
             let e = o
                 .set(key, &value)
                 .expect_err("markup is no valid value of any option");

@@ -3,7 +3,7 @@
 use glam::{DMat3, DMat4};
 
 use super::{Check, LessonInfo, LessonScene, LessonSpec, Moment};
-use crate::exercise::{Mistake, Part, grid3, grid4};
+use crate::exercise::{Mistake, MistakeKind, Part, grid3, grid4};
 use crate::options::Options;
 use crate::rodrigues::{RodriguesParts, UnitAxis};
 
@@ -105,7 +105,8 @@ impl LessonSpec for AxisAngle {
             "M" => {
                 if let Some(grid) = at(-p.angle_rad) {
                     out.push(Mistake {
-                        id: "other-way",
+                        id: "opposite-angle",
+                        kind: Some(MistakeKind::OppositeAngle),
                         feedback: "This turns the other way: the sign of the angle (or the \
                                    hand of the rule) is flipped. Point your right thumb along u: \
                                    a positive α turns the way your fingers curl.",
@@ -115,9 +116,20 @@ impl LessonSpec for AxisAngle {
                 if let Some(grid) = at(p.angle_rad.to_degrees()) {
                     out.push(Mistake {
                         id: "degrees-as-radians",
+                        kind: Some(MistakeKind::DegreesAsRadians),
                         feedback: "This is the rotation by the angle's number of degrees read \
                                    as radians: turn degrees into radians (× π/180) before \
                                    taking sin and cos.",
+                        grid,
+                    });
+                }
+                if let Some(grid) = at(p.angle_rad.to_radians()) {
+                    out.push(Mistake {
+                        id: "radians-as-degrees",
+                        kind: Some(MistakeKind::DegreesAsRadians),
+                        feedback: "This is the rotation by the angle's number of radians read \
+                                   as degrees: the angle is already in radians, so take sin and \
+                                   cos of it as it is.",
                         grid,
                     });
                 }
@@ -127,6 +139,7 @@ impl LessonSpec for AxisAngle {
                 let m = glam::DMat3::IDENTITY + u_raw * s + u_raw * u_raw * (1.0 - c);
                 out.push(Mistake {
                     id: "axis-not-normalized",
+                    kind: None,
                     feedback: "The axis was used as given, not normalized: Rodrigues' formula \
                                needs the unit axis u = axis / |axis|.",
                     grid: grid4(&crate::homogenize(&m)),
@@ -135,6 +148,7 @@ impl LessonSpec for AxisAngle {
             }
             "U" => out.push(Mistake {
                 id: "cross-order",
+                kind: Some(MistakeKind::Transposed),
                 feedback: "This is −U (U transposed): it computes x × u instead of u × x. \
                            Row i of U x must give component i of u × x.",
                 grid: grid3(&(-p.u)),
@@ -144,6 +158,7 @@ impl LessonSpec for AxisAngle {
                 let outer = glam::DMat3::from_cols(u * u.x, u * u.y, u * u.z);
                 out.push(Mistake {
                     id: "outer-product",
+                    kind: None,
                     feedback: "This is u uᵀ; for a unit u, U² = u uᵀ − I.",
                     grid: grid3(&outer),
                 });

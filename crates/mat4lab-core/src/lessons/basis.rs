@@ -4,7 +4,7 @@
 use glam::{DMat3, DMat4};
 
 use super::{Check, LessonInfo, LessonScene, LessonSpec, Moment};
-use crate::exercise::{Mistake, Part, grid3, grid4};
+use crate::exercise::{Mistake, MistakeKind, Part, grid3, grid4};
 use crate::options::Options;
 
 /// A rotation from two orthonormal pairs.
@@ -86,6 +86,7 @@ impl LessonSpec for Basis {
             "M" => vec![
                 Mistake {
                     id: "backwards",
+                    kind: Some(MistakeKind::Transposed),
                     feedback: "This is R Sᵀ, which takes a and b back to u and v. M = S Rᵀ: \
                                Rᵀ takes u, v, w to the axes first, then S takes the axes to a, \
                                b, a × b.",
@@ -93,6 +94,7 @@ impl LessonSpec for Basis {
                 },
                 Mistake {
                     id: "no-transpose",
+                    kind: None,
                     feedback: "R must be transposed: Rᵀ takes u, v, w to the axes, and R would \
                                take the axes to u, v, w.",
                     grid: grid4(&crate::homogenize(&(br.s * br.r))),
@@ -100,11 +102,13 @@ impl LessonSpec for Basis {
             ],
             "R" => vec![Mistake {
                 id: "rows-not-columns",
+                kind: Some(MistakeKind::Transposed),
                 feedback: COLUMNS,
                 grid: grid3(&br.r.transpose()),
             }],
             "S" => vec![Mistake {
                 id: "rows-not-columns",
+                kind: Some(MistakeKind::Transposed),
                 feedback: COLUMNS,
                 grid: grid3(&br.s.transpose()),
             }],

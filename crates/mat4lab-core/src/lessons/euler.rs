@@ -5,7 +5,7 @@ use glam::{DMat3, DMat4, DVec3};
 
 use super::{Check, GimbalRing, GimbalScene, LessonInfo, LessonScene, LessonSpec, Moment};
 use crate::convert::{Axis, EulerFrame, axis_rotation};
-use crate::exercise::{Mistake, Part, grid3, grid4};
+use crate::exercise::{Mistake, MistakeKind, Part, grid3, grid4};
 use crate::options::Options;
 use crate::rotation::EulerConvention;
 
@@ -216,6 +216,7 @@ impl LessonSpec for Euler {
                 if let Ok(grid) = other.to_matrix(angles) {
                     out.push(Mistake {
                         id: "frame-swapped",
+                        kind: Some(MistakeKind::Order),
                         feedback: "This multiplies the three turns in the reverse order: it reads \
                                    the order about the fixed axes where the moving ones are meant \
                                    (or the other way). Upper case (XYZ) is intrinsic, \
@@ -226,6 +227,7 @@ impl LessonSpec for Euler {
                 if let Ok(grid) = conv.to_matrix([angles[2], angles[1], angles[0]]) {
                     out.push(Mistake {
                         id: "angles-swapped",
+                        kind: None,
                         feedback: "The first and last angles are swapped: each angle belongs to \
                                    the axis in the same place of the order.",
                         grid: grid4(&crate::homogenize(&grid)),
@@ -234,6 +236,7 @@ impl LessonSpec for Euler {
                 if let Ok(grid) = conv.to_matrix(angles.map(f64::to_degrees)) {
                     out.push(Mistake {
                         id: "degrees-as-radians",
+                        kind: Some(MistakeKind::DegreesAsRadians),
                         feedback: "These are the angles' numbers of degrees read as radians: \
                                    turn degrees into radians (× π/180) before taking sin and cos.",
                         grid: grid4(&crate::homogenize(&grid)),
@@ -250,6 +253,7 @@ impl LessonSpec for Euler {
                 let f = factors(conv, angles);
                 out.push(Mistake {
                     id: "sine-sign",
+                    kind: Some(MistakeKind::OppositeAngle),
                     feedback: "The sines have swapped signs: this turns the other way. For a \
                                turn about x, row 1 is (0, cos, −sin) and row 2 is (0, sin, cos).",
                     grid: grid3(&f[k].2.transpose()),

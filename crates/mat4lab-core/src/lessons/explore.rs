@@ -5,7 +5,7 @@ use glam::DMat4;
 
 use super::{Check, LessonInfo, LessonScene, LessonSpec, Moment};
 use crate::approx::max_abs_diff4;
-use crate::exercise::{Mistake, Part, grid4};
+use crate::exercise::{Mistake, MistakeKind, Part, grid4};
 use crate::inverse::{general_inverse, residual};
 use crate::options::Options;
 use crate::pipeline::{composite, partial_products, step_matrices};
@@ -97,7 +97,8 @@ impl LessonSpec for Explore {
             "composite" => {
                 let reversed = matrices.iter().fold(DMat4::IDENTITY, |acc, m| acc * *m);
                 vec![Mistake {
-                    id: "time-order",
+                    id: "order",
+                    kind: Some(MistakeKind::Order),
                     feedback: "The steps are multiplied in time order, S₁ S₂ ⋯ Sₙ. Each new \
                                step multiplies on the left, so the composite reads right to \
                                left: Sₙ ⋯ S₂ S₁.",

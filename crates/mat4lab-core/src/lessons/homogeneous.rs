@@ -4,7 +4,7 @@
 use glam::{DMat4, DVec3};
 
 use super::{Check, LessonInfo, LessonScene, LessonSpec, Moment};
-use crate::exercise::{Mistake, Part, grid4};
+use crate::exercise::{Mistake, MistakeKind, Part, grid4};
 use crate::homogeneous::{direction, point, translation, world_from_model};
 use crate::options::Options;
 use crate::{approx::max_abs_diff4, homogenize};
@@ -103,6 +103,7 @@ impl LessonSpec for Homogeneous {
             "TM" => vec![
                 Mistake {
                     id: "order",
+                    kind: Some(MistakeKind::Order),
                     feedback: "This is M T: the shift comes first and is then turned, so the \
                                last column is M t. T M turns first and then shifts: its last \
                                column is t itself.",
@@ -110,6 +111,7 @@ impl LessonSpec for Homogeneous {
                 },
                 Mistake {
                     id: "translation-in-last-row",
+                    kind: Some(MistakeKind::Transposed),
                     feedback: "t belongs in the last column, not the last row: with column \
                                vectors (v′ = M v) the last column is what a point with w = 1 \
                                picks up.",

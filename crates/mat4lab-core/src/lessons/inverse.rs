@@ -6,7 +6,7 @@ use glam::DMat4;
 use super::{Check, LessonInfo, LessonScene, LessonSpec, Moment};
 use crate::approx::max_abs_diff4;
 use crate::convert::ROTATION_TOL;
-use crate::exercise::{Mistake, Part, column, grid4};
+use crate::exercise::{Mistake, MistakeKind, Part, column, grid4};
 use crate::inverse::{compare_inverses, orthonormality_error, rigid_inverse};
 use crate::options::Options;
 
@@ -124,22 +124,26 @@ impl LessonSpec for Inverse {
         match part {
             "inverse" => vec![
                 Mistake {
-                    id: "translation-not-turned",
+                    id: "translation-not-rotated",
+                    kind: Some(MistakeKind::TranslationNotRotated),
                     feedback: NOT_TURNED,
                     grid: block(mt, -t),
                 },
                 Mistake {
                     id: "rotation-not-inverted",
+                    kind: None,
                     feedback: NOT_TRANSPOSED,
                     grid: block(m, -t),
                 },
                 Mistake {
                     id: "rotation-not-inverted",
+                    kind: None,
                     feedback: NOT_TRANSPOSED,
                     grid: block(m, -(m * t)),
                 },
                 Mistake {
                     id: "sign",
+                    kind: None,
                     feedback: SIGN,
                     grid: block(mt, mt * t),
                 },
@@ -147,17 +151,20 @@ impl LessonSpec for Inverse {
             ],
             "-Mt t" => vec![
                 Mistake {
-                    id: "translation-not-turned",
+                    id: "translation-not-rotated",
+                    kind: Some(MistakeKind::TranslationNotRotated),
                     feedback: NOT_TURNED,
                     grid: col3(-t),
                 },
                 Mistake {
                     id: "rotation-not-inverted",
+                    kind: None,
                     feedback: NOT_TRANSPOSED,
                     grid: col3(-(m * t)),
                 },
                 Mistake {
                     id: "sign",
+                    kind: None,
                     feedback: SIGN,
                     grid: col3(mt * t),
                 },

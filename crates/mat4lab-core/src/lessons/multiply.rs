@@ -4,7 +4,7 @@ use glam::{DMat4, DVec4};
 
 use super::{Check, LessonInfo, LessonScene, LessonSpec, Moment};
 use crate::approx::max_abs_diff4;
-use crate::exercise::{Mistake, Part, column4, grid4};
+use crate::exercise::{Mistake, MistakeKind, Part, column4, grid4};
 use crate::from_rows;
 use crate::multiply::{apply, product, product_column};
 use crate::options::Options;
@@ -142,11 +142,13 @@ impl LessonSpec for Multiply {
                 vec![
                     Mistake {
                         id: "order",
+                        kind: Some(MistakeKind::Order),
                         feedback: ORDER,
                         grid: grid4(&product(&b, &a)),
                     },
                     Mistake {
                         id: "entrywise",
+                        kind: None,
                         feedback: ENTRYWISE,
                         grid: grid4(&entrywise(&a, &b)),
                     },
@@ -155,6 +157,7 @@ impl LessonSpec for Multiply {
             }
             "Mv" => vec![Mistake {
                 id: "columns-not-rows",
+                kind: Some(MistakeKind::Transposed),
                 feedback: "This is Mᵀ v: each entry of M v is a row of M met with v, not a \
                            column.",
                 grid: column4(apply(&m.transpose(), v)),

@@ -23,10 +23,14 @@ use glam::{DMat4, DVec3};
 use serde_json::{Map, Value};
 
 use crate::basis::{BASIS_TOL, BasisError, BasisRotation, check_pair};
+use crate::exercise::Answer;
 use crate::pipeline::Step;
 use crate::rodrigues::{RodriguesParts, UnitAxis};
 use crate::rotation::EulerConvention;
+use crate::task::{Progress, TaskCheck, TourStep};
 use values::describe;
+
+pub use crate::task::Task;
 
 pub use crate::lessons::Lesson;
 pub use choices::{AngleUnit, Panel, Theme};
@@ -57,12 +61,23 @@ impl OptionError {
 /// given order within a rank): the lesson first, as it decides which keys
 /// apply; the Euler order before the angles read in it; a quaternion last, as
 /// it overwrites the lesson's inputs.
+///
+/// A task's seed, then the task (which draws its random values), come before
+/// the lesson's inputs, so that values given beside them (a share link's)
+/// win over the draws; the answer and progress after the task (which resets
+/// them); a tour, then its step, last, as a step applies options of its own.
 fn apply_rank(key: &str) -> u8 {
     match key {
         "lesson" => 0,
         "euler_order" => 1,
-        "quaternion" => 3,
-        _ => 2,
+        "seed" => 2,
+        "task" => 3,
+        "quaternion" => 5,
+        "answer" => 6,
+        "progress" => 7,
+        "tour" => 8,
+        "tour_step" => 9,
+        _ => 4,
     }
 }
 
@@ -122,6 +137,27 @@ pub struct Options {
     pub euler_order: EulerConvention,
     /// The Euler lesson's angles in radians, in the order of `euler_order`.
     pub euler_rad: [f64; 3],
+    /// The task the author poses (`task`), if any.
+    pub task: Option<Task>,
+    /// The student's answer of an entries task (`answer`).
+    pub answer: Answer,
+    /// The seed of a task's random values (`seed`; none: 0).
+    pub seed: Option<u64>,
+    /// The student's progress on the task (`progress`).
+    pub progress: Progress,
+    /// The origin `embed.html` reports checks to (`report_to`).
+    pub report_to: Option<String>,
+    /// The author's tour (`tour`), empty for none.
+    pub tour: Vec<TourStep>,
+    /// The tour step shown (`tour_step`).
+    pub tour_step: usize,
+    /// The options a tour's steps are applied on top of: those when the tour
+    /// was set (not in `state()`).
+    pub tour_base: Option<Box<Options>>,
+    /// The author's text in place of the lesson's (`caption`).
+    pub caption: Option<String>,
+    /// The last check of the task, for the feedback shown (not in `state()`).
+    pub last_check: Option<TaskCheck>,
 }
 
 impl Default for Options {
@@ -153,6 +189,16 @@ impl Default for Options {
             text_scale: 1.0,
             euler_order: EulerConvention::default(),
             euler_rad: [30f64.to_radians(), 20f64.to_radians(), 10f64.to_radians()],
+            task: None,
+            answer: [[None; 4]; 4],
+            seed: None,
+            progress: Progress::default(),
+            report_to: None,
+            tour: Vec::new(),
+            tour_step: 0,
+            tour_base: None,
+            caption: None,
+            last_check: None,
         }
     }
 }
@@ -183,6 +229,7 @@ impl Options {
         next.set_alone(key, value)?;
         next.validate_basis(&[key])?;
         next.validate_finite(&[key])?;
+        next.validate_task(&[key])?;
         *self = next;
         Ok(())
     }
@@ -232,6 +279,186 @@ impl Options {
         let keys: Vec<&str> = pairs.iter().map(|(k, _)| *k).collect();
         next.validate_basis(&keys)?;
         next.validate_finite(&keys)?;
+        next.validate_task(&keys)?;
+        *self = next;
+        Ok(())
+    }
+
+    /// Checks that the task (if any) still fits the lesson when the lesson or
+    /// the task changed: its part exists, its target can be reached.
+    fn validate_task(&self, changed: &[&str]) -> Result<(), OptionError> {
+        let Some(task) = &self.task else {
+            return Ok(());
+        };
+        if !changed
+            .iter()
+            .any(|k| *k == "lesson" || *k == "euler_order")
+        {
+            return Ok(());
+        }
+        task.validate("lesson", self).map_err(|e| {
+            OptionError::new(
+                "lesson",
+                format!(
+                    "the task does not fit the lesson {}: {}; clear the task (task: null) first",
+                    self.lesson.id(),
+                    e.message
+                ),
+            )
+        })
+    }
+
+    /// Checks the task's answer as the next attempt (the Check button and
+    /// `check()`): counts it in `progress`, keeps the result for the
+    /// feedback, and returns it. Without a task, an error naming `task`.
+    pub fn check_task(&mut self) -> Result<TaskCheck, OptionError> {
+        let Some(task) = &self.task else {
+            return Err(OptionError::new(
+                "task",
+                "no task is set: set the option task to pose one",
+            ));
+        };
+        let result = crate::task::check(task, self, &self.progress)
+            .map_err(|m| OptionError::new("task", m))?;
+        self.progress.attempts = result.attempts;
+        if result.correct {
+            self.progress.solved = true;
+        } else {
+            self.progress.wrong = self.progress.wrong.saturating_add(1);
+        }
+        self.last_check = Some(result.clone());
+        Ok(result)
+    }
+
+    /// Shows the solution ("Show solution"): an entries task's blanks are
+    /// filled in with the expected entries; a pose task's lesson inputs are
+    /// set to reach the target. Only where the task allows it (`reveal`)
+    /// and after [`crate::task::REVEAL_AFTER`] wrong checks.
+    pub fn reveal_solution(&mut self) -> Result<(), OptionError> {
+        let Some(task) = self.task.clone() else {
+            return Err(OptionError::new("task", "no task is set"));
+        };
+        if !task.reveal {
+            return Err(OptionError::new(
+                "task",
+                "this task does not offer its solution (reveal is not true)",
+            ));
+        }
+        if self.progress.wrong < crate::task::REVEAL_AFTER {
+            return Err(OptionError::new(
+                "task",
+                format!(
+                    "the solution is offered after {} wrong checks; {} so far",
+                    crate::task::REVEAL_AFTER,
+                    self.progress.wrong
+                ),
+            ));
+        }
+        let mut next = self.clone();
+        match task.mode {
+            crate::task::TaskMode::Entries => {
+                let (grid, blanks) =
+                    crate::task::solution(&task, self).map_err(|m| OptionError::new("task", m))?;
+                for (i, j) in blanks {
+                    if let (Some(x), Some(slot)) = (
+                        grid.get(i).and_then(|r| r.get(j)),
+                        next.answer.get_mut(i).and_then(|r| r.get_mut(j)),
+                    ) {
+                        *slot = Some(*x);
+                    }
+                }
+            }
+            crate::task::TaskMode::Pose => {
+                let target = crate::task::target_matrix(&task.target)
+                    .map_err(|m| OptionError::new("task", m))?;
+                crate::task::solve_pose(&mut next, &target)
+                    .map_err(|m| OptionError::new("task", m))?;
+            }
+        }
+        next.progress.revealed = true;
+        next.last_check = None;
+        *self = next;
+        Ok(())
+    }
+
+    /// Starts the task again: no attempts, no answer, no feedback.
+    pub fn reset_task(&mut self) {
+        self.progress = Progress::default();
+        self.answer = [[None; 4]; 4];
+        self.last_check = None;
+    }
+
+    /// The text shown in place of the lesson's: the tour step's caption, else
+    /// the author's `caption`.
+    pub fn caption_text(&self) -> Option<&str> {
+        self.tour
+            .get(self.tour_step)
+            .map(|s| s.caption.as_str())
+            .or(self.caption.as_deref())
+    }
+
+    /// Whether the lesson's inputs are fixed: an entries task is open (the
+    /// author's values are the problem).
+    pub fn inputs_locked(&self) -> bool {
+        self.task
+            .as_ref()
+            .is_some_and(|t| t.mode == crate::task::TaskMode::Entries)
+    }
+
+    /// The seed a task draws with (0 when none is set).
+    pub fn seed_or_default(&self) -> u64 {
+        self.seed.unwrap_or(0)
+    }
+
+    /// Whether a task draws random values without a seed: a shell then picks
+    /// one (so each student gets a problem of their own, kept in `state()`).
+    pub fn needs_seed(&self) -> bool {
+        self.seed.is_none() && self.task.as_ref().is_some_and(|t| !t.random.is_empty())
+    }
+
+    /// Sets the task's random values from the seed (after `task` or `seed`).
+    pub(crate) fn apply_draws(&mut self) -> Result<(), OptionError> {
+        let Some(task) = &self.task else {
+            return Ok(());
+        };
+        let seed = self.seed_or_default();
+        let draws = task.draws(seed);
+        if draws.is_empty() {
+            return Ok(());
+        }
+        self.set_all(draws.iter().map(|(k, v)| (k.as_str(), v)))
+            .map_err(|e| {
+                OptionError::new(
+                    "task",
+                    format!("the random values drawn with seed {seed} do not fit: {e}"),
+                )
+            })
+    }
+
+    /// Shows tour step `k`: the options the tour was set on, with the step's
+    /// `set` on top (the tour itself kept).
+    pub(crate) fn go_to_tour_step(&mut self, key: &str, k: usize) -> Result<(), OptionError> {
+        let n = self.tour.len();
+        let Some(step) = self.tour.get(k) else {
+            return Err(OptionError::new(
+                key,
+                if n == 0 {
+                    "no tour is set: set the option tour first".to_owned()
+                } else {
+                    format!("expected a step from 0 to {}, got {k}", n - 1)
+                },
+            ));
+        };
+        let base = self
+            .tour_base
+            .clone()
+            .unwrap_or_else(|| Box::new(self.clone()));
+        let mut next = (*base).clone();
+        next.set_all(step.set.iter().map(|(k, v)| (k.as_str(), v)))
+            .map_err(|e| OptionError::new(key, format!("step {k}: {e}")))?;
+        next.tour = self.tour.clone();
+        next.tour_step = k;
+        next.tour_base = Some(base);
         *self = next;
         Ok(())
     }
@@ -362,6 +589,7 @@ impl Options {
         for key in table::OPTION_KEYS {
             if key.applies_to(self.lesson)
                 && let Some(value) = key.value_of(self)
+                && !value.is_null()
             {
                 map.insert(key.name.into(), value);
             }

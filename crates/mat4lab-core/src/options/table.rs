@@ -52,6 +52,20 @@ pub enum ValueKind {
     TextScale,
     /// Text the loader reads itself (a share link's state).
     Text,
+    /// A task (an object, or its JSON text).
+    Task,
+    /// An entries task's answer: 4 rows of 4 entries, `null` for unfilled.
+    Answer,
+    /// A whole number (a seed, a tour step).
+    Integer,
+    /// An origin: `https://host[:port]`.
+    Origin,
+    /// A tour: a list of `{caption, set}` (or its JSON text).
+    Tour,
+    /// Plain text shown to the student.
+    Caption,
+    /// A task's progress: `{attempts, wrong, solved, revealed}`.
+    Progress,
 }
 
 impl ValueKind {
@@ -78,7 +92,12 @@ impl ValueKind {
                 .flat_map(|s| [format!("{s}"), format!("\"{s}\"")])
                 .collect::<Vec<_>>()
                 .join(" | "),
-            ValueKind::Text => "string".to_owned(),
+            ValueKind::Text | ValueKind::Origin | ValueKind::Caption => "string".to_owned(),
+            ValueKind::Task => "TaskOption | string | null".to_owned(),
+            ValueKind::Answer => "AnswerOption | string".to_owned(),
+            ValueKind::Integer => "number | string".to_owned(),
+            ValueKind::Tour => "TourStepOption[] | string | null".to_owned(),
+            ValueKind::Progress => "ProgressOption | string".to_owned(),
         }
     }
 
@@ -96,7 +115,11 @@ impl ValueKind {
             ValueKind::Angles3 => "A3",
             ValueKind::Quaternion => "Q",
             ValueKind::TextScale => "S",
-            ValueKind::Text => "TEXT",
+            ValueKind::Text | ValueKind::Caption => "TEXT",
+            ValueKind::Task | ValueKind::Tour | ValueKind::Progress => "JSON",
+            ValueKind::Answer => "ROWS",
+            ValueKind::Integer => "N",
+            ValueKind::Origin => "ORIGIN",
         }
     }
 }
@@ -571,6 +594,174 @@ pub static OPTION_KEYS: &[OptionKey] = &[
         set_panels,
         |o| json!(o.panels.iter().map(|p| p.id()).collect::<Vec<_>>()),
     ),
+    core(
+        "task",
+        None,
+        ValueKind::Task,
+        "Task",
+        "A task for the student: {prompt, mode: pose | entries, target, of, blanks, tolerance, hints, reveal, random}; null clears it",
+        "none",
+        set_task,
+        |o| o.task.as_ref().map_or(Value::Null, |t| t.source.clone()),
+    ),
+    core(
+        "answer",
+        None,
+        ValueKind::Answer,
+        "Answer",
+        "The student's answer of an entries task: 4 rows of 4, null where a blank is unfilled (entries that are not blanks are ignored)",
+        "none",
+        |o, key, value| {
+            if !o.inputs_locked() {
+                return Err(OptionError::new(
+                    key,
+                    "an answer belongs to a task in entries mode, and none is set",
+                ));
+            }
+            o.answer = crate::task::answer_from_json(key, value)?;
+            Ok(())
+        },
+        |o| {
+            if o.inputs_locked() {
+                crate::task::answer_to_json(&o.answer)
+            } else {
+                Value::Null
+            }
+        },
+    ),
+    core(
+        "seed",
+        None,
+        ValueKind::Integer,
+        "Seed",
+        "The seed of a task's random values: the same seed gives the same problem (a shell picks one when a task draws without it)",
+        "none (0)",
+        |o, key, value| {
+            o.seed = Some(crate::task::seed_from_json(key, value)?);
+            o.apply_draws()
+        },
+        |o| o.seed.map_or(Value::Null, |s| json!(s)),
+    ),
+    core(
+        "progress",
+        None,
+        ValueKind::Progress,
+        "Progress",
+        "The student's progress on the task: {attempts, wrong, solved, revealed} (kept in state())",
+        "none",
+        |o, key, value| {
+            if o.task.is_none() {
+                return Err(OptionError::new(
+                    key,
+                    "progress belongs to a task, and none is set",
+                ));
+            }
+            o.progress = crate::task::progress_from_json(key, value)?;
+            Ok(())
+        },
+        |o| {
+            if o.task.is_some() {
+                crate::task::progress_to_json(&o.progress)
+            } else {
+                Value::Null
+            }
+        },
+    ),
+    core(
+        "report_to",
+        None,
+        ValueKind::Origin,
+        "Report to",
+        "The origin embed.html posts its ready and check messages to (its parent's, exactly); none: no message is posted",
+        "none",
+        |o, key, value| {
+            o.report_to = match value {
+                Value::Null => None,
+                v => Some(crate::task::origin_from_json(key, v)?),
+            };
+            Ok(())
+        },
+        |o| o.report_to.as_ref().map_or(Value::Null, |r| json!(r)),
+    ),
+    core(
+        "tour",
+        None,
+        ValueKind::Tour,
+        "Tour",
+        "A guided tour: a list of {caption, set}; each step shows its caption and applies its set on top of the author's options; null ends it",
+        "none",
+        |o, key, value| {
+            if value.is_null() {
+                if let Some(base) = o.tour_base.take() {
+                    *o = *base;
+                }
+                o.tour = Vec::new();
+                o.tour_step = 0;
+                return Ok(());
+            }
+            let mut base = o.clone();
+            base.tour = Vec::new();
+            base.tour_step = 0;
+            base.tour_base = None;
+            let tour = crate::task::tour_from_json(key, value, &base)?;
+            if tour.is_empty() {
+                return Err(OptionError::new(
+                    key,
+                    "expected at least one step (null ends a tour)",
+                ));
+            }
+            o.tour = tour;
+            o.tour_base = Some(Box::new(base));
+            o.go_to_tour_step(key, 0)
+        },
+        |o| {
+            if o.tour.is_empty() {
+                Value::Null
+            } else {
+                crate::task::tour_to_json(&o.tour)
+            }
+        },
+    ),
+    core(
+        "tour_step",
+        None,
+        ValueKind::Integer,
+        "Tour step",
+        "The tour step shown, from 0",
+        "0",
+        |o, key, value| {
+            let k = crate::task::seed_from_json(key, value).map_err(|_| {
+                OptionError::new(
+                    key,
+                    format!("expected a step number from 0, got {}", describe(value)),
+                )
+            })?;
+            o.go_to_tour_step(key, usize::try_from(k).unwrap_or(usize::MAX))
+        },
+        |o| {
+            if o.tour.is_empty() {
+                Value::Null
+            } else {
+                json!(o.tour_step)
+            }
+        },
+    ),
+    core(
+        "caption",
+        None,
+        ValueKind::Caption,
+        "Caption",
+        "The author's own text in place of the lesson's \"What to look at\" (plain text, never markup); null: the lesson's",
+        "none",
+        |o, key, value| {
+            o.caption = match value {
+                Value::Null => None,
+                v => Some(crate::task::plain_text(key, "the caption", v)?),
+            };
+            Ok(())
+        },
+        |o| o.caption.as_ref().map_or(Value::Null, |c| json!(c)),
+    ),
     web_only(
         "persist",
         ValueKind::Boolean,
@@ -662,6 +853,21 @@ fn set_quaternion(o: &mut Options, key: &str, value: &Value) -> Result<(), Optio
     Ok(())
 }
 
+/// `task`: a new task replaces the old one and starts from no attempts; its
+/// random values are drawn with the seed; `null` clears it.
+fn set_task(o: &mut Options, key: &str, value: &Value) -> Result<(), OptionError> {
+    if value.is_null() {
+        o.task = None;
+        o.reset_task();
+        return Ok(());
+    }
+    let task = crate::task::Task::from_json(key, value)?;
+    task.validate(key, o)?;
+    o.task = Some(task);
+    o.reset_task();
+    o.apply_draws()
+}
+
 fn set_panels(o: &mut Options, key: &str, value: &Value) -> Result<(), OptionError> {
     let names: Vec<String> = match value {
         Value::String(s) => s
@@ -725,7 +931,13 @@ impl ValueKind {
                 .map(|s| format!("{s}"))
                 .collect::<Vec<_>>()
                 .join(", "),
-            ValueKind::Text => "text".to_owned(),
+            ValueKind::Text | ValueKind::Caption => "text".to_owned(),
+            ValueKind::Task => "a JSON task object (see the README's exercises)".to_owned(),
+            ValueKind::Answer => "4 rows of 4 entries, null where unfilled (JSON)".to_owned(),
+            ValueKind::Integer => "a whole number".to_owned(),
+            ValueKind::Origin => "an origin such as https://lms.example.edu".to_owned(),
+            ValueKind::Tour => "a JSON list of {caption, set} steps".to_owned(),
+            ValueKind::Progress => "{attempts, wrong, solved, revealed} (JSON)".to_owned(),
         }
     }
 }
