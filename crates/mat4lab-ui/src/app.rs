@@ -4,6 +4,7 @@ use std::sync::Arc;
 
 use egui::{RichText, Ui};
 use mat4lab_core::options::{AngleUnit, Lesson, OptionError, Options, Panel, Theme};
+use mat4lab_core::task::TaskCheck;
 use mat4lab_render::{OrbitCamera, SceneParams};
 use serde_json::Value;
 
@@ -12,6 +13,10 @@ use crate::view3d::view_ui;
 
 /// Called with the new options whenever the student changes something.
 pub type ChangeListener = Box<dyn FnMut(&Options)>;
+
+/// Called after every check of the task (the Check button or
+/// [`Mat4LabApp::check_task`]), with its result and the options after it.
+pub type CheckListener = Box<dyn FnMut(&TaskCheck, &Options)>;
 
 /// Receives the 3D view when the student saves it as PNG: `(width, height,
 /// rgba)`, the pixels row by row from the top, 4 bytes each (red, green, blue,
@@ -87,6 +92,9 @@ pub struct Mat4LabApp {
     /// Messages about options that were rejected at start (shown until dismissed).
     notes: Vec<String>,
     on_change: Option<ChangeListener>,
+    on_check: Option<CheckListener>,
+    /// The task panel's fields (the answer blanks as typed).
+    task: crate::task_ui::TaskPanel,
     hovered_column: Option<usize>,
     theme_applied: Option<Theme>,
     /// egui's dark visuals, taken before the high-contrast theme replaces them.
@@ -139,11 +147,13 @@ impl Mat4LabApp {
     /// last good options stay.
     pub fn restart(&mut self, options: Options) {
         let on_change = self.on_change.take();
+        let on_check = self.on_check.take();
         let png_sink = self.png_sink.take();
         let notices = std::mem::take(&mut self.notices);
         let visible = self.visible;
         *self = Self::fresh(options, self.has_gpu, Vec::new());
         self.on_change = on_change;
+        self.on_check = on_check;
         self.png_sink = png_sink;
         self.notices = notices;
         self.visible = visible;
@@ -162,6 +172,8 @@ impl Mat4LabApp {
             has_gpu,
             notes,
             on_change: None,
+            on_check: None,
+            task: Default::default(),
             hovered_column: None,
             theme_applied: None,
             dark_visuals: None,
@@ -228,6 +240,39 @@ impl Mat4LabApp {
         self.on_change = Some(listener);
     }
 
+    /// Registers the listener called after every check of the task.
+    pub fn set_on_check(&mut self, listener: CheckListener) {
+        self.on_check = Some(listener);
+    }
+
+    /// Checks the task's answer, as the Check button does (the web's
+    /// `check()`): counts the attempt, shows the feedback, calls the check
+    /// listener and then the change listener (the progress is in the state).
+    pub fn check_task(&mut self) -> Result<TaskCheck, OptionError> {
+        let result = self.options.check_task()?;
+        if let Some(listener) = self.on_check.as_mut() {
+            listener(&result, &self.options);
+        }
+        self.task.announce(&result);
+        self.changed();
+        Ok(result)
+    }
+
+    /// Shows the task's solution where it is offered ("Show solution").
+    pub fn show_solution(&mut self) -> Result<(), OptionError> {
+        self.options.reveal_solution()?;
+        self.refresh_fields();
+        self.changed();
+        Ok(())
+    }
+
+    /// Starts the task again: no attempts, an empty answer.
+    pub fn reset_task(&mut self) {
+        self.options.reset_task();
+        self.refresh_fields();
+        self.changed();
+    }
+
     /// Installs where "Save view as PNG" sends the view's pixels (see
     /// [`PngSink`]); without a sink the button is not shown.
     pub fn set_png_sink(&mut self, sink: PngSink) {
@@ -261,6 +306,7 @@ impl Mat4LabApp {
             view.refresh(&self.options);
         }
         self.rotation.refresh();
+        self.task.refresh(&self.options);
     }
 
     fn changed(&mut self) {

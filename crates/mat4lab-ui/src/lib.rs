@@ -17,8 +17,9 @@ pub mod fonts;
 mod lessons;
 mod matrix_ui;
 mod rotation_ui;
+mod task_ui;
 mod view3d;
 
-pub use app::{ChangeListener, Mat4LabApp, NARROW_WIDTH, NOTICES_FILE, Notices, PngSink};
+pub use app::{ChangeListener, CheckListener, Mat4LabApp, NARROW_WIDTH, NOTICES_FILE, Notices, PngSink};
 pub use matrix_ui::format_entry;
 pub use view3d::{SceneCallback, ViewResponse, install_renderer, view_ui};
