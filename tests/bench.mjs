@@ -6,7 +6,7 @@
 //
 // Not a *.test.mjs file: `cargo xtask test` does not run it.
 
-import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, WINDOW_MS, perFrame } from "./lib.mjs";
+import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, WINDOW_MS, perFrame, loaderFiles } from "./lib.mjs";
 import { soak, SOAK_WIDGETS } from "./soak.mjs";
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
@@ -175,12 +175,13 @@ for (let run = 0; run < RUNS; run++) {
     const heap = await cdp.send("Runtime.getHeapUsage");
     await cdp.detach();
     push("ten_js_heap_bytes", heap.usedSize);
-    const wasm = await page.evaluate(async () => {
+    const files = await loaderFiles();
+    const wasm = await page.evaluate(async (files) => {
       const backend = document.querySelector("[data-mat4lab]").mat4lab.backend;
       // The glue module is already loaded and initialized: init() returns its exports.
-      const glue = await import(`../mat4lab_web_${backend}.js`);
+      const glue = await import(`../${files[backend].glue}`);
       return (await glue.default()).memory.buffer.byteLength;
-    });
+    }, files);
     push("ten_wasm_memory_bytes", wasm);
   });
 

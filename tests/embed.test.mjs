@@ -6,7 +6,7 @@
 
 import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { browserForTests, mountInSandbox, rodrigues, waitForFirstFrames, watch, waitForWidget, decodePng, pixelStats, BASE, GPU } from "./lib.mjs";
+import { browserForTests, mountInSandbox, rodrigues, waitForFirstFrames, watch, waitForWidget, decodePng, pixelStats, BASE, GPU, wasmFile } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const DEG = Math.PI / 180;
@@ -817,7 +817,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     const completed = downloads.filter((d) => !failed.some((c) => c.request === d.request));
     const wasm = completed.filter((d) => d.main && d.url.endsWith(".wasm"));
     assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);
-    assert.ok(wasm[0].url.endsWith(`mat4lab_web_${GPU}_bg.wasm`), `the ${GPU} build: ${wasm[0].url}`);
+    assert.match(new URL(wasm[0].url).pathname, wasmFile(GPU), `the ${GPU} build: ${wasm[0].url}`);
     // The iframe (embed.html, same origin) takes the page's compiled wasm.
     const allWasm = downloads.filter((d) => d.url.endsWith(".wasm"));
     assert.equal(allWasm.length, 1, `one wasm request on the page, iframe included: ${allWasm.map((d) => d.url)}`);

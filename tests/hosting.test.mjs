@@ -14,7 +14,7 @@ import { createServer } from "node:http";
 import { readFile } from "node:fs/promises";
 import { dirname, extname, join, normalize, sep } from "node:path";
 import { fileURLToPath } from "node:url";
-import { browserForTests, watch, waitForFirstFrames, waitForWidget, GPU, decodePng, pixelStats, rodrigues, CONTENT_TYPES } from "./lib.mjs";
+import { browserForTests, watch, waitForFirstFrames, waitForWidget, GPU, decodePng, pixelStats, rodrigues, CONTENT_TYPES, wasmFile } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const DIST = process.env.MAT4LAB_DIST ?? join(dirname(fileURLToPath(import.meta.url)), "..", "dist");
@@ -206,7 +206,8 @@ describe(`hosting (${GPU})`, () => {
       await assertWorks(p, got);
       assert.equal(got.backend, backend, path);
       const wasm = wasmOf(site.requests).slice(before);
-      assert.deepEqual(wasm, [`/mat4lab_web_${backend}_bg.wasm`], `${path}: one build fetched`);
+      assert.equal(wasm.length, 1, `${path}: one build fetched: ${wasm}`);
+      assert.match(wasm[0], wasmFile(backend), `${path}: the ${backend} build`);
       if (says) assert.ok(log.warnings.some((l) => says.test(l)), `${path}: the console says so:\n${log.all.join("\n")}`);
       await p.close();
     }

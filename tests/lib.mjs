@@ -429,3 +429,35 @@ export const CONTENT_TYPES = {
   ".json": "application/json",
   ".ts": "text/plain; charset=utf-8",
 };
+
+/**
+ * The content hash in the names of the glue and wasm files: 8 hex digits of the
+ * CRC-32 of the bytes (crates/xtask/src/build.rs, `hashed_name`).
+ */
+export const HASH = "[0-9a-f]{8}";
+
+/** Any build's name, as it appears in a file name (`webgpu`, `webgl2_nosimd`). */
+const ANY_BUILD = "[a-z0-9_]+?";
+
+/** Matches a URL or path of build `build`'s wasm, `…/mat4lab_web_<build>_bg.<hash>.wasm` (any build's by default). */
+export const wasmFile = (build = ANY_BUILD) => new RegExp(`(^|/)mat4lab_web_${build}_bg\\.${HASH}\\.wasm$`);
+
+/** Matches a URL or path of build `build`'s glue module, `…/mat4lab_web_<build>.<hash>.js` (any build's by default). */
+export const glueFile = (build = ANY_BUILD) => new RegExp(`(^|/)mat4lab_web_${build}\\.${HASH}\\.js$`);
+
+/**
+ * The glue and wasm file names of each build as the loader at `loaderUrl`
+ * names them: `{ webgpu: { glue, wasm }, … }` (names relative to the loader).
+ */
+export async function loaderFiles(loaderUrl = new URL("mat4lab.js", BASE).href) {
+  const response = await fetch(loaderUrl);
+  if (!response.ok) throw new Error(`${loaderUrl}: HTTP ${response.status}`);
+  const js = await response.text();
+  const files = {};
+  const pattern = new RegExp(`"\\./(mat4lab_web_(${ANY_BUILD})(_bg)?\\.${HASH}\\.(js|wasm))"`, "g");
+  for (const [, name, build, bg, ext] of js.matchAll(pattern)) {
+    if ((ext === "wasm") !== (bg === "_bg")) continue;
+    (files[build] ??= {})[ext === "wasm" ? "wasm" : "glue"] = name;
+  }
+  return files;
+}

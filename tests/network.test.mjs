@@ -7,7 +7,7 @@
 
 import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { browserForTests, BASE, GPU } from "./lib.mjs";
+import { browserForTests, BASE, GPU, wasmFile } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const browser = browserForTests();
@@ -60,7 +60,7 @@ describe(`network requests (${GPU})`, () => {
       const { urls, mainFrame } = await requestsOf(path);
       // The page's inline widgets share one download, and the same-origin
       // iframe takes the module the page compiled: one wasm for the whole page.
-      const wasm = mainFrame.filter((u) => u.endsWith(`mat4lab_web_${GPU}_bg.wasm`));
+      const wasm = mainFrame.filter((u) => wasmFile(GPU).test(new URL(u).pathname));
       assert.equal(wasm.length, 1, `the recorder sees the page's own wasm, once: ${mainFrame.join("\n")}`);
       const allWasm = urls.filter((u) => u.endsWith(".wasm"));
       assert.deepEqual(allWasm, wasm, "the iframe downloads no wasm of its own");

@@ -7,7 +7,7 @@
 
 import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { browserForTests, watch, waitForWidget, BASE, GPU, decodePng, pixelStats } from "./lib.mjs";
+import { browserForTests, watch, waitForWidget, BASE, GPU, decodePng, pixelStats, wasmFile } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const browser = browserForTests();
@@ -39,7 +39,8 @@ describe(`a browser without wasm SIMD (${GPU})`, () => {
     assert.equal(got.backend, "webgl2");
     assert.ok(Math.abs(got.angle - (40 * Math.PI) / 180) < 1e-12, `angle ${got.angle}`);
     assert.ok(Number.isFinite(got.m00), `matrix() answers: ${got.m00}`);
-    assert.deepEqual(wasm, ["/mat4lab_web_webgl2_nosimd_bg.wasm"], "the one wasm fetched");
+    assert.equal(wasm.length, 1, `the one wasm fetched: ${wasm}`);
+    assert.match(wasm[0], wasmFile("webgl2_nosimd"), "the WebGL2 build without SIMD");
     const img = decodePng(await page.locator("#w canvas.mat4lab-canvas").screenshot());
     const stats = pixelStats(img);
     assert.ok(stats.std > 10 && stats.colours > 50, `it draws (luma std ${stats.std.toFixed(1)}, ${stats.colours} colours)`);

@@ -8,7 +8,7 @@
 
 import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { browserForTests, mountInSandbox, waitForFirstFrames, watch, waitForWidget, BASE, GPU } from "./lib.mjs";
+import { browserForTests, mountInSandbox, waitForFirstFrames, watch, waitForWidget, BASE, GPU, glueFile, wasmFile } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 180_000 };
 const PANIC = /Mat4 Lab stopped after an internal error \(.*a test panic, requested with __testPanic\(\).*\)/s;
@@ -44,8 +44,8 @@ describe(`a panic (${GPU})`, () => {
     const glueRequests = [];
     page.on("request", (r) => {
       const path = new URL(r.url()).pathname;
-      if (path.endsWith("_bg.wasm")) wasmRequests.push(r.url());
-      else if (/mat4lab_web_\w+\.js$/.test(path)) glueRequests.push(r.url());
+      if (wasmFile().test(path)) wasmRequests.push(r.url());
+      else if (glueFile().test(path)) glueRequests.push(r.url());
     });
     await page.goto(BASE + "sandbox.html");
     await mountInSandbox(page, [

@@ -13,6 +13,8 @@
 // oldest beyond that), so on that backend 4 of the 20 widgets are paused by
 // the loader (state kept, API answering, no drawing) and 16 animate.
 
+import { loaderFiles } from "./lib.mjs";
+
 /** Widgets on the soak page. */
 export const SOAK_WIDGETS = 20;
 /** Five columns of four widgets of 310 × 235 CSS px. */
@@ -65,11 +67,13 @@ export async function sample(context, page) {
   await cdp.send("HeapProfiler.collectGarbage");
   const heap = await cdp.send("Runtime.getHeapUsage");
   await cdp.detach();
-  const inPage = await page.evaluate(async (n) => {
+  // The glue files' hashed names, as the page's loader names them.
+  const files = await loaderFiles(new URL("mat4lab.js", page.url()).href);
+  const inPage = await page.evaluate(async ({ n, files }) => {
     const widgets = [...Array(n).keys()].map((i) => document.getElementById(`soak-${i}`).mat4lab);
     const backend = widgets[0].backend;
     // The glue module is loaded and initialized: init() returns its exports.
-    const glue = await import(`./mat4lab_web_${backend}.js`);
+    const glue = await import(`./${files[backend].glue}`);
     const wasm = (await glue.default()).memory.buffer.byteLength;
     const onScreen = widgets.map((w) => {
       const r = w.element.getBoundingClientRect();
@@ -83,7 +87,7 @@ export async function sample(context, page) {
       paused: widgets.map((w) => w.stats.paused),
       onScreen,
     };
-  }, SOAK_WIDGETS);
+  }, { n: SOAK_WIDGETS, files });
   return { t: Date.now(), jsHeap: heap.usedSize, ...inPage };
 }
 

@@ -23,6 +23,7 @@ import { datasetOptions, flag, prefersReducedMotion, splitOptions, splitQuery } 
 import { mountWith } from "./start";
 import { offerToIframes } from "./turns";
 
+export { version } from "./version";
 export type { Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
 export type {
   AngleOption,

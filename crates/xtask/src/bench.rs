@@ -290,7 +290,8 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let sizes = build::sizes(&dist)?;
     let mut paths = build::page_bytes(&sizes)?;
     for v in &VARIANTS {
-        let mut p = build::path_bytes(&sizes, build::path_files(&BARE, "bare/bare.js", v.name), v)?;
+        let files = build::path_files(&BARE, "bare/bare.js", v.name, &sizes);
+        let mut p = build::path_bytes(&sizes, files, v)?;
         p.name = format!("bare {}", v.name);
         p.budget = None;
         paths.push(p);

@@ -10,6 +10,12 @@
 //!
 //! A page downloads the loader, one glue module and one wasm: [`page_bytes`]
 //! adds them up per path and [`check_budgets`] holds them to [`BUDGETS`].
+//!
+//! The glue and wasm files carry a hash of their bytes in their names
+//! (`mat4lab_web_webgpu.3f9a1c2b.js`, `mat4lab_web_webgpu_bg.5d0e47aa.wasm`:
+//! [`hashed_name`]), and the loader is rewritten to name them so
+//! ([`name_hashed_files`]): a host can serve them as immutable. The loader
+//! `mat4lab.js`, `embed.html` and its files keep their names (the entry points).
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -87,6 +93,10 @@ pub struct WasmApp {
     pub subdir: &'static str,
     /// Its own static files (a page, a loader), relative to the workspace root.
     pub web_dir: Option<&'static str>,
+    /// Its loader (relative to `dist/<subdir>`) when the glue and wasm files get
+    /// hashed names ([`hashed_name`]), which the build writes into the loader's
+    /// literal URLs; `None`: they keep the plain names.
+    pub hashed_loader: Option<&'static str>,
 }
 
 /// The widget.
@@ -95,6 +105,7 @@ pub const MAT4LAB: WasmApp = WasmApp {
     stem: "mat4lab_web",
     subdir: "",
     web_dir: None,
+    hashed_loader: Some("mat4lab.js"),
 };
 
 /// The bare egui app the benchmarks compare against (built by `cargo xtask bench`).
@@ -103,6 +114,7 @@ pub const BARE: WasmApp = WasmApp {
     stem: "bare_egui",
     subdir: "bare",
     web_dir: Some("crates/bare-egui/web"),
+    hashed_loader: None,
 };
 
 /// Gzip byte budgets per build (wasm + JS a page downloads), from issue #7
@@ -186,6 +198,8 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
     // Profiling only: `MAT4LAB_WASM_NAMES=1` keeps the function names (so a
     // browser profile names Rust functions) and skips wasm-opt, which drops them.
     let keep_names = std::env::var_os("MAT4LAB_WASM_NAMES").is_some();
+    remove_stale(app, &out_dir)?;
+    let mut renames = Vec::new();
     for variant in VARIANTS {
         let wasm = compile(app, variant)?;
         let started = Instant::now();
@@ -213,9 +227,108 @@ pub fn build_app(app: &WasmApp, dist: &Path) -> anyhow::Result<()> {
             optimize_wasm(&out_dir.join(format!("{name}_bg.wasm")))?;
         }
         minify_js(&out_dir.join(format!("{name}.js")))?;
+        if app.hashed_loader.is_some() {
+            for plain in [format!("{name}.js"), format!("{name}_bg.wasm")] {
+                let bytes = std::fs::read(out_dir.join(&plain))
+                    .with_context(|| format!("reading {plain}"))?;
+                let hashed = hashed_name(&plain, &bytes);
+                std::fs::rename(out_dir.join(&plain), out_dir.join(&hashed))
+                    .with_context(|| format!("renaming {plain} to {hashed}"))?;
+                renames.push((plain, hashed));
+            }
+        }
     }
     if let Some(web) = app.web_dir {
         copy_dir(&workspace_root().join(web), &out_dir, &[])?;
+    }
+    if let Some(loader) = app.hashed_loader {
+        let path = out_dir.join(loader);
+        let js = std::fs::read_to_string(&path)
+            .with_context(|| format!("reading {} (built first)", path.display()))?;
+        std::fs::write(&path, name_hashed_files(&js, &renames)?)?;
+        println!(
+            "xtask build: {loader} names {}",
+            renames
+                .iter()
+                .map(|(_, h)| h.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    Ok(())
+}
+
+/// The hex digits of the content hash in a file's name.
+pub const HASH_LEN: usize = 8;
+
+/// The content hash of `bytes` as it goes into a file name: CRC-32, 8 lower-case
+/// hex digits (tests/cache.test.mjs checks every name against its bytes).
+pub fn content_hash(bytes: &[u8]) -> String {
+    format!("{:08x}", crc32fast::hash(bytes))
+}
+
+/// `plain` (`mat4lab_web_webgpu.js`) with the hash of `bytes` before its
+/// extension: `mat4lab_web_webgpu.3f9a1c2b.js`.
+pub fn hashed_name(plain: &str, bytes: &[u8]) -> String {
+    let (stem, ext) = plain.rsplit_once('.').unwrap_or((plain, ""));
+    format!("{stem}.{}.{ext}", content_hash(bytes))
+}
+
+/// The plain name and the hash of a hashed name (`a.3f9a1c2b.js` gives
+/// `("a.js", "3f9a1c2b")`), or `None` for a name without a hash.
+pub fn unhashed_name(name: &str) -> Option<(String, &str)> {
+    let (rest, ext) = name.rsplit_once('.')?;
+    let (stem, hash) = rest.rsplit_once('.')?;
+    let is_hash = hash.len() == HASH_LEN
+        && hash
+            .bytes()
+            .all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b));
+    (is_hash && !stem.is_empty()).then(|| (format!("{stem}.{ext}"), hash))
+}
+
+/// The loader `js` (as esbuild bundled it) with each literal `"./<plain>"` of
+/// `renames` (plain, hashed) replaced by `"./<hashed>"`: the URLs stay literal,
+/// so a bundler such as Vite still finds and copies the files. Each must occur
+/// exactly once (`FILES` in web/src/build.ts), or the loader is left unwritten.
+pub fn name_hashed_files(js: &str, renames: &[(String, String)]) -> anyhow::Result<String> {
+    let mut out = js.to_owned();
+    for (plain, hashed) in renames {
+        let literal = format!("\"./{plain}\"");
+        let n = out.matches(&literal).count();
+        if n != 1 {
+            bail!(
+                "the loader names {literal} {n} times, not once (web/src/build.ts's FILES \
+                 must give each file as a literal new URL(\"./name\", import.meta.url))"
+            );
+        }
+        out = out.replacen(&literal, &format!("\"./{hashed}\""), 1);
+    }
+    Ok(out)
+}
+
+/// Removes `app`'s glue and wasm files from `out_dir`, hashed or not: a rebuild
+/// into a folder that has them (`dist/bare/`) leaves no old copy behind.
+fn remove_stale(app: &WasmApp, out_dir: &Path) -> anyhow::Result<()> {
+    let plain: Vec<String> = VARIANTS
+        .iter()
+        .flat_map(|v| {
+            let name = format!("{}_{}", app.stem, v.name);
+            [format!("{name}.js"), format!("{name}_bg.wasm")]
+        })
+        .collect();
+    let mut paths = Vec::new();
+    files(out_dir, &mut paths)?;
+    for p in paths {
+        if p.parent() != Some(out_dir) {
+            continue;
+        }
+        let name = p.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+        let stale = plain
+            .iter()
+            .any(|f| name == f.as_str() || unhashed_name(name).is_some_and(|(u, _)| &u == f));
+        if stale {
+            std::fs::remove_file(&p).with_context(|| format!("removing {}", p.display()))?;
+        }
     }
     Ok(())
 }
@@ -446,25 +559,40 @@ pub fn sizes(dist: &Path) -> anyhow::Result<Vec<FileSize>> {
 
 /// The files a page downloads on variant `backend`'s path for `app` (the
 /// variant's name): the loader (`loader`, relative to `dist/`), then the glue
-/// module and the wasm of that variant.
-pub fn path_files(app: &WasmApp, loader: &str, backend: &str) -> Vec<String> {
+/// module and the wasm of that variant, under their hashed names where `built`
+/// (the files of `dist/`, relative to it) has them so.
+pub fn path_files(app: &WasmApp, loader: &str, backend: &str, built: &[FileSize]) -> Vec<String> {
     let prefix = if app.subdir.is_empty() {
         String::new()
     } else {
         format!("{}/", app.subdir)
     };
+    let named = |plain: String| {
+        built
+            .iter()
+            .map(|f| f.name.as_str())
+            .find(|n| {
+                n.strip_prefix(&prefix)
+                    .and_then(unhashed_name)
+                    .is_some_and(|(u, _)| u == plain)
+            })
+            .map_or_else(|| format!("{prefix}{plain}"), str::to_owned)
+    };
     vec![
         loader.to_owned(),
-        format!("{prefix}{}_{backend}.js", app.stem),
-        format!("{prefix}{}_{backend}_bg.wasm", app.stem),
+        named(format!("{}_{backend}.js", app.stem)),
+        named(format!("{}_{backend}_bg.wasm", app.stem)),
     ]
 }
 
-/// The bytes of the widget's two paths (loader `mat4lab.js` + glue + wasm).
+/// The bytes of the widget's paths (loader `mat4lab.js` + glue + wasm).
 pub fn page_bytes(sizes: &[FileSize]) -> anyhow::Result<Vec<PathBytes>> {
     VARIANTS
         .iter()
-        .map(|v| path_bytes(sizes, path_files(&MAT4LAB, "mat4lab.js", v.name), v))
+        .map(|v| {
+            let files = path_files(&MAT4LAB, "mat4lab.js", v.name, sizes);
+            path_bytes(sizes, files, v)
+        })
         .collect()
 }
 
@@ -528,14 +656,14 @@ pub fn check_budgets(paths: &[PathBytes]) -> anyhow::Result<String> {
 /// Prints a size table (bytes), with the total of each path.
 pub fn print_sizes(sizes: &[FileSize]) {
     println!("xtask build: dist/ sizes (bytes)");
-    println!("  {:<34} {:>10} {:>10}", "file", "raw", "gzip");
+    println!("  {:<42} {:>10} {:>10}", "file", "raw", "gzip");
     for s in sizes {
-        println!("  {:<34} {:>10} {:>10}", s.name, s.raw, s.gzip);
+        println!("  {:<42} {:>10} {:>10}", s.name, s.raw, s.gzip);
     }
     if let Ok(paths) = page_bytes(sizes) {
         for p in paths {
             let label = format!("{} path (loader+glue+wasm)", p.name);
-            println!("  {label:<34} {:>10} {:>10}", p.raw, p.gzip);
+            println!("  {label:<42} {:>10} {:>10}", p.raw, p.gzip);
         }
     }
 }
@@ -556,12 +684,12 @@ mod tests {
     fn each_path_counts_the_loader_its_glue_and_its_wasm() {
         let sizes = [
             size("mat4lab.js", 3_000),
-            size("mat4lab_web_webgpu.js", 20_000),
-            size("mat4lab_web_webgpu_bg.wasm", 1_000_000),
-            size("mat4lab_web_webgl2.js", 25_000),
-            size("mat4lab_web_webgl2_bg.wasm", 1_800_000),
-            size("mat4lab_web_webgl2_nosimd.js", 25_000),
-            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_000_000),
+            size("mat4lab_web_webgpu.0123abcd.js", 20_000),
+            size("mat4lab_web_webgpu_bg.4567cdef.wasm", 1_000_000),
+            size("mat4lab_web_webgl2.0123abcd.js", 25_000),
+            size("mat4lab_web_webgl2_bg.4567cdef.wasm", 1_800_000),
+            size("mat4lab_web_webgl2_nosimd.0123abcd.js", 25_000),
+            size("mat4lab_web_webgl2_nosimd_bg.4567cdef.wasm", 2_000_000),
             size("demo.js", 500),
         ];
         let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
@@ -575,12 +703,12 @@ mod tests {
     fn a_path_over_budget_fails_and_says_by_how_much() {
         let sizes = [
             size("mat4lab.js", 3_000),
-            size("mat4lab_web_webgpu.js", 20_000),
-            size("mat4lab_web_webgpu_bg.wasm", 1_250_000),
-            size("mat4lab_web_webgl2.js", 25_000),
-            size("mat4lab_web_webgl2_bg.wasm", 1_800_000),
-            size("mat4lab_web_webgl2_nosimd.js", 25_000),
-            size("mat4lab_web_webgl2_nosimd_bg.wasm", 2_100_000),
+            size("mat4lab_web_webgpu.0123abcd.js", 20_000),
+            size("mat4lab_web_webgpu_bg.4567cdef.wasm", 1_250_000),
+            size("mat4lab_web_webgl2.0123abcd.js", 25_000),
+            size("mat4lab_web_webgl2_bg.4567cdef.wasm", 1_800_000),
+            size("mat4lab_web_webgl2_nosimd.0123abcd.js", 25_000),
+            size("mat4lab_web_webgl2_nosimd_bg.4567cdef.wasm", 2_100_000),
         ];
         let paths = page_bytes(&sizes).unwrap_or_else(|e| panic!("{e}"));
         let err = check_budgets(&paths).err().map(|e| e.to_string());
@@ -622,9 +750,111 @@ mod tests {
     }
 
     #[test]
+    fn a_path_counts_the_hashed_files_of_its_own_build() {
+        let sizes = [
+            size("mat4lab.js", 3_000),
+            size("mat4lab_web_webgl2_nosimd.0123abcd.js", 20_000),
+            size("mat4lab_web_webgl2.89abcdef.js", 20_000),
+            size("mat4lab_web_webgl2_bg.01234567.wasm", 20_000),
+        ];
+        assert_eq!(
+            path_files(&MAT4LAB, "mat4lab.js", "webgl2", &sizes),
+            [
+                "mat4lab.js",
+                "mat4lab_web_webgl2.89abcdef.js",
+                "mat4lab_web_webgl2_bg.01234567.wasm"
+            ]
+        );
+        // Without a hashed file the plain name, which path_bytes() finds missing.
+        assert_eq!(
+            path_files(&MAT4LAB, "mat4lab.js", "webgpu", &sizes)[2],
+            "mat4lab_web_webgpu_bg.wasm"
+        );
+    }
+
+    #[test]
+    fn a_hashed_name_carries_the_hash_of_the_bytes() {
+        // CRC-32 of "123456789", the check value of the standard.
+        assert_eq!(content_hash(b"123456789"), "cbf43926");
+        assert_eq!(content_hash(b""), "00000000");
+        let name = hashed_name("mat4lab_web_webgpu_bg.wasm", b"123456789");
+        assert_eq!(name, "mat4lab_web_webgpu_bg.cbf43926.wasm");
+        assert_eq!(
+            unhashed_name(&name),
+            Some(("mat4lab_web_webgpu_bg.wasm".to_owned(), "cbf43926"))
+        );
+        for plain in [
+            "mat4lab_web_webgpu.js",
+            "mat4lab.js",
+            "mat4lab_web_webgpu_bg.wasm.d.ts",
+            "a.CBF43926.js",
+            "a.cbf4392.js",
+            ".cbf43926.js",
+        ] {
+            assert_eq!(unhashed_name(plain), None, "{plain}");
+        }
+    }
+
+    #[test]
+    fn the_loader_is_rewritten_to_name_the_hashed_files() {
+        let js = r#"const F={webgpu:{glue:new URL("./mat4lab_web_webgpu.js",import.meta.url),wasm:new URL("./mat4lab_web_webgpu_bg.wasm",import.meta.url)}};"#;
+        let renames = [
+            (
+                "mat4lab_web_webgpu.js".to_owned(),
+                "mat4lab_web_webgpu.0123abcd.js".to_owned(),
+            ),
+            (
+                "mat4lab_web_webgpu_bg.wasm".to_owned(),
+                "mat4lab_web_webgpu_bg.4567cdef.wasm".to_owned(),
+            ),
+        ];
+        let out = name_hashed_files(js, &renames).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(out.contains(r#"new URL("./mat4lab_web_webgpu.0123abcd.js",import.meta.url)"#));
+        assert!(
+            out.contains(r#"new URL("./mat4lab_web_webgpu_bg.4567cdef.wasm",import.meta.url)"#)
+        );
+        assert!(!out.contains("webgpu.js"), "{out}");
+        // A name the loader does not give as a literal (or gives twice) is an error.
+        let missing = [("mat4lab_web_webgl2.js".to_owned(), "x".to_owned())];
+        assert!(name_hashed_files(js, &missing).is_err());
+        let twice = format!("{js}{js}");
+        assert!(name_hashed_files(&twice, &renames).is_err());
+    }
+
+    #[test]
+    fn a_rebuild_removes_the_old_glue_and_wasm() {
+        let dir = target_dir().join("build-test-stale");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{e}"));
+        let stale = [
+            "mat4lab_web_webgpu.js",
+            "mat4lab_web_webgpu_bg.wasm",
+            "mat4lab_web_webgl2_nosimd.0123abcd.js",
+            "mat4lab_web_webgl2_bg.4567cdef.wasm",
+        ];
+        let kept = [
+            "mat4lab.js",
+            "embed.js",
+            "bare_egui_webgpu.js",
+            "mat4lab_web_webgpu.d.ts",
+        ];
+        for f in stale.iter().chain(&kept) {
+            std::fs::write(dir.join(f), "x").unwrap_or_else(|e| panic!("{e}"));
+        }
+        remove_stale(&MAT4LAB, &dir).unwrap_or_else(|e| panic!("{e:#}"));
+        for f in stale {
+            assert!(!dir.join(f).exists(), "{f} is left");
+        }
+        for f in kept {
+            assert!(dir.join(f).exists(), "{f} is gone");
+        }
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
     fn the_bare_app_lives_in_its_own_folder() {
         assert_eq!(
-            path_files(&BARE, "bare/bare.js", "webgl2"),
+            path_files(&BARE, "bare/bare.js", "webgl2", &[]),
             [
                 "bare/bare.js",
                 "bare/bare_egui_webgl2.js",

@@ -27,6 +27,16 @@ const CONSUMER: &str = "web/src/test/consumer";
 /// (Safari 15, through the WebGL2 build without SIMD), as `tsconfig.json` says.
 const TARGET: &str = "--target=es2022";
 
+/// esbuild's `--define` of the loader's version (`web/src/version.ts`): the
+/// workspace's, which is this crate's (`version.workspace = true`), as a JS
+/// string literal. The unit tests are bundled with it too.
+fn version_define() -> String {
+    format!(
+        "--define:MAT4LAB_VERSION={}",
+        serde_json::Value::from(env!("CARGO_PKG_VERSION"))
+    )
+}
+
 /// Typechecks the loader and writes `dist/mat4lab.js` and `dist/mat4lab.d.ts`.
 pub fn build(root: &Path, dist: &Path) -> anyhow::Result<()> {
     let bin = crate::process::npm_tools()?;
@@ -43,6 +53,7 @@ pub fn build(root: &Path, dist: &Path) -> anyhow::Result<()> {
             "--minify",
             "--charset=utf8",
         ])
+        .arg(version_define())
         .arg("--log-level=warning")
         .arg(format!("--outfile={}", js.display())))
     .context("bundling the loader (esbuild)")?;
@@ -133,6 +144,7 @@ fn run_unit_tests(root: &Path, bin: &Path, out: &Path) -> anyhow::Result<String>
             "--target=node20",
         ])
         .args(["--out-extension:.js=.mjs", "--log-level=warning"])
+        .arg(version_define())
         .arg(format!("--outdir={}", out.display())))
     .context("bundling the loader's unit tests (esbuild)")?;
     let dts = out.join("mat4lab.d.ts");
@@ -179,6 +191,21 @@ mod tests {
         // esbuild writes `options.test.ts` as `options.test.mjs` (--out-extension).
         let bundle = Path::new("options.test.ts").with_extension("mjs");
         assert_eq!(bundle, Path::new("options.test.mjs"));
+    }
+
+    #[test]
+    fn the_version_is_defined_as_a_string() {
+        assert_eq!(
+            version_define(),
+            format!("--define:MAT4LAB_VERSION=\"{}\"", env!("CARGO_PKG_VERSION"))
+        );
+        let source = std::fs::read_to_string(
+            crate::process::workspace_root()
+                .join(SOURCES)
+                .join("version.ts"),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert!(source.contains("export const version: string = MAT4LAB_VERSION;"));
     }
 
     #[test]

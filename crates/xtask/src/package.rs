@@ -2,7 +2,8 @@
 //! `dist-pkg/`, from a complete `dist/`.
 //!
 //! - `mat4lab-<version>.tgz`, made by `npm pack` from a staged folder
-//!   (`target/package/mat4lab/`) holding [`SHIPPED`], a `README.md` for
+//!   (`target/package/mat4lab/`) holding [`FIXED`] and the builds' glue and
+//!   wasm under their hashed names ([`build_files`]), a `README.md` for
 //!   authors (the first part of `docs/authoring.md`) and `package.json`
 //!   ([`package_json`]);
 //! - `mat4lab-<version>.zip`: the same files under `mat4lab/`, for a plain
@@ -10,7 +11,8 @@
 //!
 //! One version: the workspace's (every crate has `version.workspace = true`).
 //! The command refuses, naming the cause, when a crate's version differs, when
-//! `CHANGELOG.md`'s first heading names another, when a license or notice file
+//! `CHANGELOG.md`'s first heading names another, when the loader's `version`
+//! export names another ([`loader_version`]), when a license or notice file
 //! is missing from `dist/`, or when a page path is over its byte budget
 //! ([`crate::build::check_budgets`]). Both archives are read back and their
 //! file lists and `package.json` checked before it succeeds.
@@ -32,18 +34,13 @@ pub const NAME: &str = "mat4lab";
 /// The licenses and notices: the package is refused without them.
 pub const LEGAL: [&str; 3] = ["LICENSE-MIT", "LICENSE-APACHE", "THIRD-PARTY-NOTICES.html"];
 
-/// The files of `dist/` the package ships: the loader and its types, the three
-/// builds (glue and wasm, found beside the loader at run time), `embed.html`
-/// with its style, script and icon, and [`LEGAL`]. Not the demo pages.
-pub const SHIPPED: [&str; 15] = [
+/// The files of `dist/` the package ships under fixed names: the loader and
+/// its types, `embed.html` with its style, script and icon, and [`LEGAL`]. With
+/// them go the three builds (glue and wasm, found beside the loader at run
+/// time), whose names carry their hash ([`build_files`]). Not the demo pages.
+pub const FIXED: [&str; 9] = [
     "mat4lab.js",
     "mat4lab.d.ts",
-    "mat4lab_web_webgpu.js",
-    "mat4lab_web_webgpu_bg.wasm",
-    "mat4lab_web_webgl2.js",
-    "mat4lab_web_webgl2_bg.wasm",
-    "mat4lab_web_webgl2_nosimd.js",
-    "mat4lab_web_webgl2_nosimd_bg.wasm",
     "embed.html",
     "embed.css",
     "embed.js",
@@ -53,7 +50,7 @@ pub const SHIPPED: [&str; 15] = [
     "THIRD-PARTY-NOTICES.html",
 ];
 
-/// The files the package adds to [`SHIPPED`].
+/// The files the package adds to the shipped ones.
 pub const WRITTEN: [&str; 2] = ["README.md", "package.json"];
 
 /// The line of `docs/authoring.md` that ends the part shipped as the package's
@@ -96,26 +93,127 @@ pub fn package_command(args: &[String]) -> anyhow::Result<ExitCode> {
 pub fn summary(p: &Packaged) -> anyhow::Result<String> {
     let mut s = format!("xtask package: mat4lab {} (bytes)\n", p.version);
     for (name, bytes) in &p.files {
-        s.push_str(&format!("  {name:<36} {bytes:>10}\n"));
+        s.push_str(&format!("  {name:<40} {bytes:>10}\n"));
     }
     for archive in [&p.tgz, &p.zip] {
         let bytes = std::fs::metadata(archive)
             .with_context(|| format!("reading {}", archive.display()))?
             .len();
-        s.push_str(&format!("  {:<36} {bytes:>10}\n", archive.display()));
+        s.push_str(&format!("  {:<40} {bytes:>10}\n", archive.display()));
     }
     Ok(s)
 }
 
-/// Every file of the package, sorted: [`SHIPPED`] and [`WRITTEN`].
-pub fn expected_files() -> Vec<String> {
-    let mut files: Vec<String> = SHIPPED
+/// Every file of the package, sorted: `shipped` (what [`check_dist`] found)
+/// and [`WRITTEN`].
+pub fn expected_files(shipped: &[String]) -> Vec<String> {
+    let mut files: Vec<String> = shipped
         .iter()
-        .chain(WRITTEN.iter())
-        .map(|f| (*f).to_owned())
+        .cloned()
+        .chain(WRITTEN.iter().map(|f| (*f).to_owned()))
         .collect();
     files.sort();
     files
+}
+
+/// The glue and wasm of every build in `dist`, under their hashed names
+/// (`mat4lab_web_webgpu.3f9a1c2b.js`, see [`crate::build::hashed_name`]): one
+/// each, or an error naming the missing ones (and any with two copies).
+pub fn build_files(dist: &Path) -> anyhow::Result<Vec<String>> {
+    let mut names: Vec<String> = std::fs::read_dir(dist)
+        .with_context(|| format!("reading {}", dist.display()))?
+        .filter_map(Result::ok)
+        .filter_map(|e| e.file_name().to_str().map(str::to_owned))
+        .collect();
+    names.sort();
+    let (mut found, mut missing) = (Vec::new(), Vec::new());
+    for v in crate::build::VARIANTS {
+        let stem = format!("{}_{}", crate::build::MAT4LAB.stem, v.name);
+        for plain in [format!("{stem}.js"), format!("{stem}_bg.wasm")] {
+            let copies: Vec<&String> = names
+                .iter()
+                .filter(|n| crate::build::unhashed_name(n).is_some_and(|(u, _)| u == plain))
+                .collect();
+            match copies.as_slice() {
+                [one] => found.push((*one).clone()),
+                [] => missing.push(match plain.rsplit_once('.') {
+                    Some((stem, ext)) => format!("{stem}.<hash>.{ext}"),
+                    None => plain.clone(),
+                }),
+                more => bail!(
+                    "{} has {} copies of {plain}: {more:?} (cargo xtask build removes old ones)",
+                    dist.display(),
+                    more.len()
+                ),
+            }
+        }
+    }
+    if !missing.is_empty() {
+        bail!(
+            "{} missing from {} (was `cargo xtask build` complete?)",
+            missing.join(", "),
+            dist.display()
+        );
+    }
+    Ok(found)
+}
+
+/// The string the loader's `export const version` is (`web/src/version.ts`,
+/// which esbuild's `--define` fills in), read from esbuild's bundle: the name
+/// exported `as version`, and the string it is bound to.
+pub fn loader_version(js: &str) -> Option<String> {
+    let ident = |c: char| c.is_ascii_alphanumeric() || c == '_' || c == '$';
+    let at = js.match_indices(" as version").map(|(i, _)| i).find(|&i| {
+        js[i + " as version".len()..]
+            .chars()
+            .next()
+            .is_some_and(|c| c == ',' || c == '}')
+    })?;
+    let before = &js[..at];
+    let start = before
+        .char_indices()
+        .rev()
+        .find(|&(_, c)| !ident(c))
+        .map_or(0, |(i, c)| i + c.len_utf8());
+    let name = &before[start..];
+    if name.is_empty() {
+        return None;
+    }
+    let binding = format!("{name}=\"");
+    let mut from = 0;
+    while let Some(i) = js[from..].find(&binding) {
+        let i = from + i;
+        let head = js[..i].chars().next_back();
+        if !head.is_some_and(ident) {
+            let value = &js[i + binding.len()..];
+            return value.find('"').map(|end| value[..end].to_owned());
+        }
+        from = i + binding.len();
+    }
+    None
+}
+
+/// Checks that the loader in `dist` exports `version` and names every file
+/// of `builds` (hashed) by a literal URL.
+pub fn check_loader(dist: &Path, version: &str, builds: &[String]) -> anyhow::Result<()> {
+    let js = std::fs::read_to_string(dist.join("mat4lab.js"))
+        .with_context(|| format!("reading {}/mat4lab.js", dist.display()))?;
+    match loader_version(&js) {
+        Some(v) if v == version => {}
+        Some(v) => bail!(
+            "versions disagree: the workspace is {version} but the loader's `version` is '{v}' \
+             (rebuild: cargo xtask build)"
+        ),
+        None => bail!("the loader exports no `version` (web/src/version.ts)"),
+    }
+    let unnamed: Vec<&String> = builds
+        .iter()
+        .filter(|f| !js.contains(&format!("\"./{f}\"")))
+        .collect();
+    if !unnamed.is_empty() {
+        bail!("the loader does not name {unnamed:?} (rebuild: cargo xtask build)");
+    }
+    Ok(())
 }
 
 /// Packages `dist` into `out` (see the module's docs); `root` is the workspace.
@@ -124,7 +222,8 @@ pub fn package(root: &Path, dist: &Path, out: &Path) -> anyhow::Result<Packaged>
     let changelog = std::fs::read_to_string(root.join("CHANGELOG.md"))
         .context("reading CHANGELOG.md (its first heading names the version)")?;
     check_changelog(&changelog, &version)?;
-    check_dist(dist)?;
+    let shipped = check_dist(dist)?;
+    check_loader(dist, &version, &shipped[FIXED.len()..])?;
     let sizes = crate::build::sizes(dist)?;
     crate::build::check_budgets(&crate::build::page_bytes(&sizes)?)
         .context("refusing to package")?;
@@ -134,13 +233,16 @@ pub fn package(root: &Path, dist: &Path, out: &Path) -> anyhow::Result<Packaged>
         std::fs::remove_dir_all(&stage).with_context(|| format!("removing {}", stage.display()))?;
     }
     std::fs::create_dir_all(&stage)?;
-    for f in SHIPPED {
+    for f in &shipped {
         std::fs::copy(dist.join(f), stage.join(f)).with_context(|| format!("staging {f}"))?;
     }
     let authoring = std::fs::read_to_string(root.join("docs/authoring.md"))
         .context("reading docs/authoring.md (its first part is the package's README)")?;
     std::fs::write(stage.join("README.md"), author_readme(&authoring)?)?;
-    std::fs::write(stage.join("package.json"), package_json(&version)?)?;
+    std::fs::write(
+        stage.join("package.json"),
+        package_json(&version, &shipped)?,
+    )?;
 
     std::fs::create_dir_all(out)?;
     let tgz = out.join(format!("{NAME}-{version}.tgz"));
@@ -151,7 +253,7 @@ pub fn package(root: &Path, dist: &Path, out: &Path) -> anyhow::Result<Packaged>
         }
     }
     npm_pack(&stage, out, &tgz)?;
-    let expected = expected_files();
+    let expected = expected_files(&shipped);
     write_zip(&stage, &expected, &zip)?;
 
     // Read both back: what an author gets, not what was meant.
@@ -258,8 +360,10 @@ pub fn check_changelog(changelog: &str, version: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Checks that `dist` has every file of [`SHIPPED`], [`LEGAL`] named first.
-pub fn check_dist(dist: &Path) -> anyhow::Result<()> {
+/// Checks that `dist` has every file of [`FIXED`], [`LEGAL`] named first, and
+/// the builds' files ([`build_files`]); returns the files to ship, [`FIXED`]
+/// first.
+pub fn check_dist(dist: &Path) -> anyhow::Result<Vec<String>> {
     let legal: Vec<&str> = LEGAL
         .iter()
         .copied()
@@ -273,7 +377,7 @@ pub fn check_dist(dist: &Path) -> anyhow::Result<()> {
             dist.display()
         );
     }
-    let missing: Vec<&str> = SHIPPED
+    let missing: Vec<&str> = FIXED
         .iter()
         .copied()
         .filter(|f| !dist.join(f).is_file())
@@ -285,7 +389,9 @@ pub fn check_dist(dist: &Path) -> anyhow::Result<()> {
             dist.display()
         );
     }
-    Ok(())
+    let mut shipped: Vec<String> = FIXED.iter().map(|f| (*f).to_owned()).collect();
+    shipped.extend(build_files(dist)?);
+    Ok(shipped)
 }
 
 /// The part of `docs/authoring.md` before [`README_END`].
@@ -299,11 +405,11 @@ pub fn author_readme(authoring: &str) -> anyhow::Result<String> {
 /// The package's `package.json`: ES module, the loader and its types as `.`,
 /// `embed.html`, no dependencies; `files` lists what ships. Written by hand:
 /// the order of the conditions in `exports` matters (`types` first, for
-/// TypeScript), and serde_json's maps are sorted.
-pub fn package_json(version: &str) -> anyhow::Result<String> {
+/// TypeScript), and serde_json's maps are sorted. `shipped`: the files of `dist/`.
+pub fn package_json(version: &str, shipped: &[String]) -> anyhow::Result<String> {
     let q = |s: &str| serde_json::to_string(s);
     let mut files: Vec<String> = Vec::new();
-    for f in SHIPPED.iter().chain(["README.md"].iter()) {
+    for f in shipped.iter().map(String::as_str).chain(["README.md"]) {
         files.push(format!("    {}", q(f)?));
     }
     Ok(format!(
@@ -471,12 +577,14 @@ pub fn check_archive(
         .find(|(n, _)| n.strip_prefix(prefix) == Some("package.json"))
         .map(|(_, b)| b)
         .ok_or_else(|| anyhow!("{what} has no package.json"))?;
-    check_package_json(json, version).with_context(|| format!("{what}'s package.json"))?;
+    check_package_json(json, version, expected)
+        .with_context(|| format!("{what}'s package.json"))?;
     Ok(files)
 }
 
-/// Checks the fields of a package.json against what [`package_json`] promises.
-pub fn check_package_json(bytes: &[u8], version: &str) -> anyhow::Result<()> {
+/// Checks the fields of a package.json against what [`package_json`] promises;
+/// `expected`: every file of the package ([`expected_files`]).
+pub fn check_package_json(bytes: &[u8], version: &str, expected: &[String]) -> anyhow::Result<()> {
     let json: serde_json::Value = serde_json::from_slice(bytes)?;
     let text = |key: &str| json[key].as_str().unwrap_or_default().to_owned();
     if text("version") != version {
@@ -528,7 +636,7 @@ pub fn check_package_json(bytes: &[u8], version: &str) -> anyhow::Result<()> {
         .collect();
     listed.push("package.json");
     listed.sort_unstable();
-    if listed != expected_files() {
+    if listed != expected {
         bail!("`files` is {listed:?} (with package.json), not the shipped files");
     }
     Ok(())
@@ -702,14 +810,35 @@ mod tests {
         assert!(check_changelog("# Changelog\n", "0.1.0").is_err());
     }
 
+    /// Each build's glue and wasm under a hashed name, as the build names them.
+    fn some_build_files() -> Vec<String> {
+        crate::build::VARIANTS
+            .iter()
+            .flat_map(|v| {
+                let stem = format!("mat4lab_web_{}", v.name);
+                [
+                    crate::build::hashed_name(&format!("{stem}.js"), stem.as_bytes()),
+                    crate::build::hashed_name(&format!("{stem}_bg.wasm"), b"x"),
+                ]
+            })
+            .collect()
+    }
+
+    /// [`FIXED`] and [`some_build_files`].
+    fn some_shipped() -> Vec<String> {
+        let mut files: Vec<String> = FIXED.iter().map(|f| (*f).to_owned()).collect();
+        files.extend(some_build_files());
+        files
+    }
+
     #[test]
     fn a_dist_without_the_notices_is_refused_naming_them() {
         let dir = target_dir().join("package-test-missing-notices");
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{e}"));
-        for f in SHIPPED {
+        for f in some_shipped() {
             if f != "THIRD-PARTY-NOTICES.html" {
-                std::fs::write(dir.join(f), "x").unwrap_or_else(|e| panic!("{e}"));
+                std::fs::write(dir.join(&f), "x").unwrap_or_else(|e| panic!("{e}"));
             }
         }
         let err = check_dist(&dir).err().map(|e| e.to_string());
@@ -721,33 +850,74 @@ mod tests {
             "{err:?}"
         );
         std::fs::write(dir.join("THIRD-PARTY-NOTICES.html"), "x").unwrap_or_else(|e| panic!("{e}"));
-        assert!(check_dist(&dir).is_ok());
-        std::fs::remove_file(dir.join("mat4lab_web_webgl2_bg.wasm"))
-            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(check_dist(&dir).ok(), Some(some_shipped()));
+        // An old copy of a build beside the new one is refused.
+        let old = crate::build::hashed_name("mat4lab_web_webgl2_bg.wasm", b"old");
+        std::fs::write(dir.join(&old), "x").unwrap_or_else(|e| panic!("{e}"));
         let err = check_dist(&dir).err().map(|e| e.to_string());
         assert!(
             err.as_deref()
-                .is_some_and(|e| e.contains("mat4lab_web_webgl2_bg.wasm")),
+                .is_some_and(|e| e.contains("2 copies") && e.contains(&old)),
+            "{err:?}"
+        );
+        std::fs::remove_file(dir.join(&old)).unwrap_or_else(|e| panic!("{e}"));
+        let wasm = crate::build::hashed_name("mat4lab_web_webgl2_bg.wasm", b"x");
+        std::fs::remove_file(dir.join(wasm)).unwrap_or_else(|e| panic!("{e}"));
+        let err = check_dist(&dir).err().map(|e| e.to_string());
+        assert!(
+            err.as_deref()
+                .is_some_and(|e| e.contains("mat4lab_web_webgl2_bg.<hash>.wasm missing")),
             "{err:?}"
         );
         let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]
+    fn the_loader_version_is_read_from_the_bundle_and_checked() {
+        // esbuild's minified output of web/src/version.ts re-exported by mat4lab.ts.
+        let js = r#"var Ab="0.1.0";function x(){return Ab}var Xb=new URL("./mat4lab_web_webgpu.0123abcd.js",import.meta.url);export{Ab as version,x as mount};"#;
+        assert_eq!(loader_version(js).as_deref(), Some("0.1.0"));
+        let shadowed = r#"var bAb="9";var Ab="1.2.3";export{bAb as versions,Ab as version};"#;
+        assert_eq!(loader_version(shadowed).as_deref(), Some("1.2.3"));
+        assert_eq!(loader_version("export{x as mount};"), None);
+
+        let dir = target_dir().join("package-test-loader-version");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{e}"));
+        std::fs::write(dir.join("mat4lab.js"), js).unwrap_or_else(|e| panic!("{e}"));
+        let glue = ["mat4lab_web_webgpu.0123abcd.js".to_owned()];
+        assert!(check_loader(&dir, "0.1.0", &glue).is_ok());
+        let err = check_loader(&dir, "0.2.0", &glue)
+            .err()
+            .map(|e| e.to_string());
+        assert!(
+            err.as_deref()
+                .is_some_and(|e| e.contains("versions disagree") && e.contains("'0.1.0'")),
+            "{err:?}"
+        );
+        let other = ["mat4lab_web_webgpu.89abcdef.js".to_owned()];
+        assert!(check_loader(&dir, "0.1.0", &other).is_err());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
     fn the_package_ships_every_build_and_no_demo_page() {
-        for v in crate::build::VARIANTS {
-            for f in [
-                format!("mat4lab_web_{}.js", v.name),
-                format!("mat4lab_web_{}_bg.wasm", v.name),
-            ] {
-                assert!(SHIPPED.contains(&f.as_str()), "{f} is not shipped");
-            }
+        let dir = target_dir().join("package-test-builds");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("{e}"));
+        let mut present = some_build_files();
+        present.extend(["index.html", "demo.js", "mat4lab_web_webgpu.d.ts"].map(str::to_owned));
+        for f in &present {
+            std::fs::write(dir.join(f), "x").unwrap_or_else(|e| panic!("{e}"));
         }
+        assert_eq!(build_files(&dir).ok(), Some(some_build_files()));
+        assert_eq!(some_build_files().len(), 2 * crate::build::VARIANTS.len());
+        let _ = std::fs::remove_dir_all(&dir);
         for f in LEGAL {
-            assert!(SHIPPED.contains(&f), "{f} is not shipped");
+            assert!(FIXED.contains(&f), "{f} is not shipped");
         }
         for demo in ["index.html", "course.html", "sandbox.html", "demo.js"] {
-            assert!(!SHIPPED.contains(&demo), "{demo} is a demo page");
+            assert!(!FIXED.contains(&demo), "{demo} is a demo page");
         }
         // embed.html's own files.
         let embed = std::fs::read_to_string(workspace_root().join("web/embed.html"))
@@ -759,9 +929,11 @@ mod tests {
 
     #[test]
     fn the_package_json_is_what_it_promises() {
-        let text = package_json("1.2.3").unwrap_or_else(|e| panic!("{e:#}"));
-        check_package_json(text.as_bytes(), "1.2.3").unwrap_or_else(|e| panic!("{e:#}"));
-        let err = check_package_json(text.as_bytes(), "1.2.4")
+        let shipped = some_shipped();
+        let expected = expected_files(&shipped);
+        let text = package_json("1.2.3", &shipped).unwrap_or_else(|e| panic!("{e:#}"));
+        check_package_json(text.as_bytes(), "1.2.3", &expected).unwrap_or_else(|e| panic!("{e:#}"));
+        let err = check_package_json(text.as_bytes(), "1.2.4", &expected)
             .err()
             .map(|e| e.to_string());
         assert!(
@@ -774,14 +946,18 @@ mod tests {
             "\"dependencies\": {\"x\": \"1\"}, \"files\"",
             1,
         );
-        assert!(check_package_json(with_dep.as_bytes(), "1.2.3").is_err());
+        assert!(check_package_json(with_dep.as_bytes(), "1.2.3", &expected).is_err());
+        // A list of other (old) hashed files is refused.
+        let old =
+            package_json("1.2.3", &FIXED.map(str::to_owned)).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(check_package_json(old.as_bytes(), "1.2.3", &expected).is_err());
         let swapped = text.replacen(
             "\"types\": \"./mat4lab.d.ts\",\n      \"default\": \"./mat4lab.js\"",
             "\"default\": \"./mat4lab.js\",\n      \"types\": \"./mat4lab.d.ts\"",
             1,
         );
         assert_ne!(swapped, text);
-        let err = check_package_json(swapped.as_bytes(), "1.2.3")
+        let err = check_package_json(swapped.as_bytes(), "1.2.3", &expected)
             .err()
             .map(|e| e.to_string());
         assert!(
@@ -792,8 +968,11 @@ mod tests {
 
     #[test]
     fn an_archive_with_a_file_too_many_or_too_few_is_refused() {
-        let json = package_json("1.0.0").unwrap_or_else(|e| panic!("{e:#}"));
-        let mut entries: Vec<(String, Vec<u8>)> = expected_files()
+        let shipped = some_shipped();
+        let expected = expected_files(&shipped);
+        let json = package_json("1.0.0", &shipped).unwrap_or_else(|e| panic!("{e:#}"));
+        let mut entries: Vec<(String, Vec<u8>)> = expected
+            .clone()
             .into_iter()
             .map(|f| {
                 let bytes = if f == "package.json" {
@@ -804,11 +983,11 @@ mod tests {
                 (format!("package/{f}"), bytes)
             })
             .collect();
-        let files = check_archive("t", &entries, "package/", &expected_files(), "1.0.0")
+        let files = check_archive("t", &entries, "package/", &expected, "1.0.0")
             .unwrap_or_else(|e| panic!("{e:#}"));
-        assert_eq!(files.len(), SHIPPED.len() + WRITTEN.len());
+        assert_eq!(files.len(), shipped.len() + WRITTEN.len());
         entries.push(("package/index.html".to_owned(), vec![]));
-        let err = check_archive("t", &entries, "package/", &expected_files(), "1.0.0")
+        let err = check_archive("t", &entries, "package/", &expected, "1.0.0")
             .err()
             .map(|e| e.to_string());
         assert!(
@@ -817,7 +996,7 @@ mod tests {
         );
         entries.pop();
         entries.retain(|(n, _)| n != "package/LICENSE-MIT");
-        let err = check_archive("t", &entries, "package/", &expected_files(), "1.0.0")
+        let err = check_archive("t", &entries, "package/", &expected, "1.0.0")
             .err()
             .map(|e| e.to_string());
         assert!(

@@ -97,6 +97,9 @@ fn respond(dist: &Path, url: &str) -> tiny_http::Response<std::io::Cursor<Vec<u8
     let mut response = tiny_http::Response::from_data(bytes).with_chunked_threshold(usize::MAX);
     let headers = [
         header("Content-Type", mime),
+        // Never cached, hashed names or not: a rebuild shows at once, and each
+        // test's downloads are its own. A host sends the headers of
+        // docs/authoring.md instead (tests/cache.test.mjs serves those).
         header("Cache-Control", "no-store"),
         header("X-Content-Type-Options", "nosniff"),
         mime.starts_with("text/html")
@@ -175,10 +178,13 @@ mod tests {
     #[test]
     fn mime_types() {
         assert_eq!(
-            mime_type(Path::new("a/mat4lab_web_bg.wasm")),
+            mime_type(Path::new("a/mat4lab_web_webgpu_bg.18f05828.wasm")),
             "application/wasm"
         );
         assert!(mime_type(Path::new("mat4lab.js")).starts_with("text/javascript"));
+        assert!(
+            mime_type(Path::new("mat4lab_web_webgpu.5ce9f639.js")).starts_with("text/javascript")
+        );
         assert!(mime_type(Path::new("index.html")).starts_with("text/html"));
     }
 

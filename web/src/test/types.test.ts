@@ -32,6 +32,7 @@ test("mat4lab.d.ts is one file: it imports nothing and exports the API", () => {
     assert.match(text, new RegExp(`^export declare function ${name}\\(`, "m"), name);
   }
   assert.match(text, /^export declare const ready: Promise<Mat4LabWidget\[\]>;/m);
+  assert.match(text, /^export declare const version: string;/m);
   for (const name of ["Mat4LabWidget", "Mat4LabFrameStats"]) assert.match(text, new RegExp(`^export interface ${name} \\{`, "m"), name);
   for (const name of ["Mat4LabState", "Lesson", "Step", "Vec3Option", "Mat4Option", "AngleOption", "PanelId"]) {
     assert.match(text, new RegExp(`^export type ${name}\\b`, "m"), name);

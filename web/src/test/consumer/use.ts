@@ -3,7 +3,7 @@
 // on it, so the API's types are checked as a user sees them. Each line marked
 // as an expected error must be one (tsc fails if it is not).
 
-import { type Mat4LabOptions, type Mat4LabState, type Mat4LabWidget, autoMount, mount, mountFromQuery, ready } from "./mat4lab.js";
+import { type Mat4LabOptions, type Mat4LabState, type Mat4LabWidget, autoMount, mount, mountFromQuery, ready, version } from "./mat4lab.js";
 
 export async function page(element: Element): Promise<void> {
   const w: Mat4LabWidget = await mount(element, { lesson: "axis-angle", axis: [0, 0, 1], angle: "30deg", persist: false });
@@ -27,7 +27,8 @@ export async function page(element: Element): Promise<void> {
   const started: Mat4LabWidget[] = await ready;
   const mine: Mat4LabWidget | undefined = element.mat4lab;
   const options: Mat4LabOptions = { theme: "dark", angle_unit: "rad", panels: ["matrix", "view"], animate: "false", lazy: true };
-  console.log(link, copied, backend, scheme, frames, first, messages, all, started, mine, options);
+  const loaderVersion: string = version;
+  console.log(link, copied, backend, scheme, frames, first, messages, all, started, mine, options, loaderVersion);
   w.destroy();
 
   // @ts-expect-error not an option key
