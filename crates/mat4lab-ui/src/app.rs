@@ -622,13 +622,18 @@ impl Mat4LabApp {
         let mut picked = current;
         ui.separator();
         let label = ui.label("Lesson");
-        let picker = egui::ComboBox::from_id_salt("mat4lab_lesson")
-            .selected_text(current.title())
-            .show_ui(ui, |ui| {
-                for lesson in Lesson::ALL {
-                    ui.selectable_value(&mut picked, lesson, lesson.title());
-                }
-            });
+        // A task is about its lesson: the picker waits until it is cleared.
+        let free = self.options.task.is_none();
+        let picker = ui.add_enabled_ui(free, |ui| {
+            egui::ComboBox::from_id_salt("mat4lab_lesson")
+                .selected_text(current.title())
+                .show_ui(ui, |ui| {
+                    for lesson in Lesson::ALL {
+                        ui.selectable_value(&mut picked, lesson, lesson.title());
+                    }
+                })
+        });
+        let picker = picker.inner;
         // Named "Lesson" for screen readers by the label before it.
         let _ = picker.response.labelled_by(label.id);
         if picked != current {
@@ -644,7 +649,13 @@ impl Mat4LabApp {
     }
 
     fn controls_ui(&mut self, ui: &mut Ui) {
-        let panels = self.options.panels.clone();
+        let mut panels = self.options.panels.clone();
+        if crate::task_ui::hides_results(&self.options) {
+            // The lesson's matrices and checks would give the answer away.
+            panels.retain(|p| !matches!(p, Panel::Matrix | Panel::Checks));
+        }
+        let action = self.task.ui(ui, &mut self.options);
+        self.task_action(action);
         if panels.contains(&Panel::Text) {
             // Open by default when there is room; on a small embed, and under
             // the view of the narrow layout, it folds away.
@@ -653,7 +664,13 @@ impl Mat4LabApp {
             egui::CollapsingHeader::new("What to look at")
                 .id_salt(("lesson text", self.options.lesson.id()))
                 .default_open(roomy)
-                .show(ui, |ui| lessons::text_ui(ui, self.options.lesson));
+                .show(ui, |ui| match self.options.caption_text() {
+                    // The author's caption is plain text, shown as a label.
+                    Some(caption) => {
+                        ui.label(caption);
+                    }
+                    None => lessons::text_ui(ui, self.options.lesson),
+                });
             ui.separator();
         }
         let shown_angle_rad = self.shown_angle_rad();
@@ -682,6 +699,34 @@ impl Mat4LabApp {
         }
         if changed {
             self.changed();
+        }
+    }
+
+    /// Carries out what the task panel asked for.
+    fn task_action(&mut self, action: crate::task_ui::TaskAction) {
+        use crate::task_ui::TaskAction;
+        match action {
+            TaskAction::None => {}
+            TaskAction::Check => {
+                if let Err(e) = self.check_task() {
+                    self.notes.push(e.to_string());
+                }
+            }
+            TaskAction::Reveal => {
+                if let Err(e) = self.show_solution() {
+                    self.notes.push(e.to_string());
+                }
+            }
+            TaskAction::Reset => self.reset_task(),
+            TaskAction::AnswerChanged => self.changed(),
+            TaskAction::TourStep(k) => match self.options.set("tour_step", &Value::from(k)) {
+                Ok(()) => {
+                    self.playing = self.options.animate;
+                    self.refresh_fields();
+                    self.changed();
+                }
+                Err(e) => self.notes.push(e.to_string()),
+            },
         }
     }
 
@@ -782,6 +827,7 @@ impl Mat4LabApp {
             params.show(&o.lesson.spec().scene(o, &moment));
             view.adjust_scene(o, &mut params);
         }
+        params.target_pose = o.task.as_ref().and_then(mat4lab_core::task::target_pose);
         params
     }
 }

@@ -20,6 +20,8 @@ mod rotation_ui;
 mod task_ui;
 mod view3d;
 
-pub use app::{ChangeListener, CheckListener, Mat4LabApp, NARROW_WIDTH, NOTICES_FILE, Notices, PngSink};
+pub use app::{
+    ChangeListener, CheckListener, Mat4LabApp, NARROW_WIDTH, NOTICES_FILE, Notices, PngSink,
+};
 pub use matrix_ui::format_entry;
 pub use view3d::{SceneCallback, ViewResponse, install_renderer, view_ui};

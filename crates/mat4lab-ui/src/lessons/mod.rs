@@ -81,9 +81,10 @@ impl LessonCtx<'_> {
         self.panels.contains(&p)
     }
 
-    /// Whether the student may edit.
+    /// Whether the student may edit the lesson's inputs: not when read-only,
+    /// nor while an entries task is open (its values are the problem).
     pub fn editable(&self) -> bool {
-        self.options.editable
+        self.options.editable && !self.options.inputs_locked()
     }
 
     /// Sets one option through the core; the error message on failure.
