@@ -408,6 +408,107 @@ fn steps() {
 }
 
 #[test]
+fn tasks_and_tours() {
+    // Tasks built from their own fields (often nearly valid), then checked,
+    // solved and answered: no panic, all or nothing, every state round-trips.
+    let field = prop_oneof![
+        (
+            Just("prompt"),
+            prop_oneof![any_json(), Just(json!("Compute M N."))]
+        ),
+        (
+            Just("mode"),
+            prop_oneof![any_json(), Just(json!("pose")), Just(json!("entries"))]
+        ),
+        (Just("target"), option_value()),
+        (
+            Just("of"),
+            prop_oneof![
+                any_json(),
+                Just(json!("MN")),
+                Just(json!("inverse")),
+                Just(json!("-Mt t")),
+                Just(json!("R1"))
+            ]
+        ),
+        (
+            Just("blanks"),
+            prop_oneof![
+                any_json(),
+                Just(json!([[0, 3], [1, 3], [2, 3]])),
+                Just(json!([[3, 3]]))
+            ]
+        ),
+        (
+            Just("tolerance"),
+            prop_oneof![any_json(), Just(json!(1e-3)), Just(json!(0))]
+        ),
+        (Just("hints"), any_json()),
+        (Just("reveal"), any_json()),
+        (
+            Just("random"),
+            prop_oneof![
+                any_json(),
+                Just(json!({"angle": {"from": "10deg", "to": "80deg", "step": "10deg"}})),
+                Just(
+                    json!({"axis": [[1, 0, 0], [0, 1, 0]], "translation": {"from": [0, 0, 0], "to": [2, 2, 0], "step": 1}})
+                ),
+            ]
+        ),
+    ];
+    let tasks = prop::collection::vec(field, 0..7).prop_map(|fields| {
+        Value::Object(fields.into_iter().map(|(k, v)| (k.to_owned(), v)).collect())
+    });
+    let lesson = prop::sample::select(mat4lab_core::lessons::Lesson::ALL.to_vec());
+    let inputs = (
+        lesson,
+        tasks,
+        any::<u32>(),
+        any_json(),
+        any_json(),
+        any::<u8>(),
+    );
+    common::fuzz(
+        "tasks and tours",
+        512,
+        inputs,
+        |(lesson, task, seed, answer, tour, step)| {
+            let mut o = Options::default();
+            o.set("lesson", &json!(lesson.id()))
+                .map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let before = o.clone();
+            for value in [task.clone(), Value::String(task.to_string())] {
+                let result = o.set("task", &value);
+                check_all_or_nothing(&o, &before, result)?;
+                o = before.clone();
+            }
+            let pairs = [
+                ("seed", json!(seed)),
+                ("task", task),
+                ("answer", answer),
+                ("tour", tour),
+                ("tour_step", json!(step)),
+            ];
+            let (mut l, errors) = Options::lenient(pairs.iter().map(|(k, v)| (*k, v)));
+            for e in &errors {
+                check_error(e)?;
+            }
+            check_state(&l)?;
+            if l.task.is_some() {
+                let checked = l.check_task();
+                prop_assert!(
+                    checked.is_ok(),
+                    "an accepted task cannot be checked: {checked:?}"
+                );
+                let _ = l.reveal_solution();
+                check_state(&l)?;
+            }
+            Ok(())
+        },
+    );
+}
+
+#[test]
 fn state_loader() {
     let inputs = (
         any_text(),
