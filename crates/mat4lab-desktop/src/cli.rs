@@ -251,6 +251,17 @@ pub fn parse_args(args: &[String]) -> Result<Command, String> {
     options
         .set_all(pairs.iter().map(|(k, v)| (k.as_str(), v)))
         .map_err(|e| printable(&e.to_string()))?;
+    if options.needs_seed() {
+        // A task drawing random values without --seed: a problem of its own
+        // for this run, kept in the saved state.
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos());
+        let seed = (nanos % u128::from(mat4lab_core::task::MAX_SEED)) as u64;
+        options
+            .set("seed", &serde_json::json!(seed))
+            .map_err(|e| printable(&e.to_string()))?;
+    }
     let size_px = flag("size").map(parse_size).transpose()?;
     let quit_after_frames = flag("quit-after-frames")
         .map(|s| match s.trim().parse::<u64>() {
@@ -327,6 +338,21 @@ mod tests {
         assert_eq!(
             parse_args(&args(&["--angle", "x", "-h"])),
             Ok(Command::Help)
+        );
+    }
+
+    #[test]
+    fn a_task_that_draws_gets_a_seed_and_keeps_a_given_one() {
+        let task =
+            r#"{"prompt": "Write M.", "mode": "entries", "random": {"angle": ["10deg", "20deg"]}}"#;
+        let r = run(&["--task", task]);
+        assert!(r.options.seed.is_some() && !r.options.needs_seed());
+        let r = run(&["--seed", "7", "--task", task]);
+        assert_eq!(r.options.seed, Some(7));
+        let e = err(&["--task", r#"{"prompt": "p", "mode": "guess"}"#]);
+        assert!(
+            e.contains("option 'task'") && e.contains("unknown mode"),
+            "{e}"
         );
     }
 
