@@ -242,6 +242,16 @@ impl LessonSpec for Euler {
                         grid: grid4(&crate::homogenize(&grid)),
                     });
                 }
+                if let Ok(grid) = conv.to_matrix(angles.map(f64::to_radians)) {
+                    out.push(Mistake {
+                        id: "radians-as-degrees",
+                        kind: Some(MistakeKind::DegreesAsRadians),
+                        feedback: "These are the angles' numbers of radians read as degrees: the \
+                                   angles are in radians already; take sin and cos of them as \
+                                   they are.",
+                        grid: grid4(&crate::homogenize(&grid)),
+                    });
+                }
                 out.push(Mistake::transposed(&grid4(&m)));
             }
             "R1" | "R2" | "R3" => {
