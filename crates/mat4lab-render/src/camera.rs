@@ -30,6 +30,11 @@ pub struct OrbitCamera {
     pub target: Vec3,
 }
 
+/// How far from the origin a pan may take the target (world units): far
+/// beyond any lesson's model, near enough that Reset view is never needed
+/// to find the scene again after a wild swipe.
+const PAN_LIMIT: f32 = 50.0;
+
 impl Default for OrbitCamera {
     /// A 3/4 view, slightly from above and from the right: +x points right and a
     /// little toward the viewer, +y up, +z toward the viewer and to the left, so all
@@ -92,6 +97,23 @@ impl OrbitCamera {
     pub fn zoom(&mut self, factor: f32) {
         if factor.is_finite() && factor > 0.0 {
             self.distance = (self.distance * factor).clamp(DISTANCE_RANGE.0, DISTANCE_RANGE.1);
+        }
+    }
+
+    /// Slides the target (and the eye with it) across the view, so that what
+    /// was under the fingers follows them: `dx`, `dy` are screen points
+    /// (right, down) on a view `view_height` points tall. Non-finite or
+    /// degenerate input is ignored.
+    pub fn pan(&mut self, dx: f32, dy: f32, view_height: f32) {
+        if !(dx.is_finite() && dy.is_finite() && view_height.is_finite() && view_height > 0.0) {
+            return;
+        }
+        // World units per point at the target's depth.
+        let per_point = 2.0 * self.distance * (self.vertical_fov_rad * 0.5).tan() / view_height;
+        let (right, up, _) = self.basis_in_world();
+        let moved = self.target - right * dx * per_point + up * dy * per_point;
+        if moved.is_finite() && moved.length() < PAN_LIMIT {
+            self.target = moved;
         }
     }
 

@@ -100,3 +100,20 @@ fn framing_fits_every_point_and_never_comes_closer() {
     // Non-finite points are left out; none at all keeps the camera.
     assert_eq!(camera.framing(&[DVec3::NAN], 1.0), camera);
 }
+
+#[test]
+fn a_pan_moves_what_was_under_the_fingers_with_them() {
+    let mut camera = OrbitCamera::default();
+    let size = [400, 500];
+    let before = project_to_screen(&camera, size, DVec3::ZERO).expect("origin visible");
+    camera.pan(60.0, -40.0, 500.0);
+    let after = project_to_screen(&camera, size, DVec3::ZERO).expect("origin visible");
+    assert_approx_eq!(f64::from(after[0] - before[0]), 60.0, 1e-2);
+    assert_approx_eq!(f64::from(after[1] - before[1]), -40.0, 1e-2);
+    // Bad input changes nothing; the target stays within reach.
+    let kept = camera;
+    camera.pan(f32::NAN, 0.0, 500.0);
+    camera.pan(10.0, 0.0, 0.0);
+    camera.pan(1e9, 0.0, 500.0);
+    assert_eq!(camera, kept);
+}

@@ -60,8 +60,9 @@ pub struct ViewResponse {
     pub rect: egui::Rect,
 }
 
-/// Shows the 3D view filling `ui`'s available space, with orbit (drag, arrow
-/// keys), zoom (wheel, pinch, +/-) and reset (double-click, R or Home).
+/// Shows the 3D view filling `ui`'s available space, with orbit (drag, one
+/// finger, arrow keys), zoom (wheel, pinch, +/-), pan (two fingers) and reset
+/// (double-click, R or Home).
 pub fn view_ui(
     ui: &mut egui::Ui,
     camera: &mut OrbitCamera,
@@ -74,7 +75,7 @@ pub fn view_ui(
         egui::WidgetInfo::labeled(
             egui::Role::Image,
             true,
-            "3D view: drag or arrow keys to orbit, wheel or +/- to zoom, R to reset",
+            "3D view: drag, one finger or arrow keys to orbit, wheel, pinch or +/- to zoom, two fingers to pan, R to reset",
         )
     });
     let mut out = ViewResponse {
@@ -82,14 +83,26 @@ pub fn view_ui(
         rect,
     };
 
-    if response.dragged() {
+    // Two fingers (or more) on the view pinch to zoom and slide to pan; they
+    // do not orbit. One finger or the mouse drags to orbit.
+    let pinch = ui
+        .input(egui::InputState::multi_touch)
+        .filter(|t| t.num_touches >= 2 && rect.contains(t.center_pos));
+    if let Some(touch) = pinch {
+        camera.zoom(1.0 / touch.zoom_delta);
+        camera.pan(
+            touch.translation_delta.x,
+            touch.translation_delta.y,
+            rect.height(),
+        );
+    } else if response.dragged() {
         let d = response.drag_delta();
         camera.orbit(-d.x * 0.01, d.y * 0.01);
     }
     if response.double_clicked() {
         *camera = OrbitCamera::default();
     }
-    if response.hovered() {
+    if response.hovered() && pinch.is_none() {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         if scroll.abs() > f32::EPSILON {
             camera.zoom((-scroll * 0.002).exp());

@@ -71,7 +71,12 @@ fn typing_the_inverse_column_and_checking_names_the_mistake_then_accepts() {
     }
     h.get_by_label("Check").click();
     h.run();
-    let check = h.state().options().last_check.clone().unwrap_or_else(|| panic!("not checked"));
+    let check = h
+        .state()
+        .options()
+        .last_check
+        .clone()
+        .unwrap_or_else(|| panic!("not checked"));
     assert_eq!(check.mistake, Some("translation-not-rotated"), "{check:?}");
     h.get_by_label_contains("Hint 1: Undo the shift first");
     h.get_by_label_contains("1 attempt");
@@ -83,7 +88,12 @@ fn typing_the_inverse_column_and_checking_names_the_mistake_then_accepts() {
     }
     h.get_by_label("Check").click();
     h.run();
-    let check = h.state().options().last_check.clone().unwrap_or_else(|| panic!("not checked"));
+    let check = h
+        .state()
+        .options()
+        .last_check
+        .clone()
+        .unwrap_or_else(|| panic!("not checked"));
     assert!(check.correct, "{check:?}");
     h.get_by_label_contains("✔ Right");
     let state = h.state().options().to_json();
@@ -174,6 +184,11 @@ fn a_pose_task_draws_its_target_and_the_picker_waits() {
     h.run();
     h.get_by_label("Check").click();
     h.run();
-    let check = h.state().options().last_check.clone().unwrap_or_else(|| panic!("not checked"));
+    let check = h
+        .state()
+        .options()
+        .last_check
+        .clone()
+        .unwrap_or_else(|| panic!("not checked"));
     assert!(check.correct, "{check:?}");
 }
