@@ -1,7 +1,7 @@
 // The public types of the loader, beside the option types generated from the
 // core (generated.ts). The shipped mat4lab.d.ts is made from these.
 
-import type { EulerOrder, LOADER_KEYS, Lesson, Mat4LabOptions } from "./generated";
+import type { EulerOrder, LOADER_KEYS, Lesson, Mat4LabOptions, MistakeId } from "./generated";
 
 /** The state of a widget: JSON options that reproduce its view exactly (numbers bit for bit). */
 export type Mat4LabState = Omit<Mat4LabOptions, keyof typeof LOADER_KEYS> & { lesson: Lesson };
@@ -49,6 +49,39 @@ export interface Mat4LabRotation {
   gimbal_lock: boolean;
 }
 
+/**
+ * The result of a check of the widget's task (`check()`, and the widget's own
+ * Check button), as `on("check")` and embed.html's `check` message carry it.
+ */
+export interface Mat4LabCheck {
+  /** Whether every checked entry is right (within the task's tolerance). */
+  correct: boolean;
+  /** 1 when correct, else the fraction of the checked entries that are right. */
+  score: number;
+  /** The checks of this task so far, this one included (a reset or a new task starts again at 1). */
+  attempts: number;
+  /** The checked entries off by more than the tolerance (or unfilled), as `[row, column]` from 0. */
+  wrong: [number, number][];
+  /** The classic mistake the answer equals, or `null`. */
+  mistake: MistakeId | null;
+  /** The name of the mistake found, also for mistakes outside the five ids (such as `"axis-not-normalized"`), or `null`. */
+  cause: string | null;
+  /** A sentence for the student. */
+  message: string;
+  /** The hints shown now (one more after each wrong check). */
+  hints: string[];
+  /** Whether "Show solution" is offered now (`showSolution()` works). */
+  can_reveal: boolean;
+}
+
+/** The events of `on()`. */
+export interface Mat4LabEvents {
+  /** After each change the student makes in the widget (not after `set()`), with the new state. */
+  change: (state: Mat4LabState) => void;
+  /** After every check of the task (the Check button and `check()`), with its result and the state after it. */
+  check: (result: Mat4LabCheck, state: Mat4LabState) => void;
+}
+
 /** A running widget. */
 export interface Mat4LabWidget {
   /** The element the widget lives in. */
@@ -73,10 +106,30 @@ export interface Mat4LabWidget {
   /** JSON options that reproduce this view exactly; `mount(el, w.state())` makes a twin. */
   state(): Mat4LabState;
   /**
-   * Calls `callback` with the new state after each change the student makes in
-   * the widget (not after `set()`). Returns the function that unsubscribes.
+   * `"change"`: calls `callback` with the new state after each change the
+   * student makes in the widget (not after `set()`, `check()`,
+   * `showSolution()` or `resetTask()`). `"check"`: calls it with the result
+   * and the state after every check of the task, by the widget's Check button
+   * and by `check()` alike. Returns the function that unsubscribes. Another
+   * event name throws a `TypeError` naming the known ones.
    */
-  on(event: "change", callback: (state: Mat4LabState) => void): () => void;
+  on<E extends keyof Mat4LabEvents>(event: E, callback: Mat4LabEvents[E]): () => void;
+  /**
+   * Checks the task's answer as the widget's Check button does (an entries
+   * task: `answer`; a pose task: `matrix()` against the target), counts the
+   * attempt, shows the feedback in the widget and fires `"check"`. Throws an
+   * `Error` naming `task` when the widget has no task.
+   */
+  check(): Mat4LabCheck;
+  /**
+   * Shows the solution ("Show solution"): fills in an entries task's blanks,
+   * or sets a pose task's inputs to the target. Only where the task has
+   * `reveal: true` and after three wrong checks; else throws an `Error` naming
+   * `task` and changes nothing.
+   */
+  showSolution(): void;
+  /** Starts the task again: no attempts, an empty answer, no feedback. */
+  resetTask(): void;
   /** The graphics backend in use. */
   readonly backend: "webgpu" | "webgl2";
   /** Messages about options rejected at start (each names the option; the default was used). */

@@ -32,6 +32,13 @@ export interface RustWidget {
   setPrefersContrast(prefers: boolean): void;
   requestRepaint(): void;
   setChangeListener(listener: ((stateJson: string) => void) | null): void;
+  setCheckListener(listener: ((resultJson: string, stateJson: string) => void) | null): void;
+  /** The task's check, as JSON text (throws naming `task` without one). */
+  check(): string;
+  showSolution(): void;
+  resetTask(): void;
+  /** What the mirror says beside the matrix, as JSON text (see MirrorText in mirror.ts). */
+  mirror(): string;
   setFrameListener(listener: ((wantsMore: boolean) => void) | null): void;
   setDeviceLostListener(listener: ((message: string) => void) | null): void;
   darkMode(): boolean;

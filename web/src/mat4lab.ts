@@ -24,18 +24,24 @@ import { mountWith } from "./start";
 import { offerToIframes } from "./turns";
 
 export { version } from "./version";
-export type { Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
+export type { Mat4LabCheck, Mat4LabEvents, Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
 export type {
   AngleOption,
+  AnswerOption,
   Angles3Option,
   BoolOption,
   EulerOrder,
   Lesson,
   Mat4LabOptions,
   Mat4Option,
+  MistakeId,
   PanelId,
+  ProgressOption,
   QuaternionOption,
+  RandomOption,
   Step,
+  TaskOption,
+  TourStepOption,
   Vec3Option,
   Vec4Option,
 } from "./generated";

@@ -1,6 +1,9 @@
 // The accessibility mirror: a visually hidden region, first in the widget's
-// Tab order, with the result matrix as a table (row and column headers, M_ij)
-// and the checks; a polite live region, shown while it has the focus.
+// Tab order, with the lesson's text (or the author's caption), the task, the
+// result matrix as a table (row and column headers, M_ij) and the checks; a
+// polite live region, shown while it has the focus. Beside it a status region
+// that announces each check of the task once (not each frame or change).
+// Everything the author wrote reaches the page as textContent only.
 
 import { VISUALLY_HIDDEN, css } from "./dom";
 import { lessonTitle } from "./options";
@@ -12,7 +15,69 @@ export interface MirrorContent {
   rows: number[][] | null;
   /** The checks: [name, value] (a determinant's value, or a residual). */
   checks: [string, number][];
+  /** The text, tour step and task (Widget.mirror() in crates/mat4lab-web). */
+  text: MirrorText;
   shareLink: () => string;
+}
+
+/** What the Rust side says beside the matrix (`mirror_json` in crates/mat4lab-web/src/lib.rs). */
+export interface MirrorText {
+  /** The author's caption (or a tour step's) in place of the lesson's "What to look at", else the lesson's text. */
+  text: string;
+  /** Whether `text` is the author's. */
+  caption: boolean;
+  tour: { step: number; steps: number } | null;
+  task: MirrorTask | null;
+}
+
+/** The task, as the mirror shows it. */
+export interface MirrorTask {
+  prompt: string;
+  mode: "pose" | "entries";
+  /** The part an entries task asks for. */
+  part: string;
+  attempts: number;
+  solved: boolean;
+  /** The last check's message, or null before one. */
+  message: string | null;
+  hints: string[];
+}
+
+/** The lines of the mirror's task section, in order. */
+export function taskLines(task: MirrorTask): string[] {
+  const how =
+    task.mode === "pose"
+      ? "Task (pose): change the lesson's values until the model reaches the target pose."
+      : `Task (entries): type the entries of ${task.part} in the answer grid.`;
+  const lines = [how, `Prompt: ${task.prompt}`];
+  if (task.message !== null) lines.push(`Last check: ${task.message}`);
+  lines.push(`Attempts: ${task.attempts}${task.solved ? " (solved)" : ""}.`);
+  task.hints.forEach((h, k) => lines.push(`Hint ${k + 1}: ${h}`));
+  return lines;
+}
+
+/**
+ * What the status region announces after a check: once per check (the attempt
+ * number makes each new), with the newest hint after a wrong one.
+ */
+export function announceText(result: { correct: boolean; attempts: number; message: string; hints: string[] }): string {
+  const hint = !result.correct && result.hints.length > 0 ? ` Hint: ${result.hints[result.hints.length - 1]}` : "";
+  return `Check ${result.attempts}: ${result.message}${hint}`;
+}
+
+/**
+ * The status region of the widget in `element` that announces each check
+ * (visually hidden, after the mirror; its text changes only on a check).
+ */
+export function createAnnouncer(element: Element): HTMLElement {
+  const status = document.createElement("div");
+  status.className = "mat4lab-announce";
+  status.setAttribute("role", "status");
+  status.setAttribute("aria-live", "polite");
+  status.setAttribute("aria-atomic", "true");
+  css(status, VISUALLY_HIDDEN);
+  element.append(status);
+  return status;
 }
 
 /** Formats a matrix entry for the mirror: 6 significant digits, tiny values as 0. */
@@ -61,13 +126,36 @@ export function createMirror(element: Element): HTMLElement {
   return box;
 }
 
-export function renderMirror(box: HTMLElement, { lesson, rows, checks, shareLink }: MirrorContent): void {
+export function renderMirror(box: HTMLElement, { lesson, rows, checks, text, shareLink }: MirrorContent): void {
   const title = lessonTitle(lesson);
   box.setAttribute("aria-label", `Mat4 Lab, ${title}: the matrix and checks as text`);
   const parts: HTMLElement[] = [];
   const heading = document.createElement("p");
   heading.textContent = `Lesson: ${title}.`;
   parts.push(heading);
+  if (text.tour) {
+    const p = document.createElement("p");
+    p.className = "mat4lab-mirror-tour";
+    p.textContent = `Tour: step ${text.tour.step + 1} of ${text.tour.steps}.`;
+    parts.push(p);
+  }
+  // The author's caption (plain text: textContent, never markup), or the lesson's.
+  const look = document.createElement("p");
+  look.className = "mat4lab-mirror-text";
+  look.textContent = text.text;
+  parts.push(look);
+  if (text.task) {
+    const section = document.createElement("div");
+    section.className = "mat4lab-mirror-task";
+    // Announced once per check by the status region (createAnnouncer), not again here.
+    section.setAttribute("aria-live", "off");
+    for (const line of taskLines(text.task)) {
+      const p = document.createElement("p");
+      p.textContent = line;
+      section.append(p);
+    }
+    parts.push(section);
+  }
   if (rows) {
     const table = document.createElement("table");
     table.className = "mat4lab-mirror-matrix";

@@ -3,11 +3,14 @@
 //
 // Events: `on("change", cb)` fires after each change the student makes in the
 // widget (typing, the slider, Play/Pause), with the new state. It does NOT fire
-// for `set()`: the caller already knows, and two widgets kept in sync through
-// `on("change") -> other.set()` cannot loop. Listeners run in a microtask, so a
-// listener may call `set()` on any widget.
+// for `set()` (nor `check()`, `showSolution()`, `resetTask()`): the caller
+// already knows, and two widgets kept in sync through
+// `on("change") -> other.set()` cannot loop. `on("check", cb)` fires after every
+// check of the task, the widget's Check button and `check()` alike, with the
+// result and the state. Listeners run in a microtask, so a listener may call
+// `set()` on any widget.
 
-import type { Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
+import type { Mat4LabCheck, Mat4LabEvents, Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
 import { KEYBOARD_HINT, box, newCanvas, showCrash, showError, showMessages, showNotice } from "./dom";
 import { LOADER_URL } from "./build";
 import { FrameOwner } from "./frames";
@@ -16,7 +19,7 @@ import { InputGuards } from "./guards";
 import { type Instance, type RustWidget, loadWasm } from "./instance";
 import { visibility } from "./lazy";
 import { GL_CONTEXT_LIMIT, type LiveWidget, countedStart, glContextsHeld, live, resumePaused } from "./live";
-import { createMirror, renderMirror } from "./mirror";
+import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror } from "./mirror";
 import { type CoreOptions, lessonTitle } from "./options";
 import { storageGet, storageSet } from "./storage";
 
@@ -51,6 +54,11 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   /** Its Rust id in that instance. */
   #id = 0;
   #listeners = new Set<(state: Mat4LabState) => void>();
+  #checkListeners = new Set<(result: Mat4LabCheck, state: Mat4LabState) => void>();
+  /** Set while an API call (check(), showSolution(), resetTask()) runs: its change fires no "change". */
+  #apiCall = false;
+  /** The status region that announces each check. */
+  #announcer: HTMLElement;
   #frames = new FrameOwner();
   #author: Author;
   #storageKey: string | null;
@@ -102,6 +110,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#storageKey = storageKey;
     this.#messages = w.messages();
     this.#mirror = createMirror(element);
+    this.#announcer = createAnnouncer(element);
     this.#guards = new InputGuards(
       element,
       { canvas: () => this.#canvas, mirror: () => this.#mirror, agent: () => this.#agent },
@@ -131,6 +140,8 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     w.setChangeListener((stateJson) => {
       this.#stateJson = stateJson;
       this.#saved(stateJson);
+      // The page's own call: like set(), no "change" (the caller refreshes).
+      if (this.#apiCall) return;
       queueMicrotask(() => {
         if (!this.#alive()) return;
         this.#refresh();
@@ -140,6 +151,23 @@ export class Widget implements Mat4LabWidget, LiveWidget {
             cb(state);
           } catch (e) {
             console.error("Mat4 Lab: a change listener threw", e);
+          }
+        }
+      });
+    });
+    // Every check, by the widget's Check button or check(): announce it, then the listeners.
+    w.setCheckListener((resultJson, stateJson) => {
+      queueMicrotask(() => {
+        if (!this.#alive()) return;
+        const result = JSON.parse(resultJson) as Mat4LabCheck;
+        const state = JSON.parse(stateJson) as Mat4LabState;
+        this.#refresh();
+        this.#announcer.textContent = announceText(result);
+        for (const cb of [...this.#checkListeners]) {
+          try {
+            cb(result, state);
+          } catch (e) {
+            console.error("Mat4 Lab: a check listener threw", e);
           }
         }
       });
@@ -396,6 +424,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       lesson: state.lesson,
       rows: w.matrix(),
       checks: JSON.parse(w.checks()) as [string, number][],
+      text: JSON.parse(w.mirror()) as MirrorText,
       shareLink: () => this.shareLink(),
     });
   }
@@ -466,6 +495,32 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     return JSON.parse(this.#api().state()) as Mat4LabState;
   }
 
+  /** Runs `call` of the Rust widget as the page's own call (no "change" for it), then saves and refreshes. */
+  #apiAction<T>(call: (w: RustWidget) => T): T {
+    const w = this.#api();
+    this.#apiCall = true;
+    let out: T;
+    try {
+      out = call(w);
+    } finally {
+      this.#apiCall = false;
+    }
+    this.#afterChange();
+    return out;
+  }
+
+  check(): Mat4LabCheck {
+    return JSON.parse(this.#apiAction((w) => w.check())) as Mat4LabCheck;
+  }
+
+  showSolution(): void {
+    this.#apiAction((w) => w.showSolution());
+  }
+
+  resetTask(): void {
+    this.#apiAction((w) => w.resetTask());
+  }
+
   reset(): void {
     this.#replaceWithAuthor();
     if (this.#storageKey) storageSet(this.#storageKey, null);
@@ -483,11 +538,19 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     return link;
   }
 
-  on(event: "change", callback: (state: Mat4LabState) => void): () => void {
-    if (event !== "change") throw new TypeError(`Mat4 Lab: unknown event "${event as string}"; the only event is "change"`);
+  on<E extends keyof Mat4LabEvents>(event: E, callback: Mat4LabEvents[E]): () => void {
+    if (event !== "change" && event !== "check") {
+      throw new TypeError(`Mat4 Lab: unknown event "${event as string}"; the events are "change" and "check"`);
+    }
     if (typeof callback !== "function") throw new TypeError("Mat4 Lab: on() needs a callback function");
-    this.#listeners.add(callback);
-    return () => this.#listeners.delete(callback);
+    if (event === "check") {
+      const cb = callback as Mat4LabEvents["check"];
+      this.#checkListeners.add(cb);
+      return () => this.#checkListeners.delete(cb);
+    }
+    const cb = callback as Mat4LabEvents["change"];
+    this.#listeners.add(cb);
+    return () => this.#listeners.delete(cb);
   }
 
   get backend(): "webgpu" | "webgl2" {
@@ -527,6 +590,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#destroyed = true;
     this.#firstFrameDone();
     this.#listeners.clear();
+    this.#checkListeners.clear();
     for (const q of contrastQueries) q.removeEventListener("change", this.#onContrastChange);
     this.#guards.detach();
     this.#resize?.disconnect();
@@ -534,7 +598,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#detach();
     if (this.element.mat4lab === this) delete this.element.mat4lab;
     this.#paused = false;
-    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-loading", ".mat4lab-notice", ".mat4lab-paused"]) {
+    for (const sel of [".mat4lab-messages", ".mat4lab-mirror", ".mat4lab-announce", ".mat4lab-loading", ".mat4lab-notice", ".mat4lab-paused"]) {
       this.element.querySelector(`:scope > ${sel}`)?.remove();
     }
   }

@@ -217,6 +217,53 @@ pub fn mirror_checks(options: &Options) -> Vec<(String, f64)> {
     out
 }
 
+/// What the accessibility mirror says beside the matrix, as JSON: `text` (the
+/// tour step's or author's caption in place of the lesson's "What to look
+/// at", and `caption`: whether it is the author's), `tour` (`{step, steps}`
+/// or `null`) and `task` (`null`, or `{prompt, mode, part, attempts, solved,
+/// message, hints}`: `message` is the last check's, `null` before one).
+/// Plain text throughout: the loader writes it as `textContent`.
+pub fn mirror_json(options: &Options) -> Value {
+    let caption = options.caption_text();
+    let text = caption.unwrap_or_else(|| options.lesson.spec().info().text);
+    let tour = (!options.tour.is_empty())
+        .then(|| serde_json::json!({ "step": options.tour_step, "steps": options.tour.len() }));
+    let task = options.task.as_ref().map(|t| {
+        let check = options.last_check.as_ref();
+        serde_json::json!({
+            "prompt": t.prompt,
+            "mode": t.mode.id(),
+            "part": t.part_name(options),
+            "attempts": options.progress.attempts,
+            "solved": options.progress.solved,
+            "message": check.map(|c| c.message.as_str()),
+            "hints": check.map(|c| c.hints.clone()).unwrap_or_default(),
+        })
+    });
+    serde_json::json!({ "text": text, "caption": caption.is_some(), "tour": tour, "task": task })
+}
+
+/// A task seed from a uniform random number in [0, 1) (`Math.random()`): a
+/// whole number below 2⁵³ (every one of them exact in JS and JSON).
+pub fn seed_from_unit(r: f64) -> u64 {
+    let max = mat4lab_core::task::MAX_SEED;
+    if !r.is_finite() || r <= 0.0 {
+        return 0;
+    }
+    // 2⁵³ · r is exact for r of 53 bits; `as` saturates, the min keeps it in range.
+    ((r * (max as f64 + 1.0)).floor() as u64).min(max)
+}
+
+/// Gives a task that draws random values without a seed (see
+/// [`Options::needs_seed`]) the seed `seed`, so the problem is drawn once and
+/// `state()` and share links keep it. Nothing changes for other options.
+pub fn ensure_seed(options: &mut Options, seed: u64) -> Result<(), OptionError> {
+    if options.needs_seed() {
+        options.set("seed", &serde_json::json!(seed))?;
+    }
+    Ok(())
+}
+
 /// The message shown and logged for an option rejected at start.
 pub fn rejected_message(error: &OptionError) -> String {
     format!("{error}; using the default instead")
@@ -317,6 +364,80 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_task_that_draws_gets_a_seed_once_and_keeps_it() {
+        let task = json!({"prompt": "Write M.", "mode": "entries",
+            "random": {"angle": {"from": "10deg", "to": "80deg", "step": "10deg"}}});
+        let (mut o, bad) = options_from_value(&json!({ "lesson": "axis-angle", "task": task }));
+        assert!(bad.is_empty(), "{bad:?}");
+        assert!(o.needs_seed());
+        ensure_seed(&mut o, 12345).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(o.seed, Some(12345));
+        assert!(!o.needs_seed());
+        let drawn = o.angle_rad;
+        // A second call keeps the seed (and so the problem).
+        ensure_seed(&mut o, 99).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            (o.seed, o.angle_rad.to_bits()),
+            (Some(12345), drawn.to_bits())
+        );
+        // The share link carries the seed and the drawn values.
+        let (back, bad) = options_from_query(&share_query(&o));
+        assert!(bad.is_empty(), "{bad:?}");
+        assert_eq!(
+            (back.seed, back.angle_rad.to_bits()),
+            (Some(12345), drawn.to_bits())
+        );
+        // No task, or one that draws nothing: no seed.
+        let (mut plain, _) = options_from_value(&json!({ "lesson": "axis-angle" }));
+        ensure_seed(&mut plain, 5).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(plain.seed, None);
+    }
+
+    #[test]
+    fn seeds_from_math_random_stay_below_two_to_the_53() {
+        let max = mat4lab_core::task::MAX_SEED;
+        assert_eq!(seed_from_unit(0.0), 0);
+        assert_eq!(seed_from_unit(0.5), 1 << 52);
+        assert_eq!(seed_from_unit(1.0 - f64::EPSILON / 2.0), max);
+        assert_eq!(seed_from_unit(1.0), max);
+        assert_eq!(seed_from_unit(f64::NAN), 0);
+        assert_eq!(seed_from_unit(-1.0), 0);
+    }
+
+    #[test]
+    fn the_mirror_has_the_caption_and_the_task() {
+        let (mut o, bad) = options_from_value(&json!({
+            "lesson": "multiply", "caption": "<b>Look at column 3</b>",
+            "task": {"prompt": "Compute M N.", "mode": "entries", "of": "MN", "hints": ["N first."]}
+        }));
+        assert!(bad.is_empty(), "{bad:?}");
+        let m = mirror_json(&o);
+        assert_eq!(m["text"], json!("<b>Look at column 3</b>"));
+        assert_eq!(m["caption"], json!(true));
+        assert_eq!(m["task"]["prompt"], json!("Compute M N."));
+        assert_eq!(m["task"]["mode"], json!("entries"));
+        assert_eq!(m["task"]["part"], json!("MN"));
+        assert_eq!(m["task"]["message"], Value::Null);
+        let c = o.check_task().unwrap_or_else(|e| panic!("{e}"));
+        let m = mirror_json(&o);
+        assert_eq!(m["task"]["message"], json!(c.message));
+        assert_eq!(m["task"]["attempts"], json!(1));
+        assert_eq!(m["task"]["hints"], json!(["N first."]));
+        // Without a caption, the lesson's own text; without a task, none.
+        let (plain, _) = options_from_value(&json!({ "lesson": "inverse" }));
+        let m = mirror_json(&plain);
+        assert_eq!(m["caption"], json!(false));
+        assert_eq!(
+            m["text"],
+            json!(mat4lab_core::options::Lesson::Inverse.spec().info().text)
+        );
+        assert_eq!(
+            (m["task"].clone(), m["tour"].clone()),
+            (Value::Null, Value::Null)
+        );
     }
 
     #[test]

@@ -5,6 +5,7 @@ use std::rc::Rc;
 
 use eframe::egui;
 use mat4lab_core::options::{OptionError, Options};
+use mat4lab_core::task::TaskCheck;
 use mat4lab_ui::Mat4LabApp;
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
@@ -130,6 +131,10 @@ struct Shared {
     first_frame_ms: Cell<Option<f64>>,
     /// The loader's change dispatcher, called with the state JSON text.
     on_change: RefCell<Option<js_sys::Function>>,
+    /// The loader's check dispatcher, called after every check of the task
+    /// (the widget's Check button or `check()`) with the result JSON text
+    /// and the state JSON text.
+    on_check: RefCell<Option<js_sys::Function>>,
     /// The egui context, to request a repaint after `set()`.
     ctx: RefCell<Option<egui::Context>>,
     /// `"webgpu"`, `"webgl2"`, or `"none"`: the wgpu backend in use.
@@ -162,6 +167,21 @@ impl Shared {
             )
         {
             log::error!("Mat4 Lab: the change listener threw: {e:?}");
+        }
+    }
+
+    fn notify_check(&self, check: &TaskCheck, options: &Options) {
+        let Ok(slot) = self.on_check.try_borrow() else {
+            return;
+        };
+        if let Some(f) = slot.as_ref()
+            && let Err(e) = f.call2(
+                &JsValue::NULL,
+                &JsValue::from_str(&check.to_json().to_string()),
+                &JsValue::from_str(&crate::state_json(options)),
+            )
+        {
+            log::error!("Mat4 Lab: the check listener threw: {e:?}");
         }
     }
 
@@ -322,11 +342,27 @@ pub async fn start_from_query(
     start_with(canvas, options, rejected).await
 }
 
+/// A fresh seed from `Math.random()` (see [`crate::seed_from_unit`]).
+fn random_seed() -> u64 {
+    crate::seed_from_unit(js_sys::Math::random())
+}
+
+/// Gives a task that draws without a seed one of its own (each student gets
+/// their own problem, kept in `state()` and share links): `seed` if given,
+/// else a random one. A failure (none is expected: the draws were checked
+/// with the task) is logged and the options stay as they were.
+fn seed_task(options: &mut Options, seed: Option<u64>) {
+    if let Err(e) = crate::ensure_seed(options, seed.unwrap_or_else(random_seed)) {
+        log::error!("Mat4 Lab: could not seed the task: {e}");
+    }
+}
+
 async fn start_with(
     canvas: web_sys::HtmlCanvasElement,
-    options: Options,
+    mut options: Options,
     rejected: Vec<OptionError>,
 ) -> Result<Widget, JsValue> {
+    seed_task(&mut options, None);
     let messages: Vec<String> = rejected.iter().map(crate::rejected_message).collect();
     let id = NEXT_ID.with(|n| {
         let id = n.get();
@@ -376,6 +412,10 @@ async fn start_with(
             let mut app = Mat4LabApp::new(cc, options, rejected);
             let notify = Rc::clone(&shared);
             app.set_on_change(Box::new(move |o: &Options| notify.notify(o)));
+            let notify = Rc::clone(&shared);
+            app.set_on_check(Box::new(move |c: &TaskCheck, o: &Options| {
+                notify.notify_check(c, o);
+            }));
             // "Save view as PNG": the browser encodes and downloads it.
             app.set_png_sink(crate::png_download::sink());
             // "Third-party notices": the file beside the loader, wherever the page is.
@@ -438,7 +478,7 @@ fn rows_to_js(rows: [[f64; 4]; 4]) -> JsValue {
 impl Widget {
     fn replace_with(
         &self,
-        options: Options,
+        mut options: Options,
         rejected: &[OptionError],
     ) -> Result<Vec<String>, JsError> {
         let _running = Running::enter(self.shared.id);
@@ -447,6 +487,9 @@ impl Widget {
                 .runner
                 .app_mut::<WebApp>()
                 .ok_or_else(|| self.stopped())?;
+            // Back to the author's options (a reset): the same problem, with
+            // the seed this widget drew.
+            seed_task(&mut options, app.app.options().seed);
             app.app.replace_options(options);
         }
         self.shared.request_repaint();
@@ -600,9 +643,93 @@ impl Widget {
             app.app
                 .set(&value)
                 .map_err(|e| JsError::new(&e.to_string()))?;
+            // A new task that draws: a seed of its own, as at the start.
+            if app.app.options().needs_seed() {
+                let seed = serde_json::json!({ "seed": random_seed() });
+                if let Err(e) = app.app.set(&seed) {
+                    log::error!("Mat4 Lab: could not seed the task: {e}");
+                }
+            }
         }
         self.shared.request_repaint();
         Ok(())
+    }
+
+    /// Checks the task's answer as the widget's Check button does (an entries
+    /// task: `answer`; a pose task: the lesson's result), counts the attempt
+    /// and calls the check listener, then the change listener. Returns the
+    /// result as JSON text: `{correct, score, attempts, wrong, mistake, cause,
+    /// message, hints, can_reveal}`. Throws an `Error` naming `task` when no
+    /// task is set.
+    pub fn check(&self) -> Result<String, JsError> {
+        let _running = Running::enter(self.shared.id);
+        let result = {
+            let mut app = self
+                .runner
+                .app_mut::<WebApp>()
+                .ok_or_else(|| self.stopped())?;
+            app.app
+                .check_task()
+                .map_err(|e| JsError::new(&e.to_string()))?
+        };
+        self.shared.request_repaint();
+        Ok(result.to_json().to_string())
+    }
+
+    /// Shows the task's solution ("Show solution"), where the task offers it
+    /// (`reveal: true`, after three wrong checks); else throws an `Error`
+    /// naming `task` and changes nothing.
+    #[wasm_bindgen(js_name = showSolution)]
+    pub fn show_solution(&self) -> Result<(), JsError> {
+        let _running = Running::enter(self.shared.id);
+        {
+            let mut app = self
+                .runner
+                .app_mut::<WebApp>()
+                .ok_or_else(|| self.stopped())?;
+            app.app
+                .show_solution()
+                .map_err(|e| JsError::new(&e.to_string()))?;
+        }
+        self.shared.request_repaint();
+        Ok(())
+    }
+
+    /// Starts the task again: no attempts, an empty answer, no feedback.
+    #[wasm_bindgen(js_name = resetTask)]
+    pub fn reset_task(&self) -> Result<(), JsError> {
+        let _running = Running::enter(self.shared.id);
+        {
+            let mut app = self
+                .runner
+                .app_mut::<WebApp>()
+                .ok_or_else(|| self.stopped())?;
+            app.app.reset_task();
+        }
+        self.shared.request_repaint();
+        Ok(())
+    }
+
+    /// What the accessibility mirror says beside the matrix, as JSON text
+    /// (see [`crate::mirror_json`]: the caption or lesson text, the tour step,
+    /// the task and its last check).
+    pub fn mirror(&self) -> Result<String, JsError> {
+        let _running = Running::enter(self.shared.id);
+        let app = self
+            .runner
+            .app_mut::<WebApp>()
+            .ok_or_else(|| self.stopped())?;
+        Ok(crate::mirror_json(app.app.options()).to_string())
+    }
+
+    /// Registers the one check dispatcher, called after every check of the
+    /// task (the Check button and [`Widget::check`]) with the result JSON
+    /// text and the state JSON text (`null` removes it).
+    #[wasm_bindgen(js_name = setCheckListener)]
+    pub fn set_check_listener(&self, listener: Option<js_sys::Function>) {
+        if let Ok(mut slot) = self.shared.on_check.try_borrow_mut() {
+            *slot = listener;
+        }
     }
 
     /// The options that reproduce this view exactly, as JSON text (numbers in
@@ -682,6 +809,7 @@ impl Widget {
         // First: dropping the device may report it lost, which is no fault here.
         set_lost_listener(self.shared.id, None);
         self.set_change_listener(None);
+        self.set_check_listener(None);
         self.set_frame_listener(None);
         self.runner.destroy();
         if let Ok(mut ctx) = self.shared.ctx.try_borrow_mut() {

@@ -3,7 +3,19 @@
 // on it, so the API's types are checked as a user sees them. Each line marked
 // as an expected error must be one (tsc fails if it is not).
 
-import { type Mat4LabOptions, type Mat4LabState, type Mat4LabWidget, autoMount, mount, mountFromQuery, ready, version } from "./mat4lab.js";
+import {
+  type Mat4LabCheck,
+  type Mat4LabOptions,
+  type Mat4LabState,
+  type Mat4LabWidget,
+  type MistakeId,
+  type TaskOption,
+  autoMount,
+  mount,
+  mountFromQuery,
+  ready,
+  version,
+} from "./mat4lab.js";
 
 export async function page(element: Element): Promise<void> {
   const w: Mat4LabWidget = await mount(element, { lesson: "axis-angle", axis: [0, 0, 1], angle: "30deg", persist: false });
@@ -20,6 +32,18 @@ export async function page(element: Element): Promise<void> {
   const first: number | undefined = w.firstFrameMs;
   const messages: string[] = w.messages;
   w.reset();
+  // Exercises: a task, check(), on("check"), the solution and a reset.
+  const task: TaskOption = { prompt: "Fill in the last column.", mode: "entries", of: "inverse", blanks: [[0, 3], [1, 3], [2, 3]], reveal: true };
+  w.set({ lesson: "inverse", task, answer: [[null, null, null, -1], [null, null, null, 0], [null, null, null, 0], [null, null, null, null]] });
+  const result: Mat4LabCheck = w.check();
+  const mistake: MistakeId | null = result.mistake;
+  const wrong: [number, number][] = result.wrong;
+  const offCheck: () => void = w.on("check", (r, s) => console.log(r.correct, r.score, r.attempts, r.hints, r.can_reveal, s.progress));
+  offCheck();
+  if (result.can_reveal) w.showSolution();
+  w.resetTask();
+  w.set({ tour: [{ caption: "One", set: { angle: "90deg" } }, { caption: "Two" }], tour_step: 1, seed: 42, report_to: "https://lms.example.edu" });
+  console.log(mistake, wrong);
   await mount("#other", state);
   await mount(element, { lesson: "explore", steps: [{ kind: "inverse", of: { kind: "translate", translation: [0, 1, 0] } }] });
   await mountFromQuery(element, "?lesson=basis", { lazy: true });
@@ -37,8 +61,10 @@ export async function page(element: Element): Promise<void> {
   await mount(element, { lesson: "nope" });
   // @ts-expect-error the loader's keys are not in the state
   const withPersist: Mat4LabState = { lesson: "basis", persist: true };
-  // @ts-expect-error the only event is "change"
+  // @ts-expect-error the events are "change" and "check"
   w.on("input", () => {});
+  // @ts-expect-error a check listener gets a result, not a state
+  w.on("check", (r: Mat4LabState) => console.log(r));
   // @ts-expect-error the widget's internals are not in the API
   w._restart("gpu");
   console.log(withPersist);
