@@ -786,7 +786,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     const started = Date.now();
     await page.goto(BASE + "course.html");
     const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
-    assert.equal(ids.length, 6, "one widget per lesson");
+    assert.equal(ids.length, 7, "one widget per lesson");
     for (const id of ids) await waitForWidget(page, `#${id}`);
     // The iframe starts, like the inline widgets, when it scrolls near the viewport.
     await page.evaluate(() => document.querySelector("iframe").scrollIntoView({ block: "center" }));
@@ -794,7 +794,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await waitForFirstFrames(iframe);
     measurements.course_all_rendered_ms = Date.now() - started;
     const lessons = await page.evaluate((ids) => ids.map((id) => document.getElementById(id).mat4lab.state().lesson), ids);
-    assert.deepEqual(lessons.sort(), ["axis-angle", "basis", "explore", "homogeneous", "inverse", "multiply"]);
+    assert.deepEqual(lessons.sort(), ["axis-angle", "basis", "euler", "explore", "homogeneous", "inverse", "multiply"]);
     for (const id of ids) {
       const img = decodePng(await page.locator(`#${id} canvas`).screenshot());
       const s = pixelStats(img);
@@ -816,7 +816,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     for (const c of failed) assert.equal(new URL(c.url).origin, new URL(BASE).origin, `an aborted request elsewhere: ${c.url}`);
     const completed = downloads.filter((d) => !failed.some((c) => c.request === d.request));
     const wasm = completed.filter((d) => d.main && d.url.endsWith(".wasm"));
-    assert.equal(wasm.length, 1, `one wasm download for the page's six widgets: ${wasm.map((d) => d.url)}`);
+    assert.equal(wasm.length, 1, `one wasm download for the page's seven widgets: ${wasm.map((d) => d.url)}`);
     assert.match(new URL(wasm[0].url).pathname, wasmFile(GPU), `the ${GPU} build: ${wasm[0].url}`);
     // The iframe (embed.html, same origin) takes the page's compiled wasm.
     const allWasm = downloads.filter((d) => d.url.endsWith(".wasm"));
