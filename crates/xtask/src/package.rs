@@ -93,13 +93,13 @@ pub fn package_command(args: &[String]) -> anyhow::Result<ExitCode> {
 pub fn summary(p: &Packaged) -> anyhow::Result<String> {
     let mut s = format!("xtask package: mat4lab {} (bytes)\n", p.version);
     for (name, bytes) in &p.files {
-        s.push_str(&format!("  {name:<40} {bytes:>10}\n"));
+        s.push_str(&format!("  {name:<44} {bytes:>10}\n"));
     }
     for archive in [&p.tgz, &p.zip] {
         let bytes = std::fs::metadata(archive)
             .with_context(|| format!("reading {}", archive.display()))?
             .len();
-        s.push_str(&format!("  {:<40} {bytes:>10}\n", archive.display()));
+        s.push_str(&format!("  {:<44} {bytes:>10}\n", archive.display()));
     }
     Ok(s)
 }
