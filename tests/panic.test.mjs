@@ -191,10 +191,10 @@ describe(`a panic (${GPU})`, () => {
     await page.close();
   });
 
-  it("on the strict-CSP course page: one widget down, the five others restart, on screen or not", TIMEOUT, async () => {
+  it("on the strict-CSP course page: one widget down, the six others restart, on screen or not", TIMEOUT, async () => {
     const { page, log } = await browser.open("course.html");
     const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
-    assert.equal(ids.length, 6, "the course page has six inline widgets");
+    assert.equal(ids.length, 7, "the course page has seven inline widgets");
     for (const id of ids) await waitForWidget(page, `#${id}`);
     const states = await page.evaluate((ids) => ids.map((id) => document.getElementById(id).mat4lab.state()), ids);
     const culprit = "w-axis-angle";
