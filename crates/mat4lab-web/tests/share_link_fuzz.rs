@@ -6,6 +6,8 @@
 //! `MAT4LAB_FUZZ_SEED` set the number of inputs and the seed, as for the core's
 //! targets (`cargo xtask fuzz` raises the count).
 //!
+//! The values include tasks, answers, seeds, tours and origins (issue #33).
+//!
 //! Asserted for every input: no panic; every error names a key and is bounded
 //! in length; the options are valid (a finite result that round-trips); and a
 //! link made by [`share_query`] reads back to the same options, bit for bit.
@@ -93,7 +95,7 @@ fn value(rng: &mut Rng) -> Value {
         "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1",
         "[1,",
     ];
-    match rng.below(8) {
+    match rng.below(13) {
         0 => json!(rng.pick(&texts)),
         1 => json!([rng.next() % 3, 0, 1]),
         2 => json!(f64::from_bits(rng.next())).clone(),
@@ -103,7 +105,19 @@ fn value(rng: &mut Rng) -> Value {
         6 => {
             json!([{"kind": "inverse", "of": {"kind": "matrix", "m": "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 0"}}])
         }
-        _ => json!("x".repeat(rng.below(3000))),
+        7 => json!("x".repeat(rng.below(3000))),
+        // Issue #33: tasks, answers, seeds, tours and origins, good and bad.
+        8 => json!(rng.pick(&[
+            json!({"prompt": "Write M.", "mode": "entries", "blanks": [[0, 3], [1, 3]], "hints": ["h"], "reveal": true}),
+            json!({"prompt": "p", "mode": "entries", "random": {"angle": {"from": "10deg", "to": "80deg", "step": "10deg"}}}),
+            json!({"prompt": "p", "mode": "pose", "target": [{"kind": "axis-angle", "axis": "0 1 0", "angle": "90deg"}]}),
+            json!({"prompt": "p", "mode": "entries", "tolerance": -1}),
+            json!("{\"prompt\": "),
+        ])),
+        9 => json!([[1, null, "pi/2", 0], [null, null, null, null], [0, 0, 1, 0], [0, 0, 0, 1]]),
+        10 => json!(rng.next() >> 11),
+        11 => json!([{"caption": "<b>one</b>", "set": {"angle": "90deg"}}, {"caption": "two"}]),
+        _ => json!(rng.pick(&["https://lms.example.edu", "*", "javascript:alert(1)", "http://127.0.0.1:8096"])),
     }
 }
 
