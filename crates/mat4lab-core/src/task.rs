@@ -203,6 +203,56 @@ pub(crate) fn plain_text(key: &str, what: &str, value: &Value) -> Result<String,
     Ok(s.clone())
 }
 
+/// "`what` must be `expected`, got …": the one message of a wrong field.
+fn must(key: &str, what: &str, expected: &str, got: &Value) -> OptionError {
+    err(
+        key,
+        format!("{what} must be {expected}, got {}", describe(got)),
+    )
+}
+
+/// `value` as an object with only the `fields` named (`what` and `example`
+/// for the message).
+fn object_of<'a>(
+    key: &str,
+    what: &str,
+    example: &str,
+    fields: &[&str],
+    value: &'a Value,
+) -> Result<&'a Map<String, Value>, OptionError> {
+    let Value::Object(map) = value else {
+        return Err(err(
+            key,
+            format!(
+                "expected {what}, an object such as {example}, got {}",
+                describe(value)
+            ),
+        ));
+    };
+    if let Some(name) = map.keys().find(|n| !fields.contains(&n.as_str())) {
+        return Err(err(
+            key,
+            format!(
+                "unknown field \"{}\"; {what} has {}",
+                short(name, 40),
+                fields.join(", ")
+            ),
+        ));
+    }
+    Ok(map)
+}
+
+/// The field `name` of `map`, which must be there.
+fn required<'a>(
+    key: &str,
+    map: &'a Map<String, Value>,
+    name: &str,
+    hint: &str,
+) -> Result<&'a Value, OptionError> {
+    map.get(name)
+        .ok_or_else(|| err(key, format!("it needs a \"{name}\" {hint}")))
+}
+
 /// The fields a task may have.
 const TASK_FIELDS: &[&str] = &[
     "prompt",
@@ -242,147 +292,78 @@ impl Task {
     /// are checked against the lesson by [`Task::validate`].
     pub fn from_json(key: &str, value: &Value) -> Result<Self, OptionError> {
         let value = json_of(key, value, "task (an object)")?;
-        let Value::Object(map) = &value else {
-            return Err(err(
-                key,
-                format!(
-                    "expected an object such as {{\"prompt\": \"…\", \"mode\": \"entries\"}}, got {}",
-                    describe(&value)
-                ),
-            ));
+        let map = object_of(
+            key,
+            "a task",
+            "{\"prompt\": \"…\", \"mode\": \"entries\"}",
+            TASK_FIELDS,
+            &value,
+        )?;
+        let prompt = plain_text(
+            key,
+            "the prompt",
+            required(key, map, "prompt", "(text for the student)")?,
+        )?;
+        let mode = match required(key, map, "mode", "(\"pose\" or \"entries\")")?.as_str() {
+            Some("pose") => TaskMode::Pose,
+            Some("entries") => TaskMode::Entries,
+            _ => return Err(err(key, "unknown mode; expected \"pose\" or \"entries\"")),
         };
-        for name in map.keys() {
-            if !TASK_FIELDS.contains(&name.as_str()) {
-                return Err(err(
-                    key,
-                    format!(
-                        "unknown field \"{}\"; a task's fields are {}",
-                        short(name, 40),
-                        TASK_FIELDS.join(", ")
-                    ),
-                ));
+        let pose = mode == TaskMode::Pose;
+        // Fields of the other mode are refused, so a misplaced one is not silent.
+        let only = |name: &str, for_pose: bool| -> Result<(), OptionError> {
+            if map.contains_key(name) && pose != for_pose {
+                return Err(err(key, format!("a {} task has no \"{name}\"", mode.id())));
             }
-        }
-        let prompt = match map.get("prompt") {
-            Some(v) => plain_text(key, "the prompt", v)?,
-            None => return Err(err(key, "a task needs a \"prompt\" (text for the student)")),
+            Ok(())
         };
-        let mode = match map.get("mode") {
-            Some(Value::String(m)) if m == "pose" => TaskMode::Pose,
-            Some(Value::String(m)) if m == "entries" => TaskMode::Entries,
-            Some(other) => {
-                return Err(err(
-                    key,
-                    format!(
-                        "unknown mode {}; expected \"pose\" or \"entries\"",
-                        describe(other)
-                    ),
-                ));
-            }
-            None => return Err(err(key, "a task needs a \"mode\": \"pose\" or \"entries\"")),
-        };
-        let target = match (mode, map.get("target")) {
-            (TaskMode::Pose, Some(t)) => crate::options::steps::json_steps("target", t)
+        only("target", true)?;
+        only("of", false)?;
+        only("blanks", false)?;
+        let target = match map.get("target") {
+            Some(t) => crate::options::steps::json_steps("target", t)
                 .map_err(|e| err(key, format!("target: {}", e.message)))?,
-            (TaskMode::Pose, None) => {
+            None if pose => {
                 return Err(err(
                     key,
                     "a pose task needs a \"target\": a list of steps, such as \
                      [{\"kind\": \"axis-angle\", \"axis\": \"0 0 1\", \"angle\": \"90deg\"}]",
                 ));
             }
-            (TaskMode::Entries, Some(_)) => {
-                return Err(err(
-                    key,
-                    "an entries task has no \"target\": its answer is the lesson's part named by \"of\"",
-                ));
-            }
-            (TaskMode::Entries, None) => Vec::new(),
+            None => Vec::new(),
         };
-        if mode == TaskMode::Pose && target.is_empty() {
+        if pose && target.is_empty() {
             return Err(err(key, "target: expected at least one step"));
         }
-        let of = match (mode, map.get("of")) {
-            (_, None) => None,
-            (TaskMode::Entries, Some(Value::String(s))) => Some(short(s, 40)),
-            (TaskMode::Entries, Some(other)) => {
-                return Err(err(
-                    key,
-                    format!("\"of\" must name a part, got {}", describe(other)),
-                ));
-            }
-            (TaskMode::Pose, Some(_)) => {
-                return Err(err(
-                    key,
-                    "a pose task has no \"of\": the answer is the lesson's result",
-                ));
-            }
+        let of = match map.get("of") {
+            None => None,
+            Some(Value::String(s)) => Some(short(s, 40)),
+            Some(other) => return Err(must(key, "\"of\"", "the name of a part", other)),
         };
         let blanks = match map.get("blanks") {
             None => Vec::new(),
             Some(b) => blanks_of(key, b)?,
         };
-        if mode == TaskMode::Pose && !blanks.is_empty() {
-            return Err(err(
-                key,
-                "a pose task has no \"blanks\": the whole result is checked",
-            ));
-        }
         let tolerance = match map.get("tolerance") {
             None => DEFAULT_TOLERANCE,
-            Some(Value::Number(n)) => match n.as_f64() {
-                Some(t) if t.is_finite() && t > 0.0 => t,
-                _ => {
-                    return Err(err(
-                        key,
-                        format!("tolerance must be a positive number, got {n}"),
-                    ));
-                }
-            },
-            Some(other) => {
-                return Err(err(
-                    key,
-                    format!(
-                        "tolerance must be a positive number, got {}",
-                        describe(other)
-                    ),
-                ));
-            }
+            Some(v) => v
+                .as_f64()
+                .filter(|t| t.is_finite() && *t > 0.0)
+                .ok_or_else(|| must(key, "tolerance", "a positive number", v))?,
         };
         let hints = match map.get("hints") {
             None => Vec::new(),
-            Some(Value::Array(items)) => {
-                if items.len() > MAX_HINTS {
-                    return Err(err(
-                        key,
-                        format!(
-                            "{} hints given; at most {MAX_HINTS} are allowed",
-                            items.len()
-                        ),
-                    ));
-                }
-                items
-                    .iter()
-                    .enumerate()
-                    .map(|(k, h)| plain_text(key, &format!("hint {}", k + 1), h))
-                    .collect::<Result<_, _>>()?
-            }
-            Some(other) => {
-                return Err(err(
-                    key,
-                    format!("hints must be a list of texts, got {}", describe(other)),
-                ));
-            }
+            Some(Value::Array(items)) if items.len() <= MAX_HINTS => items
+                .iter()
+                .map(|h| plain_text(key, "a hint", h))
+                .collect::<Result<_, _>>()?,
+            Some(other) => return Err(must(key, "hints", "a list of texts (at most 12)", other)),
         };
         let reveal = match map.get("reveal") {
             None => false,
-            Some(Value::Bool(b)) => *b,
-            Some(other) => {
-                return Err(err(
-                    key,
-                    format!("reveal must be true or false, got {}", describe(other)),
-                ));
-            }
+            Some(v) => v
+                .as_bool()
+                .ok_or_else(|| must(key, "reveal", "true or false", v))?,
         };
         let random = match map.get("random") {
             None => Vec::new(),
@@ -562,47 +543,24 @@ impl Task {
 
 /// `blanks`: a list of `[row, column]`, 0-based, each at most 3.
 fn blanks_of(key: &str, value: &Value) -> Result<Vec<(usize, usize)>, OptionError> {
-    let Value::Array(items) = value else {
-        return Err(err(
-            key,
-            format!(
-                "blanks must be a list of [row, column] pairs, got {}",
-                describe(value)
-            ),
-        ));
+    let expected = "a list of at most 16 [row, column] pairs, each 0 to 3";
+    let items = match value {
+        Value::Array(items) if items.len() <= 16 => items,
+        other => return Err(must(key, "blanks", expected, other)),
     };
-    if items.len() > 16 {
-        return Err(err(
-            key,
-            format!(
-                "{} blanks given; a 4 × 4 matrix has 16 entries",
-                items.len()
-            ),
-        ));
-    }
     let mut out = Vec::new();
-    for (k, item) in items.iter().enumerate() {
-        let pair = match item {
-            Value::Array(p) if p.len() == 2 => p,
-            other => {
-                return Err(err(
-                    key,
-                    format!(
-                        "blank {} must be [row, column], got {}",
-                        k + 1,
-                        describe(other)
-                    ),
-                ));
-            }
-        };
+    for item in items {
         let index = |v: &Value| v.as_u64().filter(|i| *i < 4).map(|i| i as usize);
-        let (Some(i), Some(j)) = (index(&pair[0]), index(&pair[1])) else {
-            return Err(err(
+        let pair = match item.as_array().map(Vec::as_slice) {
+            Some([i, j]) => (index(i), index(j)),
+            _ => (None, None),
+        };
+        let (Some(i), Some(j)) = pair else {
+            return Err(must(
                 key,
-                format!(
-                    "blank {} is out of range: rows and columns are 0, 1, 2 or 3",
-                    k + 1
-                ),
+                "a blank (out of range or not [row, column])",
+                expected,
+                item,
             ));
         };
         if !out.contains(&(i, j)) {
@@ -614,38 +572,29 @@ fn blanks_of(key: &str, value: &Value) -> Result<Vec<(usize, usize)>, OptionErro
 
 /// `random`: an object of key → `{from, to, step}` or a list of choices.
 fn random_of(key: &str, value: &Value) -> Result<Vec<(String, Draw)>, OptionError> {
-    let Value::Object(map) = value else {
-        return Err(err(
-            key,
-            format!(
-                "random must be an object of option keys, such as {{\"angle\": {{\"from\": \"10deg\", \"to\": \"80deg\", \"step\": \"10deg\"}}}}, got {}",
-                describe(value)
-            ),
-        ));
+    let map = match value {
+        Value::Object(map) if map.len() <= MAX_RANDOM_KEYS => map,
+        other => {
+            return Err(must(
+                key,
+                "random",
+                "an object of at most 16 option keys, such as {\"angle\": {\"from\": \"10deg\", \"to\": \"80deg\", \"step\": \"10deg\"}}",
+                other,
+            ));
+        }
     };
-    if map.len() > MAX_RANDOM_KEYS {
-        return Err(err(
-            key,
-            format!("random: at most {MAX_RANDOM_KEYS} keys may be drawn"),
-        ));
-    }
     let mut out = Vec::new();
     for (name, spec) in map {
         let at = |m: String| err(key, format!("random: \"{}\": {m}", short(name, 40)));
         let draw = match spec {
-            Value::Array(values) => {
-                if values.is_empty() {
-                    return Err(at("the list of choices is empty".into()));
-                }
-                if values.len() > MAX_CHOICES {
-                    return Err(at(format!("at most {MAX_CHOICES} choices are allowed")));
-                }
-                Draw::Choices(values.clone())
+            Value::Array(values) if values.is_empty() => {
+                return Err(at("the list of choices is empty".into()));
             }
+            Value::Array(values) if values.len() <= MAX_CHOICES => Draw::Choices(values.clone()),
             Value::Object(range) => range_of(range).map_err(at)?,
             other => {
                 return Err(at(format!(
-                    "expected {{\"from\": …, \"to\": …, \"step\": …}} or a list of choices, got {}",
+                    "expected {{\"from\": …, \"to\": …, \"step\": …}} or a list of at most 100 choices, got {}",
                     describe(other)
                 )));
             }
@@ -1104,36 +1053,18 @@ pub fn target_pose(task: &Task) -> Option<DMat4> {
 /// text (`"1/2"`, `"-sqrt(2)/2"`) or `null` for an unfilled blank; rows may
 /// be shorter (a 3 × 3 or 3 × 1 part), the rest is unfilled.
 pub fn answer_from_json(key: &str, value: &Value) -> Result<Answer, OptionError> {
+    let expected = "at most 4 rows of at most 4 entries (numbers, or null where unfilled)";
     let value = json_of(key, value, "answer (4 rows of 4 entries)")?;
-    let Value::Array(rows) = &value else {
-        return Err(err(
-            key,
-            format!(
-                "expected 4 rows of 4 entries (numbers or null), got {}",
-                describe(&value)
-            ),
-        ));
+    let rows = match &value {
+        Value::Array(rows) if rows.len() <= 4 => rows,
+        other => return Err(must(key, "the answer", expected, other)),
     };
-    if rows.len() > 4 {
-        return Err(err(
-            key,
-            format!("expected at most 4 rows, got {}", rows.len()),
-        ));
-    }
     let mut out: Answer = [[None; 4]; 4];
     for (i, row) in rows.iter().enumerate() {
-        let Value::Array(items) = row else {
-            return Err(err(
-                key,
-                format!("row {i}: expected a list of entries, got {}", describe(row)),
-            ));
+        let items = match row {
+            Value::Array(items) if items.len() <= 4 => items,
+            other => return Err(must(key, "a row of the answer", expected, other)),
         };
-        if items.len() > 4 {
-            return Err(err(
-                key,
-                format!("row {i}: expected at most 4 entries, got {}", items.len()),
-            ));
-        }
         for (j, item) in items.iter().enumerate() {
             out[i][j] = match item {
                 Value::Null => None,
@@ -1156,58 +1087,32 @@ pub fn answer_to_json(answer: &Answer) -> Value {
 /// Reads the `progress` option (`{attempts, wrong, solved, revealed}`).
 pub fn progress_from_json(key: &str, value: &Value) -> Result<Progress, OptionError> {
     let value = json_of(key, value, "progress (an object)")?;
-    let Value::Object(map) = &value else {
-        return Err(err(
-            key,
-            format!(
-                "expected {{\"attempts\": n, \"wrong\": n, \"solved\": b, \"revealed\": b}}, got {}",
-                describe(&value)
-            ),
-        ));
+    let map = object_of(
+        key,
+        "progress",
+        "{\"attempts\": 1, \"wrong\": 1, \"solved\": false, \"revealed\": false}",
+        &["attempts", "wrong", "solved", "revealed"],
+        &value,
+    )?;
+    let count = |name: &str| -> Result<u32, OptionError> {
+        map.get(name).map_or(Ok(0), |v| {
+            v.as_u64()
+                .and_then(|n| u32::try_from(n).ok())
+                .ok_or_else(|| must(key, name, "a whole number ≥ 0", v))
+        })
     };
-    let mut p = Progress::default();
-    for (name, v) in map {
-        match name.as_str() {
-            "attempts" | "wrong" => {
-                let n = v
-                    .as_u64()
-                    .and_then(|n| u32::try_from(n).ok())
-                    .ok_or_else(|| {
-                        err(
-                            key,
-                            format!("{name} must be a whole number ≥ 0, got {}", describe(v)),
-                        )
-                    })?;
-                if name == "attempts" {
-                    p.attempts = n;
-                } else {
-                    p.wrong = n;
-                }
-            }
-            "solved" | "revealed" => {
-                let b = v.as_bool().ok_or_else(|| {
-                    err(
-                        key,
-                        format!("{name} must be true or false, got {}", describe(v)),
-                    )
-                })?;
-                if name == "solved" {
-                    p.solved = b;
-                } else {
-                    p.revealed = b;
-                }
-            }
-            other => {
-                return Err(err(
-                    key,
-                    format!(
-                        "unknown field \"{}\"; progress has attempts, wrong, solved, revealed",
-                        short(other, 40)
-                    ),
-                ));
-            }
-        }
-    }
+    let flag = |name: &str| -> Result<bool, OptionError> {
+        map.get(name).map_or(Ok(false), |v| {
+            v.as_bool()
+                .ok_or_else(|| must(key, name, "true or false", v))
+        })
+    };
+    let p = Progress {
+        attempts: count("attempts")?,
+        wrong: count("wrong")?,
+        solved: flag("solved")?,
+        revealed: flag("revealed")?,
+    };
     if p.wrong > p.attempts {
         return Err(err(key, "wrong cannot be more than attempts"));
     }
@@ -1244,55 +1149,31 @@ pub fn seed_from_json(key: &str, value: &Value) -> Result<u64, OptionError> {
 /// Reads the `report_to` option: an origin, `scheme://host[:port]` with an
 /// http or https scheme and nothing after it (a single `/` is dropped).
 pub fn origin_from_json(key: &str, value: &Value) -> Result<String, OptionError> {
-    let expected = "an origin such as https://lms.example.edu (http or https, a host and an \
-                    optional port; no path, query or *)";
-    let Value::String(s) = value else {
-        return Err(err(
-            key,
-            format!("expected {expected}, got {}", describe(value)),
-        ));
-    };
-    let text = s.trim();
-    let bad = |why: &str| {
-        err(
-            key,
-            format!(
-                "\"{}\" is not an origin ({why}); expected {expected}",
-                short(text, 40)
-            ),
-        )
-    };
+    let text = value.as_str().map(str::trim).unwrap_or_default();
     let rest = text
         .strip_prefix("https://")
         .or_else(|| text.strip_prefix("http://"))
-        .ok_or_else(|| bad("it must start with https:// or http://"))?;
+        .unwrap_or_default();
     let host_port = rest.strip_suffix('/').unwrap_or(rest);
-    if host_port.is_empty() {
-        return Err(bad("it has no host"));
-    }
-    if host_port
-        .chars()
-        .any(|c| matches!(c, '/' | '?' | '#' | '@' | '*' | ' ' | '\\'))
-    {
-        return Err(bad("it has a path, query, user or wildcard"));
-    }
-    let (host, port) = match host_port.rsplit_once(':') {
-        Some((h, _)) if !h.ends_with(']') && h.contains(':') => (host_port, None),
-        Some((h, p)) => (h, Some(p)),
-        None => (host_port, None),
+    // host or [v6], then an optional :port of digits.
+    let (host, port) = match host_port.rfind(':') {
+        Some(i) if !host_port[i..].contains(']') => (&host_port[..i], Some(&host_port[i + 1..])),
+        _ => (host_port, None),
     };
-    if let Some(p) = port
-        && (p.is_empty() || p.parse::<u16>().is_err())
-    {
-        return Err(bad("its port is not a number from 0 to 65535"));
-    }
-    let host_ok = (host.starts_with('[') && host.ends_with(']'))
+    let host_ok = (host.starts_with('[') && host.ends_with(']') && host.len() > 2)
         || (!host.is_empty()
             && host
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '.' || c == '-'));
-    if !host_ok || text.chars().count() > 300 {
-        return Err(bad("its host is not a host name"));
+                .bytes()
+                .all(|c| c.is_ascii_alphanumeric() || c == b'.' || c == b'-'));
+    let port_ok = port.is_none_or(|p| p.parse::<u16>().is_ok());
+    if !host_ok || !port_ok || text.len() > 300 {
+        return Err(must(
+            key,
+            "report_to",
+            "an origin such as https://lms.example.edu (http or https, a host, an optional \
+             port; no path, query or *); this is not an origin",
+            value,
+        ));
     }
     let scheme_len = text.len() - rest.len();
     Ok(format!("{}{}", &text[..scheme_len], host_port).to_ascii_lowercase())
@@ -1309,65 +1190,47 @@ pub fn tour_from_json(
     base: &Options,
 ) -> Result<Vec<TourStep>, OptionError> {
     let value = json_of(key, value, "tour (a list of steps)")?;
-    let Value::Array(items) = &value else {
-        return Err(err(
-            key,
-            format!(
-                "expected a list of steps such as [{{\"caption\": \"…\", \"set\": {{\"angle\": \"90deg\"}}}}], got {}",
-                describe(&value)
-            ),
-        ));
+    let items = match &value {
+        Value::Array(items) if items.len() <= MAX_TOUR_STEPS => items,
+        other => {
+            return Err(must(
+                key,
+                "a tour",
+                "a list of at most 40 steps such as [{\"caption\": \"…\", \"set\": {\"angle\": \"90deg\"}}]",
+                other,
+            ));
+        }
     };
-    if items.len() > MAX_TOUR_STEPS {
-        return Err(err(
-            key,
-            format!(
-                "{} steps given; at most {MAX_TOUR_STEPS} are allowed",
-                items.len()
-            ),
-        ));
-    }
     let n = items.len();
     let mut out = Vec::new();
     for (k, item) in items.iter().enumerate() {
-        let at = |m: String| err(key, format!("step {} of {n}: {m}", k + 1));
-        let Value::Object(map) = item else {
-            return Err(at(format!(
-                "expected {{\"caption\": …, \"set\": {{…}}}}, got {}",
-                describe(item)
-            )));
-        };
-        for name in map.keys() {
-            if name != "caption" && name != "set" {
-                return Err(at(format!(
-                    "unknown field \"{}\"; a step has caption and set",
-                    short(name, 40)
-                )));
-            }
-        }
-        let caption = match map.get("caption") {
-            Some(c) => plain_text(key, "the caption", c).map_err(|e| at(e.message))?,
-            None => return Err(at("a step needs a \"caption\"".into())),
-        };
+        let at = |e: OptionError| err(key, format!("step {} of {n}: {}", k + 1, e.message));
+        let map = object_of(
+            key,
+            "a step",
+            "{\"caption\": …, \"set\": {…}}",
+            &["caption", "set"],
+            item,
+        )
+        .map_err(at)?;
+        let caption = required(key, map, "caption", "(text)")
+            .and_then(|c| plain_text(key, "the caption", c))
+            .map_err(at)?;
         let set = match map.get("set") {
             None => Map::new(),
             Some(Value::Object(s)) => s.clone(),
-            Some(other) => {
-                return Err(at(format!(
-                    "\"set\" must be an object of options, got {}",
-                    describe(other)
-                )));
-            }
+            Some(other) => return Err(at(must(key, "\"set\"", "an object of options", other))),
         };
-        for name in set.keys() {
-            if NOT_IN_TOUR.contains(&name.as_str()) {
-                return Err(at(format!("\"{name}\" cannot be set by a tour step")));
-            }
+        if let Some(name) = set.keys().find(|n| NOT_IN_TOUR.contains(&n.as_str())) {
+            return Err(at(err(
+                key,
+                format!("\"{name}\" cannot be set by a tour step"),
+            )));
         }
         let mut probe = base.clone();
         probe
             .set_all(set.iter().map(|(k, v)| (k.as_str(), v)))
-            .map_err(|e| at(e.to_string()))?;
+            .map_err(|e| at(err(key, e.to_string())))?;
         out.push(TourStep { caption, set });
     }
     Ok(out)

@@ -550,7 +550,7 @@ fn bad_tasks_tours_and_origins_name_their_key_and_change_nothing() {
             "needs \"step\"",
         ),
         ("task", json!("{\"prompt\": "), "JSON"),
-        ("task", json!(3), "expected an object"),
+        ("task", json!(3), "an object such as"),
         ("answer", json!([[1, 2]]), "entries mode"),
         ("seed", json!(-1), "whole number"),
         ("seed", json!(1.5), "whole number"),
