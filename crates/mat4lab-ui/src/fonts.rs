@@ -4,31 +4,50 @@
 //! must be in them: `tests/fonts.rs` checks what every
 //! lesson and menu draws and every string of the UI and core sources.
 //!
-//! - Sans, the UI's face: Latin-1, all of Greek, the superscripts and
-//!   subscripts, all arrows, the math operators a lesson or a student might
-//!   write (∂ ∆ ∇ ∈ ∏ ∑ − ∓ ∘ ∙ √ ∝ ∞ ∠ ∧ ∨ ∩ ∪ ∫ ≈ ≠ ≡ ≤ ≥ ⊂ ⊕ ⊗ ⊥ ⋅ ⋯ and
-//!   their neighbours), the common punctuation, and the UI's symbols.
-//! - Mono, the matrices' and formulas' face: ASCII, Latin-1's symbols, × ÷,
-//!   the Greek letters, superscripts and subscripts, the main arrows and the
+//! - Sans, the UI's face: Latin-1, the Greek letters (and ϑ ϕ ϖ ϵ), ᵀ, the
+//!   superscripts and subscripts (and ᵢ ⱼ), the arrows ← ↑ → ↓ ↔ ↕ ↦ ⇐ ⇑ ⇒ ⇓ ⇔ ⇕,
+//!   the math operators a lesson or a student might write (∀ ∂ ∃ ∅ ∆ ∇ ∈ ∉ ∏ ∑
+//!   − ∓ ∗ ∘ ∙ √ ∝ ∞ ∠ ∥ ∧ ∨ ∩ ∪ ∫ ∼ ≃ ≅ ≈ ≠ ≡ ≤ ≥ ⊂ ⊃ ⊆ ⊇ ⊕ ⊗ ⊤ ⊥ ⋅ ⋮ ⋯ ⋰ ⋱),
+//!   the common punctuation (dashes, ‖, quotes, • … ′ ″, spaces), and the UI's
+//!   symbols (▲ ▶ ▼ ▾ ◀ ⚠ ✔ ✕ ✘ ❚ ⟲).
+//! - Mono, the matrices' and formulas' face: ASCII, ° ± ² ³ µ · ¹ × ÷, the
+//!   Greek letters, ᵀ, superscripts and subscripts, the same arrows, and the
 //!   operators of formulas. A character it lacks is drawn from Sans (the
 //!   monospace family falls back to it), so nothing goes missing; the test
 //!   checks that the monospace text of the lessons is in Mono itself, so
 //!   their columns line up.
 //!
 //! Both are trimmed to what a lesson or a student writes, since every glyph
-//! is in every page's download.
+//! is in every page's download (a student types digits, `+ - * / ^ ( )`, and
+//! the parser's π τ ° √ ² − × · ÷). Beyond the glyphs they keep only what
+//! egui reads: the layout features of Sans are its kerning and its f-ligatures
+//! (ff fi fl ffi ffl; without them "different" and "first" are laid out a
+//! little wider), Mono none (monospace has no kerning); no MATH or gasp table
+//! (egui lays out no math and does not hint); in the name table only the
+//! copyright notice (ID 0) and the family and style (IDs 1, 2), the license
+//! text being in fonts/LICENSE-DejaVu.txt and the third-party notices; and no
+//! bidi-mirrored partners (∌ ∽ ≌ …) of the characters, egui lays out no
+//! right-to-left text.
 //!
-//! Made from Debian's fonts-dejavu-core 2.37 with fonttools, `--no-hinting
-//! --desubroutinize` and these `--unicodes` (license: fonts/LICENSE-DejaVu.txt):
-//! - `pyftsubset DejaVuSans.ttf --unicodes=U+0020-007E,U+00A0-00FF,U+0370-03FF,
-//!   U+1D2C-1D6A,U+2002-200B,U+2010-2027,U+2030-203A,U+2044,U+205F,U+2070-209F,
-//!   U+2190-21FF,U+2200-2222,U+2227-222B,U+2236-2237,U+223C,U+2243,U+2245,U+2248,
-//!   U+2260-2265,U+226A-226B,U+2282-2287,U+2295-2299,U+22A4-22A5,U+22C4-22C6,
-//!   U+22EE-22F1,U+25B2-25C0,U+26A0,U+2713-2718,U+275A,U+27F2-27F3,U+FFFD`
-//! - `pyftsubset DejaVuSansMono.ttf --unicodes=U+0020-007E,U+00A0-00BF,U+00D7,
-//!   U+00F7,U+0391-03A9,U+03B1-03C9,U+03D1,U+03D5-03D6,U+1D2C-1D6A,U+2013-2014,
-//!   U+2022,U+2026,U+2032-2033,U+2070-209F,U+2190-2199,U+21A6,U+21D0-21D5,
-//!   U+2212-2219,U+221A,U+221E,U+2248,U+2260-2265,U+22C5,U+22EF,U+FFFD`
+//! Made from Debian's fonts-dejavu-core 2.37 with fonttools 4.69
+//! (license: fonts/LICENSE-DejaVu.txt):
+//! - `pyftsubset DejaVuSans.ttf --no-hinting --desubroutinize
+//!   --layout-features=kern,liga --drop-tables+=MATH,gasp --name-IDs=0,1,2
+//!   --no-bidi-closure --unicodes=U+0020-007E,U+00A0-00FF,U+0391-03A1,
+//!   U+03A3-03A9,U+03B1-03C9,U+03D1,U+03D5-03D6,U+03F5,U+1D40,U+1D62,U+2002-200B,
+//!   U+2010-2014,U+2016,U+2018-2019,U+201C-201D,U+2022,U+2026,U+2032-2033,U+205F,
+//!   U+2070-2071,U+2074-208E,U+2090-209C,U+2190-2195,U+21A6,U+21D0-21D5,U+2200,
+//!   U+2202-2203,U+2205-2209,U+220F,U+2211-2213,U+2217-221A,U+221D-221E,U+2220,
+//!   U+2225,U+2227-222B,U+223C,U+2243,U+2245,U+2248,U+2260-2265,U+2282-2283,
+//!   U+2286-2287,U+2295,U+2297,U+22A4-22A5,U+22C5,U+22EE-22F1,U+25B2,U+25B6,
+//!   U+25BC,U+25BE,U+25C0,U+26A0,U+2714-2715,U+2718,U+275A,U+27F2,U+2C7C,U+FFFD`
+//! - `pyftsubset DejaVuSansMono.ttf --no-hinting --desubroutinize
+//!   --drop-tables+=gasp,GSUB,GPOS,GDEF --name-IDs=0,1,2 --no-bidi-closure
+//!   --unicodes=U+0020-007E,U+00A0,U+00B0-00B3,U+00B5,U+00B7,U+00B9,U+00D7,
+//!   U+00F7,U+0391-03A1,U+03A3-03A9,U+03B1-03C9,U+03D1,U+03D5-03D6,U+03F5,U+1D40,
+//!   U+1D62,U+2013-2014,U+2022,U+2026,U+2032-2033,U+2070-2071,U+2074-208E,
+//!   U+2090-209C,U+2190-2195,U+21A6,U+21D0-21D5,U+2212-2213,U+2218-221A,U+221E,
+//!   U+2248,U+2260-2265,U+22C5,U+22EF,U+2C7C,U+FFFD`
 
 use std::sync::Arc;
 
