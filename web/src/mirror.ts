@@ -28,6 +28,8 @@ export interface MirrorText {
   caption: boolean;
   tour: { step: number; steps: number } | null;
   task: MirrorTask | null;
+  /** An open entries task: the matrix and checks are not shown (they would give the answer away). */
+  results_hidden?: boolean;
 }
 
 /** The task, as the mirror shows it. */
@@ -156,7 +158,14 @@ export function renderMirror(box: HTMLElement, { lesson, rows, checks, text, sha
     }
     parts.push(section);
   }
-  if (rows) {
+  if (text.results_hidden) {
+    // An open entries task: the result would give the answer away (as in the canvas).
+    const p = document.createElement("p");
+    p.className = "mat4lab-mirror-hidden";
+    p.textContent = "The result matrix and the checks are hidden until the task is solved.";
+    parts.push(p);
+  }
+  if (rows && !text.results_hidden) {
     const table = document.createElement("table");
     table.className = "mat4lab-mirror-matrix";
     const caption = document.createElement("caption");
@@ -190,7 +199,7 @@ export function renderMirror(box: HTMLElement, { lesson, rows, checks, text, sha
     table.append(caption, thead, tbody);
     parts.push(table);
   }
-  if (checks.length > 0) {
+  if (checks.length > 0 && !text.results_hidden) {
     const list = document.createElement("ul");
     list.className = "mat4lab-mirror-checks";
     for (const [name, value] of checks) {

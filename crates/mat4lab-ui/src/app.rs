@@ -650,7 +650,7 @@ impl Mat4LabApp {
 
     fn controls_ui(&mut self, ui: &mut Ui) {
         let mut panels = self.options.panels.clone();
-        if crate::task_ui::hides_results(&self.options) {
+        if self.options.hides_results() {
             // The lesson's matrices and checks would give the answer away.
             panels.retain(|p| !matches!(p, Panel::Matrix | Panel::Checks));
         }

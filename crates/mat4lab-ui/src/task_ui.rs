@@ -170,12 +170,6 @@ impl TaskPanel {
     }
 }
 
-/// Whether the lesson's results are hidden: an entries task is open and
-/// neither solved nor its solution shown (the results would give it away).
-pub fn hides_results(options: &Options) -> bool {
-    options.inputs_locked() && !options.progress.solved && !options.progress.revealed
-}
-
 /// The lesson's inputs of an entries task, as text: "Given: Angle α = 90°, …".
 fn given_ui(ui: &mut Ui, options: &Options) {
     use mat4lab_core::options::ValueKind;

@@ -221,7 +221,9 @@ pub fn mirror_checks(options: &Options) -> Vec<(String, f64)> {
 /// tour step's or author's caption in place of the lesson's "What to look
 /// at", and `caption`: whether it is the author's), `tour` (`{step, steps}`
 /// or `null`) and `task` (`null`, or `{prompt, mode, part, attempts, solved,
-/// message, hints}`: `message` is the last check's, `null` before one).
+/// message, hints}`: `message` is the last check's, `null` before one), and
+/// `results_hidden` (an open entries task: the matrix and checks are not
+/// shown, as in the canvas).
 /// Plain text throughout: the loader writes it as `textContent`.
 pub fn mirror_json(options: &Options) -> Value {
     let caption = options.caption_text();
@@ -240,7 +242,13 @@ pub fn mirror_json(options: &Options) -> Value {
             "hints": check.map(|c| c.hints.clone()).unwrap_or_default(),
         })
     });
-    serde_json::json!({ "text": text, "caption": caption.is_some(), "tour": tour, "task": task })
+    serde_json::json!({
+        "text": text,
+        "caption": caption.is_some(),
+        "tour": tour,
+        "task": task,
+        "results_hidden": options.hides_results(),
+    })
 }
 
 /// A task seed from a uniform random number in [0, 1) (`Math.random()`): a
@@ -416,6 +424,11 @@ mod tests {
         assert!(bad.is_empty(), "{bad:?}");
         let m = mirror_json(&o);
         assert_eq!(m["text"], json!("<b>Look at column 3</b>"));
+        assert_eq!(
+            m["results_hidden"],
+            json!(true),
+            "an open entries task hides the result"
+        );
         assert_eq!(m["caption"], json!(true));
         assert_eq!(m["task"]["prompt"], json!("Compute M N."));
         assert_eq!(m["task"]["mode"], json!("entries"));
@@ -429,6 +442,7 @@ mod tests {
         // Without a caption, the lesson's own text; without a task, none.
         let (plain, _) = options_from_value(&json!({ "lesson": "inverse" }));
         let m = mirror_json(&plain);
+        assert_eq!(m["results_hidden"], json!(false));
         assert_eq!(m["caption"], json!(false));
         assert_eq!(
             m["text"],

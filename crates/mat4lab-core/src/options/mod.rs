@@ -81,6 +81,11 @@ fn apply_rank(key: &str) -> u8 {
     }
 }
 
+/// Sorts pairs by [`apply_rank`], keeping the given order within a rank.
+fn sort_by_rank(pairs: &mut [(&str, &Value)]) {
+    pairs.sort_by_key(|(k, _)| apply_rank(k));
+}
+
 /// Shortens text for an error message, so a huge pasted value cannot flood the UI.
 pub fn short(text: &str, max_chars: usize) -> String {
     if text.chars().count() <= max_chars {
@@ -269,8 +274,14 @@ impl Options {
         &mut self,
         pairs: impl IntoIterator<Item = (&'a str, &'a Value)>,
     ) -> Result<(), OptionError> {
-        let mut pairs: Vec<(&str, &Value)> = pairs.into_iter().collect();
-        pairs.sort_by_key(|(k, _)| apply_rank(k));
+        // One body for every caller's iterator: generic, it was a copy
+        // (with its own sort) per call site in the wasm.
+        self.set_pairs(pairs.into_iter().collect())
+    }
+
+    /// [`Options::set_all`] on collected pairs.
+    fn set_pairs(&mut self, mut pairs: Vec<(&str, &Value)>) -> Result<(), OptionError> {
+        sort_by_rank(&mut pairs);
         let mut next = self.clone();
         for (key, value) in &pairs {
             next.set_alone(key, value)?;
@@ -405,6 +416,14 @@ impl Options {
             .is_some_and(|t| t.mode == crate::task::TaskMode::Entries)
     }
 
+    /// Whether the lesson's results are hidden from the student: an entries
+    /// task is open and neither solved nor its solution shown (the matrices
+    /// and checks would give the answer away). The UI and the accessible
+    /// mirror both hide them then.
+    pub fn hides_results(&self) -> bool {
+        self.inputs_locked() && !self.progress.solved && !self.progress.revealed
+    }
+
     /// The seed a task draws with (0 when none is set).
     pub fn seed_or_default(&self) -> u64 {
         self.seed.unwrap_or(0)
@@ -525,8 +544,12 @@ impl Options {
     pub fn lenient<'a>(
         pairs: impl IntoIterator<Item = (&'a str, &'a Value)>,
     ) -> (Self, Vec<OptionError>) {
-        let mut pairs: Vec<(&str, &Value)> = pairs.into_iter().collect();
-        pairs.sort_by_key(|(k, _)| apply_rank(k));
+        Self::lenient_pairs(pairs.into_iter().collect())
+    }
+
+    /// [`Options::lenient`] on collected pairs (one body for every caller).
+    fn lenient_pairs(mut pairs: Vec<(&str, &Value)>) -> (Self, Vec<OptionError>) {
+        sort_by_rank(&mut pairs);
         let mut options = Self::default();
         let mut errors = Vec::new();
         let mut basis_pairs = Vec::new();
