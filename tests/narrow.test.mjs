@@ -33,7 +33,7 @@ async function keep(name, png) {
  * above and below the fraction `split` of its height.
  */
 function modelPixels(img, split) {
-  const part = () => ({ n: 0, x0: 1, x1: 0, y0: 1, y1: 0 });
+  const part = () => ({ n: 0, x0: 1, x1: 0, y0: 1, y1: 0, sy: 0 });
   const top = part(), bottom = part();
   for (let y = 0; y < img.height; y++) {
     for (let x = 0; x < img.width; x++) {
@@ -42,12 +42,14 @@ function modelPixels(img, split) {
       if (!(r > 150 && g > 90 && r - b > 90)) continue;
       const p = y < split * img.height ? top : bottom;
       p.n++;
+      p.sy += y / img.height;
       p.x0 = Math.min(p.x0, x / img.width);
       p.x1 = Math.max(p.x1, x / img.width);
       p.y0 = Math.min(p.y0, y / img.height);
       p.y1 = Math.max(p.y1, y / img.height);
     }
   }
+  for (const p of [top, bottom]) p.cy = p.n > 0 ? p.sy / p.n : 0;
   top.fraction = top.n / (img.width * img.height * split);
   bottom.fraction = bottom.n / (img.width * img.height * (1 - split));
   return { top, bottom };
@@ -162,6 +164,56 @@ describe(`narrow layouts on ${GPU}`, () => {
     });
     assert.equal(authored, 420, "an author-given height");
     assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+  it("on the phone, after a tap: two fingers pinch the model larger and slide it, one finger orbits (CDP touch)", TIMEOUT, async () => {
+    const { page, log } = await browser.open("embed.html?lesson=axis-angle&animate=false&persist=false");
+    await waitForFirstFrames(page);
+    const cdp = await page.context().newCDPSession(page);
+    const canvas = page.locator("#mat4lab canvas.mat4lab-canvas");
+    const box = await canvas.boundingBox();
+    // The 3D view is the top part of the narrow layout.
+    const [cx, cy] = [box.x + box.width * 0.5, box.y + box.height * 0.27];
+    const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 400)))));
+    const model = async (name) => {
+      await settle();
+      const png = await canvas.screenshot();
+      await keep(`touch-${name}`, png);
+      return modelPixels(decodePng(png), 0.5).top;
+    };
+    const touches = async (type, points) => {
+      await cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+      await page.waitForTimeout(30);
+    };
+    // A tap gives the widget the focus (before it, touches scroll the page).
+    await touches("touchStart", [[cx, cy]]);
+    await touches("touchEnd", []);
+    await page.waitForFunction(() => document.getElementById("mat4lab").contains(document.activeElement), null, { timeout: 5_000 });
+    const start = await model("start");
+    // Pinch out: two fingers from 40 px apart to 60 px apart (the model stays inside the view).
+    await touches("touchStart", [[cx - 20, cy], [cx + 20, cy]]);
+    for (let k = 1; k <= 10; k++) await touches("touchMove", [[cx - 20 - k, cy], [cx + 20 + k, cy]]);
+    await touches("touchEnd", []);
+    const pinched = await model("pinched");
+    assert.ok(pinched.n > start.n * 1.3, `a pinch out makes the model larger: ${start.n} → ${pinched.n} pixels`);
+    // Two fingers slide down together: the model moves down, keeping its size.
+    await touches("touchStart", [[cx - 40, cy - 40], [cx + 40, cy - 40]]);
+    for (let k = 1; k <= 8; k++) await touches("touchMove", [[cx - 40, cy - 40 + 6 * k], [cx + 40, cy - 40 + 6 * k]]);
+    await touches("touchEnd", []);
+    const slid = await model("slid");
+    const mid = (p) => p.cy;
+    assert.ok(mid(slid) > mid(pinched) + 0.02, `a two-finger slide moves the model down: ${mid(pinched)} → ${mid(slid)}`);
+    assert.ok(Math.abs(slid.n - pinched.n) < pinched.n * 0.25, `a slide keeps the size: ${pinched.n} → ${slid.n}`);
+    // One finger across: an orbit turns the model (its outline changes), the page stays.
+    await touches("touchStart", [[cx - 60, cy]]);
+    for (let k = 1; k <= 10; k++) await touches("touchMove", [[cx - 60 + 12 * k, cy]]);
+    await touches("touchEnd", []);
+    const orbited = await model("orbited");
+    const changed = Math.abs(orbited.x0 - slid.x0) + Math.abs(orbited.x1 - slid.x1) + Math.abs(orbited.n - slid.n) / slid.n;
+    assert.ok(changed > 0.05, `one finger orbits: ${JSON.stringify({ slid, orbited })}`);
+    assert.equal(await page.evaluate(() => window.scrollY), 0, "the page did not scroll");
+    const passive = /Unable to preventDefault inside passive event listener/;
+    assert.deepEqual(log.errors.filter((e) => !passive.test(e)), [], "console errors");
     await page.close();
   });
 });
