@@ -119,6 +119,13 @@ pub fn test() -> anyhow::Result<ExitCode> {
         }
         cmd(&mut c)
     });
+    // Issue #31: the Windows desktop build (mingw-w64, the light
+    // windows-smoke profile: about 4.5 min clean), zipped as dist-desktop
+    // zips it, run under wine with --help and a bad argument.
+    run(
+        "desktop for Windows (mingw-w64, wine)",
+        &mut crate::dist_desktop::windows_smoke_step,
+    );
     let mut sizes = Vec::new();
     let built = run("cargo xtask build", &mut || {
         sizes = crate::build::build()?;
