@@ -364,8 +364,14 @@ pub fn smoke_zip(zip: &Path, scratch: &Path) -> anyhow::Result<String> {
     let help = wine(&prefix, scratch, &exe_arg, &["--help"])?;
     if help.code != Some(0) || !help.stdout.contains("USAGE:") || !help.stdout.contains("--lesson")
     {
+        // 53: wine's loader gave up (an import it lacks), before main.
+        let hint = if help.code == Some(53) {
+            " (wine could not load it: WINEDEBUG=err+module names the missing DLL)"
+        } else {
+            ""
+        };
         bail!(
-            "`{EXE} --help` under wine exited {:?}; stdout: {:?}; stderr: {:?}",
+            "`{EXE} --help` under wine exited {:?}{hint}; stdout: {:?}; stderr: {:?}",
             help.code,
             first_chars(&help.stdout),
             first_chars(&help.stderr)
