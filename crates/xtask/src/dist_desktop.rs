@@ -471,7 +471,12 @@ fn pe_facts(exe: &Path) -> anyhow::Result<(String, Vec<String>)> {
     if !out.status.success() {
         bail!("x86_64-w64-mingw32-objdump -p {} failed", exe.display());
     }
-    let text = String::from_utf8_lossy(&out.stdout);
+    pe_summary(&String::from_utf8_lossy(&out.stdout))
+}
+
+/// The subsystem and the DLLs (once each, sorted) of `objdump -p`'s text; an
+/// error naming mingw-w64's runtime DLLs when it imports any.
+fn pe_summary(text: &str) -> anyhow::Result<(String, Vec<String>)> {
     let subsystem = text
         .lines()
         .find_map(|l| l.trim().strip_prefix("Subsystem"))
@@ -606,4 +611,39 @@ fn ensure_package((name, probe): (&str, &str)) -> anyhow::Result<()> {
         bail!("installed {name}, but {probe} is still missing");
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const OBJDUMP: &str = "MajorSubsystemVersion\t5\nSubsystem\t\t00000003\t(Windows CUI)\n\
+        \tDLL Name: kernel32.dll\n\tDLL Name: USER32.dll\n\tDLL Name: KERNEL32.dll\n\
+        \tDLL Name: bcryptprimitives.dll\n";
+
+    #[test]
+    fn the_pe_summary_names_the_subsystem_and_each_dll_once() -> anyhow::Result<()> {
+        let (subsystem, dlls) = pe_summary(OBJDUMP)?;
+        assert_eq!(subsystem, "Windows CUI");
+        assert_eq!(dlls, ["bcryptprimitives.dll", "kernel32.dll", "USER32.dll"]);
+        Ok(())
+    }
+
+    #[test]
+    fn a_mingw_runtime_dll_is_an_error_naming_it() {
+        let text = format!("{OBJDUMP}\tDLL Name: libwinpthread-1.dll\n");
+        let Err(e) = pe_summary(&text) else {
+            panic!("libwinpthread-1.dll was accepted");
+        };
+        assert!(format!("{e}").contains("libwinpthread-1.dll"), "{e}");
+    }
+
+    #[test]
+    fn the_smoke_profile_is_a_dev_profile_of_its_own() {
+        assert!(SMOKE_PROFILE[0].ends_with("inherits=\"dev\""));
+        for setting in SMOKE_PROFILE {
+            assert!(setting.starts_with("profile.windows-smoke."), "{setting}");
+        }
+        assert_eq!(WindowsProfile::Smoke.name(), WindowsProfile::Smoke.dir());
+    }
 }
