@@ -36,15 +36,16 @@ const WEBGPU_ARGS = [
 /**
  * Launches Chromium with a fresh profile; `close()` also deletes the profile.
  * `contextOptions` (Playwright's, such as a phone's `viewport`, `isMobile`,
- * `hasTouch`) override the desktop defaults.
+ * `hasTouch`) override the desktop defaults; its `args` are added to the
+ * Chromium flags (such as `--max-active-webgl-contexts=4`).
  */
-export async function launch(gpu = GPU, contextOptions = {}) {
+export async function launch(gpu = GPU, { args = [], ...contextOptions } = {}) {
   const profile = await mkdtemp(join(tmpdir(), "mat4lab-chromium-"));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
     // The brief's exact headless mode is passed in args, so Playwright adds none of its own.
     headless: false,
-    args: [...COMMON_ARGS, ...(gpu === "webgpu" ? WEBGPU_ARGS : [])],
+    args: [...COMMON_ARGS, ...(gpu === "webgpu" ? WEBGPU_ARGS : []), ...args],
     viewport: { width: 1200, height: 900 },
     ...contextOptions,
   });

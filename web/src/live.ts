@@ -1,12 +1,16 @@
 // The page's live widgets (across wasm instances), as the page-wide parts of
 // the loader see them, and the WebGL context budget.
 //
-// WebGL2 contexts: Chromium lets a page hold 16 at once and loses the oldest
-// when a 17th is made. Restarting a widget whose context was lost that way
-// would take the context of another (which would restart, and so on), so a
-// widget that loses its context while the page holds more than the limit is
-// paused instead: it keeps its state and answers the API, draws nothing, and
-// starts again on a click, or when it is on screen and a context is free.
+// WebGL2 contexts: a browser keeps only so many at once (Chromium 16 on a
+// desktop, 8 on Android, `--max-active-webgl-contexts`) and loses the oldest
+// when one more is made. Restarting a widget whose context was lost that way
+// would take the context of another (which would restart, and so on). So the
+// loader watches the contexts made on its canvases (watchContexts()): one the
+// browser drops for a new one teaches it the page's limit, and its widget is
+// paused: it keeps its state and answers the API, draws nothing, and starts
+// again on a click, or when it is on screen and a context is free or held by a
+// widget off screen. Past the limit, a widget that takes a context first pauses
+// another itself: off-screen ones first, then the least recently used.
 
 import { compiled } from "./build";
 import { withoutFocusGrab } from "./guards";
@@ -15,8 +19,12 @@ import { withoutFocusGrab } from "./guards";
 export interface LiveWidget {
   /** Whether this widget holds a WebGL context (for the page's count). */
   readonly _holdsGl: boolean;
-  /** Whether this widget is paused (see GL_CONTEXT_LIMIT) and on screen. */
+  /** Whether this widget is paused (see glLimit) and on screen. */
   readonly _pausedOnScreen: boolean;
+  /** Which live WebGL2 widget to pause first (the lowest), or -1 for one that cannot be paused. */
+  readonly _rank: number;
+  /** Pauses the widget, giving its WebGL context back. */
+  _pause(): void;
   /** Restarts a paused widget. */
   _resume(): void;
   /** Starts the widget again with its last state: `reason` is "gpu" or "panic". */
@@ -34,7 +42,56 @@ export interface LiveWidget {
 /** Live widgets, across instances (visibility, theme and drag events wake them). */
 export const live = new Set<LiveWidget>();
 
-export const GL_CONTEXT_LIMIT = 16;
+/** The page's WebGL context limit, learned from the browser's first eviction (none known before). */
+export let glLimit = Infinity;
+/** A rank (see _rank) above that of every widget off screen. */
+export const ON_SCREEN_RANK = 2 ** 50;
+/** The WebGL contexts made on the widgets' canvases, live or not yet seen lost. */
+const contexts = new Map<HTMLCanvasElement, WebGL2RenderingContext>();
+/** Canvases that have made their WebGL context. */
+const made = new WeakSet<HTMLCanvasElement>();
+/** Canvases whose context the browser dropped to make a new one (the page's limit). */
+export const evicted = new WeakSet<HTMLCanvasElement>();
+
+/** The widgets' live WebGL contexts (forgets the lost ones). */
+function liveContexts(): number {
+  for (const [c, x] of contexts) if (x.isContextLost()) contexts.delete(c);
+  return contexts.size;
+}
+
+/** Pauses the first live WebGL2 widget by rank (only off screen with `offScreen`): whether there was one. */
+function pauseOne(offScreen: boolean): boolean {
+  let best: LiveWidget | undefined;
+  for (const w of live) if (w._rank >= 0 && (!offScreen || w._rank < ON_SCREEN_RANK) && (!best || w._rank < best._rank)) best = w;
+  best?._pause();
+  return !!best;
+}
+
+/**
+ * Watches the WebGL context made on `canvas` (a widget's): at the page's limit
+ * another widget is paused first; a context the browser drops meanwhile (it
+ * does so as the new one is made) is noted in `evicted`, and sets glLimit.
+ */
+export function watchContexts(canvas: HTMLCanvasElement): void {
+  const get = canvas.getContext.bind(canvas) as (type: string, options?: unknown) => RenderingContext | null;
+  canvas.getContext = ((type: string, options?: unknown) => {
+    if (!type.startsWith("webgl") || made.has(canvas)) return get(type, options);
+    made.add(canvas);
+    while (liveContexts() >= glLimit && pauseOne(false));
+    const gl = get(type, options) as WebGL2RenderingContext | null;
+    let dropped = false;
+    for (const [c, x] of contexts) {
+      if (x.isContextLost()) {
+        evicted.add(c);
+        dropped = true;
+      }
+    }
+    if (gl) contexts.set(canvas, gl);
+    if (dropped) glLimit = liveContexts();
+    return gl;
+  }) as typeof canvas.getContext;
+}
+
 /** Widgets being started (or restarted) on WebGL2 now: each is about to hold a context. */
 let glStarting = 0;
 
@@ -45,11 +102,12 @@ export function glContextsHeld(): number {
   return n;
 }
 
-/** Restarts paused widgets that are on screen while contexts are free. */
+/** Restarts paused widgets that are on screen while a context is free, or held by a widget off screen. */
 export function resumePaused(): void {
   for (const w of live) {
-    if (glContextsHeld() >= GL_CONTEXT_LIMIT) return;
-    if (w._pausedOnScreen) w._resume();
+    if (!w._pausedOnScreen) continue;
+    if (glContextsHeld() >= glLimit && !pauseOne(true)) return;
+    w._resume();
   }
 }
 

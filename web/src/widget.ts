@@ -18,7 +18,7 @@ import type { Mat4LabOptions } from "./generated";
 import { InputGuards } from "./guards";
 import { type Instance, type RustWidget, loadWasm } from "./instance";
 import { visibility } from "./lazy";
-import { GL_CONTEXT_LIMIT, type LiveWidget, countedStart, glContextsHeld, live, resumePaused } from "./live";
+import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, resumePaused } from "./live";
 import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror } from "./mirror";
 import { type CoreOptions, lessonTitle } from "./options";
 import { storageGet, storageSet } from "./storage";
@@ -44,6 +44,8 @@ export interface WidgetStart {
 const contrastQueries: MediaQueryList[] =
   typeof matchMedia === "function" ? [matchMedia("(prefers-contrast: more)"), matchMedia("(forced-colors: active)")] : [];
 const prefersContrast = (): boolean => contrastQueries.some((q) => q.matches);
+/** Whether the console was told that widgets are paused past the WebGL context limit (once a page). */
+let pauseWarned = false;
 
 export class Widget implements Mat4LabWidget, LiveWidget {
   readonly element: Element;
@@ -83,8 +85,13 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   /** Why the widget is down for good (its panic message), or null. */
   #down: string | null = null;
   #destroyed = false;
-  #onInput = (): void => this.#frames.release();
-  /** Paused after losing its WebGL context to the browser's limit (see GL_CONTEXT_LIMIT). */
+  /** performance.now() of the last input on the widget, or of its start (which to pause first, see live.ts). */
+  #used = 0;
+  #onInput = (): void => {
+    this.#used = performance.now();
+    this.#frames.release();
+  };
+  /** Paused after losing its WebGL context to the browser's limit (see glLimit). */
   #paused = false;
   #onContrastChange = (): void => {
     if (!this.#alive()) return;
@@ -94,8 +101,8 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   };
   #onContextLost = (): void => {
     if (!this.#alive() || this.#restarting || this.#paused) return;
-    // This widget counts too: more than the limit means the browser dropped the oldest.
-    if (glContextsHeld() > GL_CONTEXT_LIMIT) this.#pause();
+    // Dropped by the browser for a new context (or, counting this one, more than the limit): pause.
+    if (evicted.has(this.#canvas) || glContextsHeld() > glLimit) this._pause();
     else this.#lost("its WebGL2 context was lost");
   };
   #onPausedClick = (): void => this._resume();
@@ -118,7 +125,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     );
     this.#guards.attach();
     if (typeof ResizeObserver === "function") {
-      this.#resize = new ResizeObserver(() => this.#onInput());
+      this.#resize = new ResizeObserver(() => this.#frames.release());
       this.#resize.observe(element);
     }
     visibility?.observe(element);
@@ -135,6 +142,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#id = w.id();
     this.#canvas = canvas;
     this.#backend = w.backend();
+    this.#used = performance.now();
     instance.widgets.set(this.#id, this);
     live.add(this);
     w.setChangeListener((stateJson) => {
@@ -246,7 +254,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#requestsBefore += this.#frames.requests;
     this.#frames.requests = 0;
     // Give the WebGL context back now rather than at garbage collection: a page
-    // gets only about 16 live WebGL contexts. (Rust destroy() destroys a WebGPU device.)
+    // keeps only so many live WebGL contexts (see live.ts). (Rust destroy() destroys a WebGPU device.)
     if (this.#backend === "webgl2") canvas.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
     // A context is free now: a paused widget on screen may have it (not while this one restarts).
     if (heldGl && !this.#restarting) queueMicrotask(resumePaused);
@@ -261,9 +269,10 @@ export class Widget implements Mat4LabWidget, LiveWidget {
 
   /**
    * Starts the widget again in the same element with its last state, on the
-   * current instance (a fresh one after a panic): `reason` is "gpu" or "panic".
+   * current instance (a fresh one after a panic): `reason` is "gpu", "panic",
+   * or "resume" (a paused widget: no notice).
    */
-  async _restart(reason: "gpu" | "panic"): Promise<void> {
+  async _restart(reason: "gpu" | "panic" | "resume"): Promise<void> {
     if (this.#restarting || this.#destroyed || this.#down) return;
     this.#restarting = true;
     this.#paused = false;
@@ -278,25 +287,29 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     const hadFocus = this.element.contains(document.activeElement);
     this.#detach();
     try {
-      let w: RustWidget;
-      let inst: Instance;
-      let canvas: HTMLCanvasElement;
-      do {
-        canvas = newCanvas(this.element);
-        inst = await loadWasm();
-        inst.starting.add(this.element);
-        try {
-          const options: unknown = this.#stateJson === null ? (this.#author.options ?? {}) : JSON.parse(this.#stateJson);
-          const glue = inst.glue;
-          const c = canvas;
-          // A widget that had the focus before the restart may take it again.
-          w = await countedStart(() => glue.start(c, options), this.element, hadFocus);
-        } finally {
-          inst.starting.delete(this.element);
-        }
-        // The instance panicked meanwhile (in another widget): once more, on a fresh one.
-        if (inst.dead) canvas.remove();
-      } while (inst.dead);
+      // Counted as holding a context from here (see glContextsHeld()); a
+      // widget that had the focus before the restart may take it again.
+      const [w, inst, canvas] = await countedStart(
+        async () => {
+          for (;;) {
+            const canvas = newCanvas(this.element);
+            const inst = await loadWasm();
+            inst.starting.add(this.element);
+            let w: RustWidget;
+            try {
+              const options: unknown = this.#stateJson === null ? (this.#author.options ?? {}) : JSON.parse(this.#stateJson);
+              w = await inst.glue.start(canvas, options);
+            } finally {
+              inst.starting.delete(this.element);
+            }
+            if (!inst.dead) return [w, inst, canvas] as const;
+            // The instance panicked meanwhile (in another widget): once more, on a fresh one.
+            canvas.remove();
+          }
+        },
+        this.element,
+        hadFocus,
+      );
       if (this.#destroyed) {
         w.destroy();
         w.free();
@@ -305,6 +318,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       this.#restarts++;
       this.#attach(w, inst, canvas);
       this.#refresh();
+      if (reason === "resume") return;
       showNotice(
         this.element,
         reason === "gpu"
@@ -328,19 +342,33 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     return this.#backend === "webgl2" && this.#w !== null && !this.#paused;
   }
 
-  /** Whether this widget is paused (see GL_CONTEXT_LIMIT) and on screen. */
+  /** Whether this widget is paused (see glLimit) and on screen. */
   get _pausedOnScreen(): boolean {
     return this.#paused && this.#frames.onScreen;
   }
 
-  /** Lost its WebGL context to the page's limit: keep the widget (state, API), stop drawing. */
-  #pause(): void {
+  /** Which live WebGL2 widget to pause first (the lowest: off screen, then the least recently used), or -1. */
+  get _rank(): number {
+    return this._holdsGl && this.#alive() && !this.#restarting ? (this.#frames.onScreen ? ON_SCREEN_RANK : 0) + this.#used : -1;
+  }
+
+  /**
+   * Past the page's WebGL context limit (its context lost to it, or given back
+   * for another widget's): keep the widget (state, API), stop drawing.
+   */
+  _pause(): void {
+    if (!this.#alive() || this.#paused) return;
     this.#paused = true;
     this.#w!.setVisible(false);
-    console.warn(
-      `Mat4 Lab: a widget lost its WebGL2 context: this page has more widgets than the ${GL_CONTEXT_LIMIT} ` +
-        "WebGL contexts a browser keeps at once; it is paused, with its state, until it is clicked",
-    );
+    const gl = this.#canvas.getContext("webgl2");
+    if (gl && !gl.isContextLost()) gl.getExtension("WEBGL_lose_context")?.loseContext();
+    if (!pauseWarned) {
+      pauseWarned = true;
+      console.warn(
+        `Mat4 Lab: this page has more widgets than the ${glLimit} WebGL contexts this browser keeps at once; ` +
+          "the ones past it are paused, with their state, until clicked or scrolled to",
+      );
+    }
     const shown = box("mat4lab-paused", "status", {
       position: "absolute",
       inset: "0",
@@ -365,7 +393,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     if (!this.#paused) return;
     this.#paused = false;
     this.element.querySelector(":scope > .mat4lab-paused")?.remove();
-    void this._restart("gpu");
+    void this._restart("resume");
   }
 
   /** This widget's code panicked: show the message, call nothing in its instance. */
@@ -441,10 +469,10 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#frames.onScreen = onScreen;
     // Off screen, its frames are held: the other widgets need not wait.
     if (!onScreen) this.#firstFrameDone();
-    if (this.#paused) {
-      if (onScreen) resumePaused();
-      return;
-    }
+    // A paused widget on screen may take the context of one that left it (after
+    // the observer's other reports).
+    if (changed) queueMicrotask(resumePaused);
+    if (this.#paused) return;
     // A widget starts as on screen, so the observer's first report of one that
     // is changes nothing: waking it would cost two more UI passes and paints
     // (egui runs one more after each request) while the page's other widgets start.
