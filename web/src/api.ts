@@ -28,9 +28,11 @@ export interface Mat4LabFrameStats {
   restarting: boolean;
   /**
    * WebGL2 only: whether the widget is paused because the page has more widgets
-   * than the 16 WebGL contexts a browser keeps at once (it lost its context to
-   * a newer one). It keeps its state and answers the API; a click on it, or a
-   * free context while it is on screen, starts it again.
+   * than the WebGL contexts the browser keeps at once (16 on a desktop, 8 on
+   * Android; the loader learns the limit from the first context the browser
+   * drops). It keeps its state and answers the API; a click on it starts it
+   * again (pausing the least recently used widget), and so does coming on
+   * screen while a context is free or held by a widget off screen.
    */
   paused: boolean;
 }
