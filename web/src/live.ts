@@ -59,6 +59,12 @@ function liveContexts(): number {
   return contexts.size;
 }
 
+/** Gives the WebGL2 context of `canvas` back now (not at garbage collection), unless it is lost already. */
+export function loseContext(canvas: HTMLCanvasElement): void {
+  const gl = canvas.getContext("webgl2");
+  if (gl && !gl.isContextLost()) gl.getExtension("WEBGL_lose_context")?.loseContext();
+}
+
 /** Pauses the first live WebGL2 widget by rank (only off screen with `offScreen`): whether there was one. */
 function pauseOne(offScreen: boolean): boolean {
   let best: LiveWidget | undefined;

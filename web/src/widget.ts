@@ -18,7 +18,7 @@ import type { Mat4LabOptions } from "./generated";
 import { InputGuards } from "./guards";
 import { type Instance, type RustWidget, loadWasm } from "./instance";
 import { visibility } from "./lazy";
-import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, resumePaused } from "./live";
+import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, loseContext, resumePaused } from "./live";
 import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror } from "./mirror";
 import { type CoreOptions, lessonTitle } from "./options";
 import { storageGet, storageSet } from "./storage";
@@ -255,7 +255,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#frames.requests = 0;
     // Give the WebGL context back now rather than at garbage collection: a page
     // keeps only so many live WebGL contexts (see live.ts). (Rust destroy() destroys a WebGPU device.)
-    if (this.#backend === "webgl2") canvas.getContext("webgl2")?.getExtension("WEBGL_lose_context")?.loseContext();
+    if (this.#backend === "webgl2") loseContext(canvas);
     // A context is free now: a paused widget on screen may have it (not while this one restarts).
     if (heldGl && !this.#restarting) queueMicrotask(resumePaused);
   }
@@ -359,9 +359,9 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   _pause(): void {
     if (!this.#alive() || this.#paused) return;
     this.#paused = true;
-    this.#w!.setVisible(false);
-    const gl = this.#canvas.getContext("webgl2");
-    if (gl && !gl.isContextLost()) gl.getExtension("WEBGL_lose_context")?.loseContext();
+    loseContext(this.#canvas);
+    // Not now: this may run inside another widget's start (its new context, see live.ts).
+    queueMicrotask(() => this.#paused && this.#alive() && this.#w!.setVisible(false));
     if (!pauseWarned) {
       pauseWarned = true;
       console.warn(
