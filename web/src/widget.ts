@@ -21,6 +21,7 @@ import { visibility } from "./lazy";
 import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, loseContext, resumePaused } from "./live";
 import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror } from "./mirror";
 import { type CoreOptions, lessonTitle } from "./options";
+import { PrintView } from "./print";
 import { storageGet, storageSet } from "./storage";
 
 /** The options the author gave a widget: mount()'s (core) options, or a query string. */
@@ -66,6 +67,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   #storageKey: string | null;
   #messages: string[];
   #mirror: HTMLElement;
+  #print: PrintView;
   #canvas!: HTMLCanvasElement;
   /** eframe's hidden text input (focused while a field is edited), or null. */
   #agent: HTMLInputElement | null = null;
@@ -118,6 +120,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#messages = w.messages();
     this.#mirror = createMirror(element);
     this.#announcer = createAnnouncer(element);
+    this.#print = new PrintView(this.#mirror, () => this.#canvas, () => this._wake());
     this.#guards = new InputGuards(
       element,
       { canvas: () => this.#canvas, mirror: () => this.#mirror, agent: () => this.#agent },
@@ -183,6 +186,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     w.setFrameListener((wantsMore) => {
       this.#frameCount++;
       this.#frames.framePainted(wantsMore);
+      this.#print.painted(wantsMore);
       this.#firstFrameDone();
       if (!this.#placeholderGone) this.#removePlaceholder();
     });
@@ -621,6 +625,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#checkListeners.clear();
     for (const q of contrastQueries) q.removeEventListener("change", this.#onContrastChange);
     this.#guards.detach();
+    this.#print.drop();
     this.#resize?.disconnect();
     visibility?.unobserve(this.element);
     this.#detach();

@@ -1,0 +1,125 @@
+// Print (issue #34, item 7): web/course.html under print media. Each widget
+// prints its accessibility mirror (lesson title, the result matrix as a table,
+// the checks) and an image of its last frame in place of the canvas (which
+// printed as an empty box), and no widget is cut across two pages. Chromium's
+// page.pdf() fires `beforeprint`; the print media query changes under
+// emulateMedia. Writes tests/output/print-<gpu>.png (the page as printed, one
+// long sheet) and print-<gpu>.pdf.
+
+import { describe, it } from "node:test";
+import assert from "node:assert/strict";
+import { mkdir, writeFile } from "node:fs/promises";
+import { join } from "node:path";
+import { browserForTests, waitForWidget, decodePng, pixelStats, GPU, OUTPUT } from "./lib.mjs";
+
+const TIMEOUT = { timeout: 300_000 };
+// A4 with 1 cm margins, in CSS px (96 per inch): the printable width and height.
+const MM = 96 / 25.4;
+const PAGE = { width: Math.floor(190 * MM), height: Math.floor(277 * MM) };
+
+const browser = browserForTests();
+
+const countPrints = () => {
+  window.__beforeprint = 0;
+  addEventListener("beforeprint", () => window.__beforeprint++);
+};
+
+describe(`Print of the course page in Chromium (${GPU})`, () => {
+  it("each widget prints its title, matrix table, checks and an image of its view, none cut across pages", TIMEOUT, async () => {
+    const { page, log } = await browser.open("course.html", { init: countPrints });
+    // The printable width, so that the layout measured below is the printed one.
+    await page.setViewportSize({ width: PAGE.width, height: 900 });
+    const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
+    assert.equal(ids.length, 7, "the course page's inline widgets");
+    for (const id of ids) await waitForWidget(page, `#${id}`);
+
+    await page.emulateMedia({ media: "print" });
+    // Every widget has its image (taken after a frame, before the print asked).
+    await page.waitForFunction((ids) => ids.every((id) => document.querySelector(`#${id} > canvas.mat4lab-print-view`)?.width > 0), ids, { timeout: 60_000 });
+
+    const printed = await page.evaluate((ids) => {
+      const visible = (el) => {
+        const s = getComputedStyle(el);
+        const r = el.getBoundingClientRect();
+        return s.display !== "none" && s.visibility !== "hidden" && s.clip !== "rect(0px, 0px, 0px, 0px)" && r.width > 20 && r.height > 5;
+      };
+      return ids.map((id) => {
+        const el = document.getElementById(id);
+        const mirror = el.querySelector(":scope > .mat4lab-mirror");
+        const img = el.querySelector(":scope > canvas.mat4lab-print-view");
+        const r = el.getBoundingClientRect();
+        return {
+          id,
+          lesson: el.mat4lab.state().lesson,
+          matrix: el.mat4lab.matrix(),
+          heading: mirror.querySelector("p").textContent,
+          headingVisible: visible(mirror.querySelector("p")),
+          mirrorVisible: visible(mirror),
+          hidden: !!mirror.querySelector(".mat4lab-mirror-hidden") && visible(mirror.querySelector(".mat4lab-mirror-hidden")),
+          cells: [...mirror.querySelectorAll("table.mat4lab-mirror-matrix tbody td")].map((td) => Number(td.textContent)),
+          tableVisible: !!mirror.querySelector("table") && visible(mirror.querySelector("table")),
+          checks: [...mirror.querySelectorAll(".mat4lab-mirror-checks li")].map((li) => li.textContent),
+          checksVisible: !!mirror.querySelector(".mat4lab-mirror-checks") && visible(mirror.querySelector(".mat4lab-mirror-checks")),
+          canvasDisplay: getComputedStyle(el.querySelector("canvas.mat4lab-canvas")).display,
+          imgVisible: visible(img),
+          imgSize: [img.width, img.height],
+          breakInside: getComputedStyle(el).breakInside,
+          top: r.top + scrollY,
+          bottom: r.bottom + scrollY,
+        };
+      });
+    }, ids);
+
+    for (const w of printed) {
+      assert.match(w.heading, /^Lesson: .+\.$/, `#${w.id}: the lesson title`);
+      assert.ok(w.mirrorVisible && w.headingVisible, `#${w.id}: the mirror prints`);
+      assert.equal(w.canvasDisplay, "none", `#${w.id}: the canvas is hidden`);
+      if (w.hidden) {
+        // An open entries task: the result would give the answer away, on paper as on screen.
+        assert.deepEqual([w.cells.length, w.checks.length], [0, 0], `#${w.id}: an open task's result stays hidden`);
+      } else {
+        assert.ok(w.tableVisible, `#${w.id}: the matrix table prints`);
+        const expected = w.matrix.flat();
+        assert.equal(w.cells.length, 16, `#${w.id}: 16 entries`);
+        w.cells.forEach((x, k) => assert.ok(Math.abs(x - expected[k]) <= 1e-5 * Math.max(1, Math.abs(expected[k])), `#${w.id}: M_${(k / 4) | 0}${k % 4} = ${x}, matrix() says ${expected[k]}`));
+        assert.ok(w.checks.length > 0 && w.checksVisible, `#${w.id}: the checks print (${w.checks})`);
+        for (const c of w.checks) assert.match(c, /^det.* = -?\d|: residual /, `#${w.id}: a check`);
+      }
+      assert.equal(w.breakInside, "avoid", `#${w.id}: break-inside`);
+      // Both backends give an image: the canvas is copied right after a frame is painted.
+      assert.ok(w.imgVisible, `#${w.id}: the image of the view prints (${w.imgSize})`);
+      const s = pixelStats(decodePng(await page.locator(`#${w.id} > canvas.mat4lab-print-view`).screenshot()));
+      assert.ok(s.std > 8 && s.colours > 64, `#${w.id}: the printed view looks blank: luma std ${s.std.toFixed(1)}, ${s.colours} colours`);
+    }
+
+    assert.deepEqual(printed.filter((w) => w.hidden).map((w) => w.id), ["w-multiply", "w-inverse", "w-axis-angle"], "the widgets with an open entries task");
+
+    // The layout, paginated as print does (A4, the width above): no widget is
+    // taller than a page, and none starts on one page and ends on the next
+    // once the widgets before it moved to new pages (break-inside: avoid).
+    let shift = 0;
+    for (const w of printed) {
+      const height = w.bottom - w.top;
+      assert.ok(height <= PAGE.height, `#${w.id} is ${height} px tall, a page ${PAGE.height}`);
+      const top = w.top + shift;
+      const split = Math.floor(top / PAGE.height) !== Math.floor((top + height - 1) / PAGE.height);
+      if (split) shift += PAGE.height - (top % PAGE.height);
+    }
+
+    await mkdir(OUTPUT, { recursive: true });
+    await writeFile(join(OUTPUT, `print-${GPU}.png`), await page.screenshot({ fullPage: true }));
+    const before = await page.evaluate(() => window.__beforeprint);
+    const pdf = await page.pdf({ format: "A4", margin: { top: "1cm", bottom: "1cm", left: "1cm", right: "1cm" } });
+    await writeFile(join(OUTPUT, `print-${GPU}.pdf`), pdf);
+    assert.equal(await page.evaluate(() => window.__beforeprint), before + 1, "page.pdf() fires beforeprint");
+    const pages = (pdf.toString("latin1").match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+    const docHeight = await page.evaluate(() => document.documentElement.scrollHeight);
+    const atLeast = Math.ceil((docHeight + shift) / PAGE.height);
+    assert.ok(pages >= atLeast - 1 && pages <= atLeast + 1, `PDF pages ${pages}, the paginated layout needs ${atLeast}`);
+    // After the print: the images stay (hidden on screen), the widget draws again.
+    await page.emulateMedia({ media: "screen" });
+    assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector(".mat4lab-print-view")).display), "none");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+});
