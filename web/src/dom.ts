@@ -3,7 +3,6 @@
 // option strings only ever reach textContent.
 
 import { download, megabytes } from "./download";
-import { watchContexts } from "./live";
 
 /** How long a notice ("Graphics were reset…") stays (ms). */
 export const NOTICE_MS = 10_000;
@@ -190,7 +189,6 @@ export function newCanvas(element: Element): HTMLCanvasElement {
   canvas.className = "mat4lab-canvas";
   canvas.setAttribute("aria-label", `Mat4 Lab: interactive 4×4 matrix widget. ${KEYBOARD_HINT}`);
   css(canvas, { display: "block", width: "100%", height: "100%" });
-  watchContexts(canvas);
   element.append(canvas);
   return canvas;
 }

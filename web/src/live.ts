@@ -13,6 +13,7 @@
 // another itself: off-screen ones first, then the least recently used.
 
 import { compiled } from "./build";
+import { newCanvas } from "./dom";
 import { withoutFocusGrab } from "./guards";
 
 /** What the page-wide parts of the loader call on a widget (see Widget in widget.ts). */
@@ -74,11 +75,13 @@ function pauseOne(offScreen: boolean): boolean {
 }
 
 /**
- * Watches the WebGL context made on `canvas` (a widget's): at the page's limit
- * another widget is paused first; a context the browser drops meanwhile (it
- * does so as the new one is made) is noted in `evicted`, and sets glLimit.
+ * A new canvas for a widget in `element` (newCanvas()), its WebGL context
+ * watched: at the page's limit another widget is paused before it is made; a
+ * context the browser drops meanwhile (it does so as the new one is made) is
+ * noted in `evicted`, and sets glLimit.
  */
-export function watchContexts(canvas: HTMLCanvasElement): void {
+export function widgetCanvas(element: Element): HTMLCanvasElement {
+  const canvas = newCanvas(element);
   const get = canvas.getContext.bind(canvas) as (type: string, options?: unknown) => RenderingContext | null;
   canvas.getContext = ((type: string, options?: unknown) => {
     if (!type.startsWith("webgl") || made.has(canvas)) return get(type, options);
@@ -96,6 +99,7 @@ export function watchContexts(canvas: HTMLCanvasElement): void {
     if (dropped) glLimit = liveContexts();
     return gl;
   }) as typeof canvas.getContext;
+  return canvas;
 }
 
 /** Widgets being started (or restarted) on WebGL2 now: each is about to hold a context. */

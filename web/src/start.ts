@@ -2,11 +2,11 @@
 // the page's wasm instance, in its start turn, without taking the focus.
 
 import { hostingWarning } from "./build";
-import { newCanvas, reserve, showError, showMessages, showNotice } from "./dom";
+import { reserve, showError, showMessages, showNotice } from "./dom";
 import { installGate } from "./frames";
 import { type Glue, type Instance, type RustWidget, loadWasm } from "./instance";
 import { lazyStarts, nearViewport, whenNearViewport } from "./lazy";
-import { countedStart } from "./live";
+import { countedStart, widgetCanvas } from "./live";
 import { storageKey } from "./storage";
 import { startTurn } from "./turns";
 import { type Author, Widget } from "./widget";
@@ -25,7 +25,7 @@ function prepare(element: Element | null): HTMLCanvasElement {
   element.querySelector(":scope > .mat4lab-messages")?.remove();
   element.classList.remove("mat4lab-failed");
   reserve(element);
-  return newCanvas(element);
+  return widgetCanvas(element);
 }
 
 /**
@@ -75,7 +75,7 @@ export async function mountWith(target: Element | string, author: Author, persis
       const crash = element.querySelector(":scope > .mat4lab-error");
       if (crash) throw new Error(crash.firstChild?.textContent ?? "Mat4 Lab stopped after an internal error");
       canvas.remove();
-      canvas = newCanvas(element);
+      canvas = widgetCanvas(element);
       inst = await loadWasm();
     }
   } catch (e) {

@@ -11,14 +11,14 @@
 // `set()` on any widget.
 
 import type { Mat4LabCheck, Mat4LabEvents, Mat4LabFrameStats, Mat4LabRotation, Mat4LabState, Mat4LabWidget } from "./api";
-import { KEYBOARD_HINT, box, newCanvas, showCrash, showError, showMessages, showNotice } from "./dom";
+import { KEYBOARD_HINT, box, showCrash, showError, showMessages, showNotice } from "./dom";
 import { LOADER_URL } from "./build";
 import { FrameOwner } from "./frames";
 import type { Mat4LabOptions } from "./generated";
 import { InputGuards } from "./guards";
 import { type Instance, type RustWidget, loadWasm } from "./instance";
 import { visibility } from "./lazy";
-import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, loseContext, resumePaused } from "./live";
+import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, loseContext, resumePaused, widgetCanvas } from "./live";
 import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror } from "./mirror";
 import { type CoreOptions, lessonTitle } from "./options";
 import { PrintView } from "./print";
@@ -296,7 +296,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       const [w, inst, canvas] = await countedStart(
         async () => {
           for (;;) {
-            const canvas = newCanvas(this.element);
+            const canvas = widgetCanvas(this.element);
             const inst = await loadWasm();
             inst.starting.add(this.element);
             let w: RustWidget;
