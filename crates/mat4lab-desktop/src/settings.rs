@@ -1,5 +1,6 @@
 //! Settings and the last state, kept between runs in one JSON file:
-//! `$XDG_CONFIG_HOME/mat4lab/desktop.json`, or `~/.config/mat4lab/desktop.json`.
+//! `$XDG_CONFIG_HOME/mat4lab/desktop.json`, or `~/.config/mat4lab/desktop.json`
+//! (on Windows `%APPDATA%\mat4lab\desktop.json`).
 //!
 //! The file is written on exit and on every save. Reading it never fails the
 //! app: a missing file means defaults, and a corrupt one is reported (the caller
@@ -29,12 +30,18 @@ pub struct Settings {
     pub last_crash: Option<String>,
 }
 
-/// The settings file's path, or `None` when neither `XDG_CONFIG_HOME` nor `HOME` is set.
+/// The settings file's path, or `None` when no configuration folder is known:
+/// `XDG_CONFIG_HOME`, else `HOME/.config`, and on Windows `%APPDATA%` (where
+/// `HOME` is usually not set).
 pub fn settings_path() -> Option<PathBuf> {
     let non_empty = |var: &str| std::env::var_os(var).filter(|v| !v.is_empty());
-    let config = match non_empty("XDG_CONFIG_HOME") {
-        Some(dir) => PathBuf::from(dir),
-        None => PathBuf::from(non_empty("HOME")?).join(".config"),
+    let config = if cfg!(windows) {
+        PathBuf::from(non_empty("APPDATA")?)
+    } else {
+        match non_empty("XDG_CONFIG_HOME") {
+            Some(dir) => PathBuf::from(dir),
+            None => PathBuf::from(non_empty("HOME")?).join(".config"),
+        }
     };
     Some(config.join("mat4lab").join("desktop.json"))
 }
