@@ -10,7 +10,7 @@ import { describe, it } from "node:test";
 import assert from "node:assert/strict";
 import { mkdir, writeFile } from "node:fs/promises";
 import { join } from "node:path";
-import { browserForTests, waitForWidget, decodePng, pixelStats, GPU, OUTPUT } from "./lib.mjs";
+import { browserForTests, waitForFirstFrames, waitForWidget, decodePng, pixelStats, GPU, OUTPUT } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 300_000 };
 // A4 with 1 cm margins, in CSS px (96 per inch): the printable width and height.
@@ -32,6 +32,9 @@ describe(`Print of the course page in Chromium (${GPU})`, () => {
     const ids = await page.evaluate(() => [...document.querySelectorAll("[data-mat4lab]")].map((el) => el.id));
     assert.equal(ids.length, 7, "the course page's inline widgets");
     for (const id of ids) await waitForWidget(page, `#${id}`);
+    await page.evaluate(() => document.querySelector("iframe").scrollIntoView({ block: "center" }));
+    const iframe = page.frame({ url: /embed\.html/ });
+    await waitForFirstFrames(iframe);
 
     await page.emulateMedia({ media: "print" });
     // Every widget has its image (taken after a frame, before the print asked).
@@ -91,6 +94,24 @@ describe(`Print of the course page in Chromium (${GPU})`, () => {
       const s = pixelStats(decodePng(await page.locator(`#${w.id} > canvas.mat4lab-print-view`).screenshot()));
       assert.ok(s.std > 8 && s.colours > 64, `#${w.id}: the printed view looks blank: luma std ${s.std.toFixed(1)}, ${s.colours} colours`);
     }
+
+    // The iframe's widget (embed.html) prints the same, within the frame's printed height.
+    await iframe.waitForFunction(() => document.querySelector("#mat4lab > canvas.mat4lab-print-view")?.width > 0, null, { timeout: 60_000 });
+    const framed = await iframe.evaluate(() => {
+      const el = document.getElementById("mat4lab");
+      const view = el.querySelector(":scope > canvas.mat4lab-print-view").getBoundingClientRect();
+      return {
+        cells: [...el.querySelectorAll(".mat4lab-mirror table tbody td")].map((td) => Number(td.textContent)),
+        matrix: el.mat4lab.matrix().flat(),
+        canvas: getComputedStyle(el.querySelector("canvas.mat4lab-canvas")).display,
+        view: [view.top, view.bottom, view.height],
+        innerHeight,
+      };
+    });
+    assert.equal(framed.canvas, "none", "the iframe's canvas is hidden");
+    assert.equal(framed.cells.length, 16, "the iframe's matrix table");
+    framed.cells.forEach((x, k) => assert.ok(Math.abs(x - framed.matrix[k]) <= 1e-5 * Math.max(1, Math.abs(framed.matrix[k])), `iframe: M_${(k / 4) | 0}${k % 4}`));
+    assert.ok(framed.view[2] > 100 && framed.view[1] <= framed.innerHeight, `the iframe's view image fits its frame: ${framed.view}, frame ${framed.innerHeight} px`);
 
     assert.deepEqual(printed.filter((w) => w.hidden).map((w) => w.id), ["w-multiply", "w-inverse", "w-axis-angle"], "the widgets with an open entries task");
 
