@@ -36,6 +36,23 @@ describe(`Print of the course page in Chromium (${GPU})`, () => {
     const iframe = page.frame({ url: /embed\.html/ });
     await waitForFirstFrames(iframe);
 
+    // What a print at this moment (Ctrl+P, laid out right after beforeprint)
+    // gets: read now, outside a frame, the canvas is transparent on both
+    // backends (no drawing buffer kept), so each widget already holds a copy
+    // of its last frame, taken right after that frame was painted.
+    const ahead = await page.evaluate((ids) => ids.map((id) => {
+      const el = document.getElementById(id);
+      const p = document.createElement("canvas").getContext("2d");
+      p.canvas.width = p.canvas.height = 8;
+      p.drawImage(el.querySelector("canvas.mat4lab-canvas"), 0, 0, 8, 8);
+      const d = new Uint32Array(p.getImageData(0, 0, 8, 8).data.buffer);
+      return { id, direct: d.every((x) => x === 0) ? "transparent" : "drawn", copy: el.querySelector("canvas.mat4lab-print-view").width };
+    }), ids);
+    for (const a of ahead) {
+      assert.equal(a.direct, "transparent", `#${a.id}: the ${GPU} canvas read outside its frame`);
+      assert.ok(a.copy > 0, `#${a.id}: a copy of the last frame is ready before the print`);
+    }
+
     await page.emulateMedia({ media: "print" });
     // Every widget has its image (taken after a frame, before the print asked).
     await page.waitForFunction((ids) => ids.every((id) => document.querySelector(`#${id} > canvas.mat4lab-print-view`)?.width > 0), ids, { timeout: 60_000 });

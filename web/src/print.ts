@@ -4,15 +4,16 @@
 // box), and no widget is cut across pages.
 //
 // The image: neither backend keeps its drawing buffer after a frame is shown
-// (eframe asks no preserveDrawingBuffer; a WebGPU canvas is read only before
-// it expires), and the print is laid out right after `beforeprint`, before any
-// frame. So the widget copies its canvas ahead, in the microtask right after a
-// paint (still the frame's buffer): after a settled frame that followed changes,
+// (eframe asks no preserveDrawingBuffer; a WebGPU canvas's texture expires):
+// read outside its frame, the canvas is transparent on both, in Chromium. And
+// the print is laid out right after `beforeprint`, before any frame. So the
+// widget copies its canvas ahead, in the microtask right after a paint (the
+// frame's buffer is still there): after a settled frame that followed changes,
 // every SNAP_PASSES passes while it animates, and after the frame a print asks
-// for (`beforeprint`, the print media query). The copy is a 2D canvas, printed
-// in place of the widget's (a data: or blob: <img> would break a strict CSP's
-// img-src). A canvas that reads blank is not copied: the copy stays the last
-// good one, or there is none and the table alone is printed.
+// for (`beforeprint`, the print media query), which a later print shows. The
+// copy is a 2D canvas, printed in place of the widget's (a data: or blob: <img>
+// would break a strict CSP's img-src). A canvas that reads blank is not copied:
+// the copy stays the last good one, or there is none and the table alone prints.
 
 const SNAP_PASSES = 300;
 
@@ -96,9 +97,8 @@ export class PrintView {
     this.#passes = 0;
   }
 
-  /** A print starts: copy the canvas now if it still holds its frame, and again after the next frame. */
+  /** A print starts: a fresh copy after the next frame. */
   print(): void {
-    this.#grab();
     this.#want = true;
     this.#wake();
   }
