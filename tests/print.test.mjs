@@ -36,22 +36,32 @@ describe(`Print of the course page in Chromium (${GPU})`, () => {
     const iframe = page.frame({ url: /embed\.html/ });
     await waitForFirstFrames(iframe);
 
-    // What a print at this moment (Ctrl+P, laid out right after beforeprint)
-    // gets: read now, outside a frame, the canvas is transparent on both
-    // backends (no drawing buffer kept), so each widget already holds a copy
-    // of its last frame, taken right after that frame was painted.
-    const ahead = await page.evaluate((ids) => ids.map((id) => {
-      const el = document.getElementById(id);
-      const p = document.createElement("canvas").getContext("2d");
-      p.canvas.width = p.canvas.height = 8;
-      p.drawImage(el.querySelector("canvas.mat4lab-canvas"), 0, 0, 8, 8);
-      const d = new Uint32Array(p.getImageData(0, 0, 8, 8).data.buffer);
-      return { id, direct: d.every((x) => x === 0) ? "transparent" : "drawn", copy: el.querySelector("canvas.mat4lab-print-view").width };
-    }), ids);
-    for (const a of ahead) {
-      assert.equal(a.direct, "transparent", `#${a.id}: the ${GPU} canvas read outside its frame`);
-      assert.ok(a.copy > 0, `#${a.id}: a copy of the last frame is ready before the print`);
-    }
+    // What a print at this moment gets (Ctrl+P: laid out right after
+    // beforeprint, before any frame). Read now, outside a frame, the canvas is
+    // transparent on both backends (no drawing buffer kept), so each widget
+    // already holds a copy of its last frame, taken right after that frame was
+    // painted, and puts it into the page in beforeprint, in the same task.
+    const ahead = await page.evaluate((ids) => {
+      const uniform = (source) => {
+        const p = document.createElement("canvas").getContext("2d");
+        p.canvas.width = p.canvas.height = 8;
+        p.drawImage(source, 0, 0, 8, 8);
+        const d = new Uint32Array(p.getImageData(0, 0, 8, 8).data.buffer);
+        return d.every((x) => x === d[0]) ? d[0].toString(16) : "drawn";
+      };
+      const direct = ids.map((id) => uniform(document.querySelector(`#${id} > canvas.mat4lab-canvas`)));
+      const before = document.querySelectorAll(".mat4lab-print-view").length;
+      dispatchEvent(new Event("beforeprint"));
+      const copies = ids.map((id) => {
+        const copy = document.querySelector(`#${id} > canvas.mat4lab-print-view`);
+        return copy ? uniform(copy) : "none";
+      });
+      dispatchEvent(new Event("afterprint"));
+      return { direct, before, copies, after: document.querySelectorAll(".mat4lab-print-view").length };
+    }, ids);
+    assert.deepEqual(ahead.direct, ids.map(() => "0"), `the ${GPU} canvases read outside a frame: transparent`);
+    assert.deepEqual(ahead.copies, ids.map(() => "drawn"), "in beforeprint, each widget's copy of its last frame");
+    assert.deepEqual([ahead.before, ahead.after], [0, 0], "the copies are in the page only while it prints");
 
     await page.emulateMedia({ media: "print" });
     // Every widget has its image (taken after a frame, before the print asked).
@@ -154,9 +164,10 @@ describe(`Print of the course page in Chromium (${GPU})`, () => {
     const docHeight = await page.evaluate(() => document.documentElement.scrollHeight);
     const atLeast = Math.ceil((docHeight + shift) / PAGE.height);
     assert.ok(pages >= atLeast - 1 && pages <= atLeast + 1, `PDF pages ${pages}, the paginated layout needs ${atLeast}`);
-    // After the print: the images stay (hidden on screen), the widget draws again.
+    // After the print: the copies leave the page.
     await page.emulateMedia({ media: "screen" });
-    assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector(".mat4lab-print-view")).display), "none");
+    // (The media query's change event comes with the next rendering update.)
+    await page.waitForFunction(() => document.querySelectorAll(".mat4lab-print-view").length === 0, null, { timeout: 10_000 });
     assert.deepEqual(log.errors, [], "console errors");
     await page.close();
   });

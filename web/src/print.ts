@@ -11,8 +11,8 @@
 // frame's buffer is still there): after a settled frame that followed changes,
 // every SNAP_PASSES passes while it animates, and after the frame a print asks
 // for (`beforeprint`, the print media query), which a later print shows. The
-// copy is a 2D canvas, printed in place of the widget's (a data: or blob: <img>
-// would break a strict CSP's img-src). A canvas that reads blank is not copied:
+// copy is a 2D canvas, in the page while it prints, in place of the widget's
+// (a data: or blob: <img> would break a strict CSP's img-src). A canvas that reads blank is not copied:
 // the copy stays the last good one, or there is none and the table alone prints.
 
 const SNAP_PASSES = 300;
@@ -26,10 +26,14 @@ const CSS = `@media print{
 .mat4lab-print-view[width]:not([width="0"]){display:block!important;max-width:100%;max-height:9cm;margin:0 .5em .5em}}`;
 
 const views = new Set<PrintView>();
+let printing = false;
 let probe: CanvasRenderingContext2D | null = null;
 
+const printMedia = matchMedia("print");
+
 function printAll(on: boolean): void {
-  if (on) for (const v of views) v.print();
+  printing = on;
+  for (const v of views) v.print(on);
 }
 
 function install(): void {
@@ -43,7 +47,8 @@ function install(): void {
     // No constructable stylesheets: the page prints as before.
   }
   addEventListener("beforeprint", () => printAll(true));
-  matchMedia("print").addEventListener?.("change", (e) => printAll(e.matches));
+  addEventListener("afterprint", () => printAll(printMedia.matches));
+  printMedia.addEventListener?.("change", (e) => printAll(e.matches));
 }
 
 /** Whether `source` reads as one colour (a cleared or expired drawing buffer). */
@@ -58,6 +63,7 @@ function blank(source: HTMLCanvasElement): boolean {
 /** One widget's printed copy of its canvas: a 2D canvas (a data: or blob: <img> breaks a strict CSP's img-src). */
 export class PrintView {
   readonly snap = document.createElement("canvas");
+  #mirror: HTMLElement;
   #canvas: () => HTMLCanvasElement;
   #wake: () => void;
   #dirty = true;
@@ -66,6 +72,7 @@ export class PrintView {
 
   constructor(mirror: HTMLElement, canvas: () => HTMLCanvasElement, wake: () => void) {
     install();
+    this.#mirror = mirror;
     this.#canvas = canvas;
     this.#wake = wake;
     const snap = this.snap;
@@ -74,7 +81,6 @@ export class PrintView {
     snap.setAttribute("aria-label", "The 3D view, as last drawn");
     snap.width = snap.height = 0;
     snap.style.display = "none";
-    mirror.after(snap);
     views.add(this);
   }
 
@@ -95,10 +101,17 @@ export class PrintView {
     this.snap.getContext("2d")!.drawImage(c, 0, 0);
     this.#dirty = false;
     this.#passes = 0;
+    if (printing) this.#mirror.after(this.snap);
   }
 
-  /** A print starts: a fresh copy after the next frame. */
-  print(): void {
+  /**
+   * A print starts: the copy goes into the page (only while printing: the page's
+   * own `canvas` selectors see one canvas), and a fresh one after the next frame.
+   * It ends: the copy leaves.
+   */
+  print(on: boolean): void {
+    if (!on) return this.snap.remove();
+    if (this.snap.width) this.#mirror.after(this.snap);
     this.#want = true;
     this.#wake();
   }
