@@ -52,6 +52,26 @@ fn every_lesson_shows_its_task_panel() {
     }
 }
 
+/// Types the inverse's last column into the answer blanks, presses Check and
+/// returns the check.
+fn type_column_and_check(
+    h: &mut egui_kittest::Harness<'_, mat4lab_ui::Mat4LabApp>,
+    column: [&str; 3],
+) -> mat4lab_core::task::TaskCheck {
+    for (i, v) in column.iter().enumerate() {
+        h.get_by_label(&format!("Answer inverse, row {i}, column 3"))
+            .set_text_value_accesskit(v);
+        h.run();
+    }
+    h.get_by_label("Check").click();
+    h.run();
+    h.state()
+        .options()
+        .last_check
+        .clone()
+        .unwrap_or_else(|| panic!("not checked"))
+}
+
 #[test]
 fn typing_the_inverse_column_and_checking_names_the_mistake_then_accepts() {
     let mut h = harness(
@@ -64,36 +84,12 @@ fn typing_the_inverse_column_and_checking_names_the_mistake_then_accepts() {
     h.run();
     // The lesson's inputs are the problem: read-only while the task is open.
     assert!(h.state().options().inputs_locked());
-    for (i, v) in ["-1", "-2", "0"].iter().enumerate() {
-        h.get_by_label(&format!("Answer inverse, row {i}, column 3"))
-            .set_text_value_accesskit(v);
-        h.run();
-    }
-    h.get_by_label("Check").click();
-    h.run();
-    let check = h
-        .state()
-        .options()
-        .last_check
-        .clone()
-        .unwrap_or_else(|| panic!("not checked"));
+    let check = type_column_and_check(&mut h, ["-1", "-2", "0"]);
     assert_eq!(check.mistake, Some("translation-not-rotated"), "{check:?}");
     h.get_by_label_contains("Hint 1: Undo the shift first");
     h.get_by_label_contains("1 attempt");
     // (TM)⁻¹ for a quarter turn about z and t = (1, 2, 0): −Mᵀ t = (−2, 1, 0).
-    for (i, v) in ["-2", "1", "0"].iter().enumerate() {
-        h.get_by_label(&format!("Answer inverse, row {i}, column 3"))
-            .set_text_value_accesskit(v);
-        h.run();
-    }
-    h.get_by_label("Check").click();
-    h.run();
-    let check = h
-        .state()
-        .options()
-        .last_check
-        .clone()
-        .unwrap_or_else(|| panic!("not checked"));
+    let check = type_column_and_check(&mut h, ["-2", "1", "0"]);
     assert!(check.correct, "{check:?}");
     h.get_by_label_contains("✔ Right");
     let state = h.state().options().to_json();
