@@ -20,10 +20,12 @@ describe("licenses and notices in dist/", () => {
     assert.match(type, /^text\/html/);
     assert.match(text, /<h1>Mat4 Lab: third-party notices<\/h1>/);
     assert.match(text, /cargo-about \d+\.\d+\.\d+/, "names the tool that made it");
-    // Crates of the wasm and of the desktop binary, each with its license.
-    assert.match(text, /<li>glam [\d.]+: MIT \(web, desktop\)<\/li>/);
+    // Crates of the wasm, of the desktop binary and of the Windows build, each with its license.
+    assert.match(text, /<li>glam [\d.]+: MIT \(web, desktop, windows\)<\/li>/);
     assert.match(text, /<li>wasm-bindgen [\d.]+: MIT \(web\)<\/li>/);
-    assert.match(text, /<li>winit [\d.]+: Apache-2\.0 \(desktop\)<\/li>/);
+    assert.match(text, /<li>winit [\d.]+: Apache-2\.0 \(desktop, windows\)<\/li>/);
+    assert.match(text, /<li>windows-sys [\d.]+: MIT \(windows\)<\/li>/);
+    assert.match(text, /<li>clipboard-win [\d.]+: BSL-1\.0 \(windows\)<\/li>/);
     // The fonts' license, verbatim from crates/mat4lab-ui/fonts/LICENSE-DejaVu.txt.
     assert.match(text, /<h2 id="fonts">Fonts<\/h2>/);
     assert.match(text, /Bitstream Vera/);
