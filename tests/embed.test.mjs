@@ -444,7 +444,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.focus("#before");
     await page.keyboard.press("Tab");
     assert.equal(await where(), "mirror", "Tab: the widget's text mirror first");
-    for (let i = 0; i < 4 && (await where()) === "mirror"; i++) await page.keyboard.press("Tab");
+    for (let i = 0; i < 80 && (await where()) === "mirror"; i++) await page.keyboard.press("Tab");
     assert.equal(await where(), "canvas", "Tab: then the canvas");
     const notice = await page.evaluate(() => document.querySelector("#w .mat4lab-notice")?.textContent);
     assert.match(notice ?? "", /Escape, then Tab, leaves it/, "the canvas, focused from the keyboard, says how to leave");
@@ -464,7 +464,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     await page.keyboard.press("Escape");
     await page.keyboard.press("Shift+Tab");
     assert.equal(await where(), "mirror", "Escape, then Shift+Tab: back out, to the mirror");
-    for (let i = 0; i < 4 && (await where()) === "mirror"; i++) await page.keyboard.press("Shift+Tab");
+    for (let i = 0; i < 80 && (await where()) === "mirror"; i++) await page.keyboard.press("Shift+Tab");
     assert.equal(await where(), "before");
     assert.deepEqual(log.errors, [], "console errors");
     await page.close();
@@ -598,7 +598,7 @@ describe(`Mat4 Lab embedding (${GPU})`, () => {
     assert.deepEqual(r.colHeaders, ["column 0", "column 1", "column 2", "column 3"]);
     assert.deepEqual(r.rowHeaders, ["row 0", "row 1", "row 2", "row 3"]);
     assert.ok(r.checks.some((c) => /det M = 1\.000000/.test(c)), `the checks: ${r.checks}`);
-    assert.equal(r.live, "polite");
+    assert.equal(r.live, null, "not a live region: the status region says the results, debounced (twin.test.mjs)");
     assert.match(r.label, /Homogeneous coordinates/, "the canvas's aria-label names the lesson");
     // Tab from the top of the page reaches the first widget's mirror, which then shows itself.
     await page.evaluate(() => {

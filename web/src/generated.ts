@@ -38,6 +38,7 @@ export const CORE_KEYS = [
   "angle_unit",
   "text_scale",
   "animate",
+  "text_view",
   "editable",
   "panels",
   "task",
@@ -58,6 +59,31 @@ export const LOADER_KEYS = {
 
 /** The key only a query string takes: A share link's base64url state JSON, read exactly and alone. */
 export const QUERY_ONLY_KEY = "state";
+
+/** A control of the accessible twin (twin.ts): its key, label, control, lessons (null: all) and a choice's names. */
+export type Control = readonly [key: string, label: string, control: string, lessons: readonly string[] | null, choices?: readonly string[]];
+/** The accessible twin's controls, in the option table's order. */
+export const CONTROLS: readonly Control[] = [
+  ["lesson", "Lesson", "lesson", null],
+  ["axis", "Rotation axis u", "vector3", ["axis-angle", "homogeneous", "inverse"]],
+  ["angle", "Angle α", "angle", ["axis-angle", "homogeneous", "inverse"]],
+  ["translation", "Translation t", "vector3", ["homogeneous", "inverse"]],
+  ["m", "Matrix M", "matrix4", ["multiply"]],
+  ["n", "Matrix N", "matrix4", ["multiply"]],
+  ["vector", "Vector v", "vector4", ["multiply"]],
+  ["u", "Vector u", "vector3", ["basis"]],
+  ["v", "Vector v", "vector3", ["basis"]],
+  ["a", "Vector a", "vector3", ["basis"]],
+  ["b", "Vector b", "vector3", ["basis"]],
+  ["steps", "Steps", "steps", ["explore"]],
+  ["euler_order", "Euler order", "choice", null, ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ", "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"]],
+  ["euler", "Euler angles", "angles3", ["euler"]],
+  ["theme", "Theme", "choice", null, ["auto", "light", "dark", "contrast"]],
+  ["angle_unit", "Show angles in", "choice", null, ["deg", "rad"]],
+  ["text_scale", "Text size", "text-scale", null],
+  ["animate", "Animate", "boolean", null],
+  ["text_view", "Text view", "boolean", null],
+];
 
 /** A 3-vector: `[x, y, z]`, or text `"x y z"` / `"x,y,z"`. */
 export type Vec3Option = [number, number, number] | string;
@@ -164,6 +190,8 @@ export interface Mat4LabOptions {
   text_scale?: 1 | "1" | 1.25 | "1.25" | 1.5 | "1.5" | 2 | "2";
   /** Whether a lesson that animates (axis-angle) plays its sweep. All lessons. Default: true (false under prefers-reduced-motion unless set). */
   animate?: BoolOption;
+  /** Show the inputs and results as text in place of the 3D widget (the web; for low vision, copy and paste). All lessons. Default: false. */
+  text_view?: BoolOption;
   /** Whether the student may edit the values (false: read-only). All lessons. Default: true. */
   editable?: BoolOption;
   /** Which parts are shown. All lessons. Default: all four. */

@@ -30,6 +30,8 @@ export interface MirrorText {
   task: MirrorTask | null;
   /** An open entries task: the matrix and checks are not shown (they would give the answer away). */
   results_hidden?: boolean;
+  /** The lesson's inputs are read-only (an open entries task, or `editable: false`). */
+  locked?: boolean;
 }
 
 /** The task, as the mirror shows it. */
@@ -43,6 +45,8 @@ export interface MirrorTask {
   /** The last check's message, or null before one. */
   message: string | null;
   hints: string[];
+  /** Whether "Show solution" is offered. */
+  can_reveal?: boolean;
 }
 
 /** The lines of the mirror's task section, in order. */
@@ -93,44 +97,66 @@ export function checkText(name: string, value: number): string {
   return name.startsWith("det") ? `${name} = ${value.toFixed(6)}` : `${name}: residual ${value.toExponential(1)}`;
 }
 
-/** The mirror of the widget in `element` (its first child). */
-export function createMirror(element: Element): HTMLElement {
+/** The results as the status region says them after a change (debounced by the widget). */
+export function resultsText(rows: number[][] | null, checks: [string, number][]): string {
+  if (!rows) return "";
+  const matrix = rows.map((row, i) => `row ${i}: ${row.map(entryText).join(", ")}`).join("; ");
+  return `Result M: ${matrix}. ${checks.map(([n, v]) => checkText(n, v)).join("; ")}`;
+}
+
+/**
+ * The mirror of the widget in `element` (its first child): its text, then
+ * `twin` (the controls, kept across renders so a field keeps the focus), then
+ * the results. Shown while it has the focus, and always in the text view
+ * (see showTextView).
+ */
+export function createMirror(element: Element, twin: HTMLElement): HTMLElement {
   const box = document.createElement("div");
   box.className = "mat4lab-mirror";
   box.tabIndex = 0;
   box.setAttribute("role", "region");
-  box.setAttribute("aria-live", "polite");
-  const hidden = (): void => {
-    for (const k of ["inset", "padding", "background", "color", "z-index", "max-height", "overflow-y", "border"]) {
-      box.style.removeProperty(k);
-    }
-    css(box, VISUALLY_HIDDEN);
-  };
-  const shown = (): void => {
-    for (const k of Object.keys(VISUALLY_HIDDEN)) box.style.removeProperty(k);
-    css(box, {
-      position: "absolute",
-      inset: "0 auto auto 0",
-      padding: "0.75em",
-      background: "#fff",
-      color: "#111",
-      border: "2px solid #236",
-      "z-index": "10",
-      "max-height": "100%",
-      "overflow-y": "auto",
-      font: "14px/1.4 system-ui, sans-serif",
-    });
-  };
-  hidden();
-  box.addEventListener("focusin", shown);
-  box.addEventListener("focusout", hidden);
+  box.append(document.createElement("div"), twin, document.createElement("div"));
+  place(box, false);
+  box.addEventListener("focusin", () => place(box, true));
+  box.addEventListener("focusout", (e) => place(box, box.contains(e.relatedTarget as Node | null)));
   element.prepend(box);
   return box;
 }
 
+/** The mirror's styles while it is shown. */
+const SHOWN: Record<string, string> = {
+  position: "absolute",
+  inset: "0 auto auto 0",
+  padding: "0.75em",
+  background: "#fff",
+  color: "#111",
+  border: "2px solid #236",
+  "z-index": "10",
+  "max-height": "100%",
+  "overflow-y": "auto",
+  "font-family": "system-ui, sans-serif",
+  "line-height": "1.4",
+};
+
+/** Shows the mirror `box` (it has the focus, or the text view is on) or hides it visually. */
+function place(box: HTMLElement, focused: boolean): void {
+  const view = !!box.dataset.textView;
+  const on = view || focused;
+  for (const k of Object.keys(on ? VISUALLY_HIDDEN : SHOWN)) box.style.removeProperty(k);
+  css(box, on ? { ...SHOWN, inset: view ? "0" : SHOWN.inset, "font-size": `${14 * Number(box.dataset.scale ?? 1)}px` } : VISUALLY_HIDDEN);
+}
+
+/** Shows the mirror `box` in place of the 3D view (the `text_view` option), at `scale` times the text size, or hides it again. */
+export function showTextView(box: HTMLElement, on: boolean, scale: number): void {
+  if (on) box.dataset.textView = "1";
+  else delete box.dataset.textView;
+  box.dataset.scale = String(scale);
+  place(box, box.contains(document.activeElement));
+}
+
 export function renderMirror(box: HTMLElement, { lesson, rows, checks, text, shareLink }: MirrorContent): void {
   const title = lessonTitle(lesson);
-  box.setAttribute("aria-label", `Mat4 Lab, ${title}: the matrix and checks as text`);
+  box.setAttribute("aria-label", `Mat4 Lab, ${title}: the lesson's values and results as text and fields`);
   const parts: HTMLElement[] = [];
   const heading = document.createElement("p");
   heading.textContent = `Lesson: ${title}.`;
@@ -158,6 +184,9 @@ export function renderMirror(box: HTMLElement, { lesson, rows, checks, text, sha
     }
     parts.push(section);
   }
+  // The text before the twin's controls, the results after them (the twin itself is not touched).
+  const [head, , results] = box.children;
+  head.replaceChildren(...parts.splice(0));
   if (text.results_hidden) {
     // An open entries task: the result would give the answer away (as in the canvas).
     const p = document.createElement("p");
@@ -227,5 +256,5 @@ export function renderMirror(box: HTMLElement, { lesson, rows, checks, text, sha
   });
   share.append(button, status);
   parts.push(share);
-  box.replaceChildren(...parts);
+  results.replaceChildren(...parts);
 }

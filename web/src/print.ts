@@ -19,8 +19,8 @@ const SNAP_PASSES = 300;
 
 const CSS = `@media print{
 .mat4lab-host{height:auto!important;overflow:visible!important;break-inside:avoid;page-break-inside:avoid}
-.mat4lab-canvas,.mat4lab-host>input,.mat4lab-loading,.mat4lab-notice,.mat4lab-paused,.mat4lab-copy-link{display:none!important}
-.mat4lab-mirror{position:static!important;width:auto!important;height:auto!important;overflow:visible!important;clip:auto!important;white-space:normal!important;padding:0 .5em;font:11pt/1.4 system-ui,sans-serif;color:#000}
+.mat4lab-canvas,.mat4lab-host>input,.mat4lab-loading,.mat4lab-notice,.mat4lab-paused,.mat4lab-copy-link,.mat4lab-twin{display:none!important}
+.mat4lab-mirror{position:static!important;width:auto!important;height:auto!important;max-height:none!important;border:0!important;overflow:visible!important;clip:auto!important;white-space:normal!important;padding:0 .5em;font:11pt/1.4 system-ui,sans-serif;color:#000}
 .mat4lab-mirror table{border-collapse:collapse}
 .mat4lab-mirror th,.mat4lab-mirror td{border:1px solid #888;padding:1px 6px;text-align:right}
 .mat4lab-print-view[width]:not([width="0"]){display:block!important;max-width:100%;max-height:9cm;margin:0 .5em .5em}}`;

@@ -19,10 +19,11 @@ import { InputGuards } from "./guards";
 import { type Instance, type RustWidget, loadWasm } from "./instance";
 import { visibility } from "./lazy";
 import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, loseContext, resumePaused, widgetCanvas } from "./live";
-import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror } from "./mirror";
+import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror, resultsText, showTextView } from "./mirror";
 import { type CoreOptions, lessonTitle } from "./options";
 import { PrintView } from "./print";
 import { storageGet, storageSet } from "./storage";
+import { Twin } from "./twin";
 
 /** The options the author gave a widget: mount()'s (core) options, or a query string. */
 export interface Author {
@@ -67,6 +68,10 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   #storageKey: string | null;
   #messages: string[];
   #mirror: HTMLElement;
+  /** The operable controls in the mirror. */
+  #twin: Twin;
+  /** The pending announcement of the results after a change (see #changedByStudent). */
+  #announceTimer: ReturnType<typeof setTimeout> | undefined;
   #print: PrintView;
   #canvas!: HTMLCanvasElement;
   /** eframe's hidden text input (focused while a field is edited), or null. */
@@ -118,7 +123,26 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     this.#author = author;
     this.#storageKey = storageKey;
     this.#messages = w.messages();
-    this.#mirror = createMirror(element);
+    this.#twin = new Twin({
+      apply: (options) => {
+        try {
+          this.#api().set(options);
+        } catch (e) {
+          return e instanceof Error ? e.message : String(e);
+        }
+        this.#afterChange();
+        this.#changedByStudent(this.#stateJson);
+        return null;
+      },
+      act: (action) => {
+        // As the canvas's buttons: a check fires "check" (and is announced), the others "change".
+        if (action === "check") return void this.check();
+        this.#api()[action]();
+        this.#afterChange();
+      },
+      say: (text) => void (this.#announcer.textContent = text),
+    });
+    this.#mirror = createMirror(element, this.#twin.root);
     this.#announcer = createAnnouncer(element);
     this.#print = new PrintView(this.#mirror, () => this.#canvas, () => this._wake());
     this.#guards = new InputGuards(
@@ -156,14 +180,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       queueMicrotask(() => {
         if (!this.#alive()) return;
         this.#refresh();
-        const state = JSON.parse(stateJson) as Mat4LabState;
-        for (const cb of [...this.#listeners]) {
-          try {
-            cb(state);
-          } catch (e) {
-            console.error("Mat4 Lab: a change listener threw", e);
-          }
-        }
+        this.#changedByStudent(stateJson);
       });
     });
     // Every check, by the widget's Check button or check(): announce it, then the listeners.
@@ -452,12 +469,40 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     const state = JSON.parse(this.#stateJson) as Mat4LabState;
     const title = lessonTitle(state.lesson);
     this.#canvas.setAttribute("aria-label", `Mat4 Lab, ${title} lesson: interactive 4×4 matrix widget. ${KEYBOARD_HINT}`);
+    const text = JSON.parse(w.mirror()) as MirrorText;
     renderMirror(this.#mirror, {
       lesson: state.lesson,
       rows: w.matrix(),
       checks: JSON.parse(w.checks()) as [string, number][],
-      text: JSON.parse(w.mirror()) as MirrorText,
+      text,
       shareLink: () => this.shareLink(),
+    });
+    this.#twin.update(state, text);
+    showTextView(this.#mirror, !!state.text_view, Number(state.text_scale ?? 1));
+  }
+
+  /**
+   * A change the student made (in the canvas or the twin): the "change"
+   * listeners, and the results said once the changes stop for a moment.
+   */
+  #changedByStudent(stateJson: string | null): void {
+    clearTimeout(this.#announceTimer);
+    this.#announceTimer = setTimeout(() => {
+      if (!this.#alive()) return;
+      const w = this.#w!;
+      const hidden = (JSON.parse(w.mirror()) as MirrorText).results_hidden;
+      const text = hidden ? "" : resultsText(w.matrix(), JSON.parse(w.checks()) as [string, number][]);
+      if (text) this.#announcer.textContent = text;
+    }, 700);
+    const state = JSON.parse(stateJson ?? "null") as Mat4LabState;
+    queueMicrotask(() => {
+      for (const cb of [...this.#listeners]) {
+        try {
+          cb(state);
+        } catch (e) {
+          console.error("Mat4 Lab: a change listener threw", e);
+        }
+      }
     });
   }
 
@@ -620,6 +665,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   destroy(): void {
     if (this.#destroyed) return;
     this.#destroyed = true;
+    clearTimeout(this.#announceTimer);
     this.#firstFrameDone();
     this.#listeners.clear();
     this.#checkListeners.clear();

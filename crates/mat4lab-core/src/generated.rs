@@ -155,6 +155,7 @@ pub fn typescript() -> String {
             js_string(key.name)
         );
     }
+    controls(&mut out);
     out.push_str(VALUE_TYPES);
     let panels: Vec<String> = PANELS.iter().map(|p| js_string(p)).collect();
     let _ = writeln!(
@@ -189,6 +190,52 @@ pub fn typescript() -> String {
     }
     out.push_str("}\n");
     out
+}
+
+/// The accessible twin's controls (`web/src/twin.ts`): every key with a
+/// control ([`OptionKey::control`]), with its label, the lessons it applies
+/// to and, for a choice, its names.
+fn controls(out: &mut String) {
+    out.push_str(
+        "/** A control of the accessible twin (twin.ts): its key, label, control, lessons (null: all) and a choice's names. */\n\
+         export type Control = readonly [key: string, label: string, control: string, lessons: readonly string[] | null, choices?: readonly string[]];\n\
+         /** The accessible twin's controls, in the option table's order. */\n\
+         export const CONTROLS: readonly Control[] = [\n",
+    );
+    for key in OPTION_KEYS {
+        let Some(control) = key.control() else {
+            continue;
+        };
+        let lessons = match key.lessons {
+            None => "null".to_owned(),
+            Some(ls) => format!(
+                "[{}]",
+                ls.iter()
+                    .map(|l| js_string(l.id()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        };
+        let choices = match key.kind {
+            crate::options::table::ValueKind::Choice(names) => format!(
+                ", [{}]",
+                names
+                    .iter()
+                    .map(|n| js_string(n))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            _ => String::new(),
+        };
+        let _ = writeln!(
+            out,
+            "  [{}, {}, {}, {lessons}{choices}],",
+            js_string(key.name),
+            js_string(key.label),
+            js_string(control)
+        );
+    }
+    out.push_str("];\n\n");
 }
 
 /// `text` as a JavaScript string literal.

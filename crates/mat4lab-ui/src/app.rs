@@ -116,6 +116,9 @@ pub struct Mat4LabApp {
     view_rect: Option<egui::Rect>,
     /// Where the About part links the third-party notices.
     notices: Notices,
+    /// Whether the shell shows a text view (`text_view`): the web; the
+    /// Settings menu then offers it.
+    text_view_shown_by_shell: bool,
 }
 
 impl Mat4LabApp {
@@ -184,6 +187,7 @@ impl Mat4LabApp {
             shot: Shot::Idle,
             view_rect: None,
             notices: Notices::default(),
+            text_view_shown_by_shell: false,
             options,
         };
         app.refresh_fields();
@@ -288,6 +292,12 @@ impl Mat4LabApp {
     /// True while the animation runs (the app then requests frames continuously).
     pub fn is_animating(&self) -> bool {
         self.playing && animation_applies(&self.options)
+    }
+
+    /// Tells the app that its shell shows the `text_view` option (the web's
+    /// accessible twin, made visible): the Settings menu then has "Text view".
+    pub fn set_text_view_available(&mut self) {
+        self.text_view_shown_by_shell = true;
     }
 
     /// Tells the app whether it can be seen; while not, the animation requests
@@ -507,6 +517,17 @@ impl Mat4LabApp {
             match self.options.set("text_scale", &serde_json::json!(scale)) {
                 Ok(()) => self.changed(),
                 Err(e) => self.notes.push(e.to_string()),
+            }
+        }
+        if self.text_view_shown_by_shell {
+            let mut text_view = self.options.text_view;
+            if ui
+                .checkbox(&mut text_view, "Text view")
+                .on_hover_text("The inputs and results as text, in place of the 3D widget")
+                .changed()
+            {
+                self.set_option("text_view", if text_view { "true" } else { "false" });
+                ui.close();
             }
         }
         self.about_ui(ui);

@@ -517,3 +517,28 @@ fn explore_undo_step_edits_the_step_it_undoes() {
     h.get_by_label_contains("⚠ Step 2 axis:");
     assert_eq!(h.state().options(), &before);
 }
+
+#[test]
+fn text_view_is_offered_where_the_shell_shows_it_and_sets_the_option() {
+    // The desktop shows no text view: no entry.
+    let mut h = harness(common::still([0.0, 0.0, 1.0], "30deg"), BIG);
+    h.run();
+    h.get_by_label("Settings ▾").click();
+    h.run();
+    assert!(
+        h.query_by_label("Text view").is_none(),
+        "no Text view without a shell that shows it"
+    );
+
+    let mut h = harness(common::still([0.0, 0.0, 1.0], "30deg"), BIG);
+    h.state_mut().set_text_view_available();
+    h.run();
+    let changes = count_changes(&mut h);
+    settings(&mut h, "Text view");
+    assert!(h.state().options().text_view);
+    assert_eq!(h.state().options().to_json()["text_view"], json!(true));
+    assert_eq!(changes.get(), 1);
+    settings(&mut h, "Text view");
+    assert!(!h.state().options().text_view);
+    assert_eq!(changes.get(), 2);
+}

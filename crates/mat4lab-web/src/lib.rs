@@ -240,6 +240,7 @@ pub fn mirror_json(options: &Options) -> Value {
             "solved": options.progress.solved,
             "message": check.map(|c| c.message.as_str()),
             "hints": check.map(|c| c.hints.clone()).unwrap_or_default(),
+            "can_reveal": check.is_some_and(|c| c.can_reveal),
         })
     });
     serde_json::json!({
@@ -248,6 +249,7 @@ pub fn mirror_json(options: &Options) -> Value {
         "tour": tour,
         "task": task,
         "results_hidden": options.hides_results(),
+        "locked": options.inputs_locked() || !options.editable,
     })
 }
 

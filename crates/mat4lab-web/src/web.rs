@@ -420,6 +420,7 @@ async fn start_with(
             app.set_png_sink(crate::png_download::sink());
             // "Third-party notices": the file beside the loader, wherever the page is.
             app.set_notices(crate::notices_url::notices());
+            app.set_text_view_available();
             Ok(Box::new(WebApp {
                 app,
                 shared,

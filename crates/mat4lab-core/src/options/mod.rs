@@ -132,6 +132,9 @@ pub struct Options {
     pub angle_unit: AngleUnit,
     /// Whether the model animates.
     pub animate: bool,
+    /// Whether the web shell shows the inputs and results as text in place
+    /// of the 3D widget (`text_view`).
+    pub text_view: bool,
     /// Whether the student may edit values.
     pub editable: bool,
     /// Which panels are shown.
@@ -189,6 +192,7 @@ impl Default for Options {
             theme: Theme::Auto,
             angle_unit: AngleUnit::Deg,
             animate: true,
+            text_view: false,
             editable: true,
             panels: Panel::ALL.to_vec(),
             text_scale: 1.0,

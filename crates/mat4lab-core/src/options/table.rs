@@ -101,6 +101,25 @@ impl ValueKind {
         }
     }
 
+    /// The control of the accessible twin (`web/src/twin.ts`) that edits a
+    /// value of this kind, as `web/src/generated.ts` names it; `None`: the
+    /// kind has no control (the author's values: tasks, tours, panels, …).
+    pub fn control(self) -> Option<&'static str> {
+        match self {
+            ValueKind::Lesson => Some("lesson"),
+            ValueKind::Vector3 => Some("vector3"),
+            ValueKind::Vector4 => Some("vector4"),
+            ValueKind::Angle => Some("angle"),
+            ValueKind::Matrix4 => Some("matrix4"),
+            ValueKind::Steps => Some("steps"),
+            ValueKind::Boolean => Some("boolean"),
+            ValueKind::Choice(_) => Some("choice"),
+            ValueKind::Angles3 => Some("angles3"),
+            ValueKind::TextScale => Some("text-scale"),
+            _ => None,
+        }
+    }
+
     /// The placeholder of the value in the desktop's `--help`.
     pub fn metavar(self) -> &'static str {
         match self {
@@ -163,6 +182,15 @@ pub struct OptionKey {
 }
 
 impl OptionKey {
+    /// The twin's control for this key (see [`ValueKind::control`]): the
+    /// core's keys a student changes, not the author's (`editable`).
+    pub fn control(&self) -> Option<&'static str> {
+        if self.handled_by != HandledBy::Core || AUTHOR_ONLY.contains(&self.name) {
+            return None;
+        }
+        self.kind.control()
+    }
+
     /// Whether the key applies to `lesson`.
     pub fn applies_to(&self, lesson: Lesson) -> bool {
         self.lessons.is_none_or(|ls| ls.contains(&lesson))
@@ -261,6 +289,10 @@ const fn web_only(
         get: None,
     }
 }
+
+/// Core keys whose kind has a control but that the author sets for the
+/// student: never a control of the accessible twin.
+const AUTHOR_ONLY: &[&str] = &["editable"];
 
 /// The themes' names.
 const THEMES: &[&str] = &["auto", "light", "dark", "contrast"];
@@ -572,6 +604,16 @@ pub static OPTION_KEYS: &[OptionKey] = &[
         "Whether a lesson that animates (axis-angle) plays its sweep",
         "true (false under prefers-reduced-motion unless set)",
         animate,
+        json_bool,
+    ),
+    field_key!(
+        "text_view",
+        None,
+        ValueKind::Boolean,
+        "Text view",
+        "Show the inputs and results as text in place of the 3D widget (the web; for low vision, copy and paste)",
+        "false",
+        text_view,
         json_bool,
     ),
     field_key!(
