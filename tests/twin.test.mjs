@@ -154,6 +154,8 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     assert.equal(s.state.animate, true);
     assert.equal(s.state.text_view, true);
     assert.ok(s.box[0] >= s.own[0] - 4 && s.box[1] >= Math.min(s.own[1] - 4, 200), `the text view covers the widget, focused or not: ${s.box} in ${s.own}`);
+    const about = t.getByRole("link", { name: "Third-party notices" });
+    assert.match(await about.getAttribute("href"), /\/THIRD-PARTY-NOTICES\.html$/, "the About part of the Settings menu");
     await t.screenshot({ path: new URL(`./output/twin-text-view-${GPU}.png`, import.meta.url).pathname });
     await t.getByRole("checkbox", { name: "Text view" }).press("Space");
     await page.locator("body").click({ position: { x: 2, y: 2 } });

@@ -11,8 +11,10 @@
 // or orthonormal pair otherwise. Everything reaches the page as textContent
 // or value only.
 
+import { LOADER_URL } from "./build";
 import { CONTROLS, LESSONS } from "./generated";
 import { entryText } from "./mirror";
+import { version } from "./version";
 
 /** What the twin needs of its widget. */
 export interface TwinHost {
@@ -187,7 +189,14 @@ export class Twin {
       }
     }
     if (inputs.length) out.push(group(locked ? "Inputs of the lesson (read-only now)" : "Inputs of the lesson", inputs));
-    out.push(group("Settings", settings));
+    // The About part of the canvas's Settings menu.
+    const about = document.createElement("p");
+    const notices = document.createElement("a");
+    notices.href = new URL("THIRD-PARTY-NOTICES.html", LOADER_URL).href;
+    notices.target = "_blank";
+    notices.textContent = "Third-party notices";
+    about.append(`Mat4 Lab ${version}, license MIT OR Apache-2.0. `, notices);
+    out.push(group("Settings", [...settings, about]));
     return out;
   }
 
