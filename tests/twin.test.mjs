@@ -9,10 +9,18 @@
 
 import { describe, it } from "node:test";
 import assert from "node:assert/strict";
-import { GPU, browserForTests, mountInSandbox, writeOutput } from "./lib.mjs";
+import { mkdir, writeFile } from "node:fs/promises";
+import { join } from "node:path";
+import { GPU, OUTPUT, browserForTests, mountInSandbox } from "./lib.mjs";
 
 const TIMEOUT = { timeout: 240_000 };
 const browser = browserForTests(GPU);
+
+/** Writes the twin's accessibility tree as Playwright prints it. */
+async function writeTree(name, locator) {
+  await mkdir(OUTPUT, { recursive: true });
+  await writeFile(join(OUTPUT, name), `${await locator.ariaSnapshot()}\n`);
+}
 
 function closeRows(actual, expected, what, tol = 1e-9) {
   assert.ok(actual && expected, `${what}: a matrix`);
@@ -76,7 +84,7 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
       await page.evaluate(() => document.getElementById("t").mat4lab.reset());
       await t.getByRole("combobox", { name: "Lesson", exact: true }).selectOption(lesson);
       assert.equal(await page.evaluate(() => document.getElementById("t").mat4lab.state().lesson), lesson, "the lesson, from the twin's picker");
-      await writeOutput(`twin-${GPU}-${lesson}.txt`, await t.locator(".mat4lab-twin").ariaSnapshot());
+      await writeTree(`twin-${GPU}-${lesson}.txt`, t.locator(".mat4lab-twin"));
       for (const [k, [name, text]] of fields.entries()) await type(page, "t", name, text, k % 2 ? "Tab" : "Enter");
       const r = await page.evaluate(
         ({ lesson, set }) => {
@@ -114,7 +122,7 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     await type(page, "t", "Step 5, b, z", "0");
     await type(page, "t", "Step 5, a, x", "1");
     await type(page, "t", "Step 5, a, y", "0");
-    await writeOutput(`twin-${GPU}-explore.txt`, await t.locator(".mat4lab-twin").ariaSnapshot());
+    await writeTree(`twin-${GPU}-explore.txt`, t.locator(".mat4lab-twin"));
     await t.getByRole("button", { name: "Remove Step 1" }).press("Enter");
     const steps = [
       { kind: "axis-angle", axis: [1, 0, 1], angle: "90deg" },
@@ -156,7 +164,7 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     assert.ok(s.box[0] >= s.own[0] - 4 && s.box[1] >= Math.min(s.own[1] - 4, 200), `the text view covers the widget, focused or not: ${s.box} in ${s.own}`);
     const about = t.getByRole("link", { name: "Third-party notices" });
     assert.match(await about.getAttribute("href"), /\/THIRD-PARTY-NOTICES\.html$/, "the About part of the Settings menu");
-    await t.screenshot({ path: new URL(`./output/twin-text-view-${GPU}.png`, import.meta.url).pathname });
+    await t.screenshot({ path: join(OUTPUT, `twin-text-view-${GPU}.png`) });
     await t.getByRole("checkbox", { name: "Text view" }).press("Space");
     await page.locator("body").click({ position: { x: 2, y: 2 } });
     const hidden = await page.evaluate(() => document.querySelector("#t .mat4lab-mirror").getBoundingClientRect().width);
