@@ -8,8 +8,11 @@
 
 import { launch, BASE, GPU, COUNT_RAF, WARM_UP_MS, WINDOW_MS, perFrame, loaderFiles } from "./lib.mjs";
 import { soak, SOAK_WIDGETS } from "./soak.mjs";
+import { launchPhone, throttle, PHONE, PHONE_FIRST_FRAME } from "./phone.mjs";
 
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
+/** Runs of the throttled first frames (the emulated phone, phone.mjs). */
+const PHONE_RUNS = Number(process.env.BENCH_PHONE_RUNS ?? 3);
 /** The soak (issue #8): how long (s; 0 skips it) and when its first sample is taken. */
 const SOAK_SECONDS = Number(process.env.BENCH_SOAK_S ?? 300);
 const SOAK_FIRST_AT = Math.min(60, SOAK_SECONDS / 2);
@@ -221,6 +224,39 @@ for (let run = 0; run < RUNS; run++) {
   }
   console.error(`bench (${GPU}): run ${run + 1}/${RUNS} done`);
 }
+
+/**
+ * The first frame (ms from navigation) of `path` on the emulated phone
+ * (phone.mjs), as the only page of a fresh browser.
+ */
+async function phoneFirstFrame(path) {
+  const browser = await launchPhone(GPU);
+  try {
+    const page = await browser.context.newPage();
+    page.on("pageerror", (e) => results.errors.push(e.message));
+    page.on("console", (m) => m.type() === "error" && results.errors.push(m.text()));
+    await throttle(browser.context, page);
+    await page.goto(BASE + path);
+    await page.waitForFunction(PHONE_FIRST_FRAME, null, { timeout: 120_000 });
+    return await page.evaluate(PHONE_FIRST_FRAME);
+  } finally {
+    await browser.close();
+  }
+}
+
+// Throttled first frames (issue 34, item 9): embed.html filling the phone's
+// viewport, and the bare app's page, each in a fresh browser, the order
+// alternating.
+for (let run = 0; run < PHONE_RUNS; run++) {
+  const pages = [
+    async () => push("phone_embed_first_frame_ms", await phoneFirstFrame("embed.html?lesson=axis-angle")),
+    async () => push("phone_bare_first_frame_ms", await phoneFirstFrame("bare/index.html")),
+  ];
+  if (run % 2 === 1) pages.reverse();
+  for (const measure of pages) await measure();
+  console.error(`bench (${GPU}): phone run ${run + 1}/${PHONE_RUNS} done (CPU ${PHONE.cpuRate} x, ${PHONE.bitsPerSecond / 1e6} Mbit/s)`);
+}
+results.phone_runs = PHONE_RUNS;
 
 // The soak, once (it is long): 20 animating widgets, memory after the first
 // minute and at the end (see soak.mjs).

@@ -22,6 +22,12 @@
 //   node profile.mjs coldcpu <path> [loads]               main-thread CPU profile of cold
 //                                                         loads, from navigation until every
 //                                                         widget has drawn (averaged)
+//   node profile.mjs phone <path> [loads]                 cold loads on the emulated phone (phone.mjs:
+//                                                         CPU 4 x slower, 10 Mbit/s, 40 ms, 390 x 844):
+//                                                         when each file downloaded, the start mark
+//                                                         and the first frame
+//   node profile.mjs phonetrace <path> [loads]            the same, traced: each busy thread's top
+//                                                         slices until the first frame
 //   node profile.mjs compare <rounds> <site> <site>...    main thread per frame (task time and
 //                                                         CPU time) of bench/heavy.html and the
 //                                                         animating bare app, as the bench
@@ -40,10 +46,11 @@
 // do not take its times for the bench's).
 
 import { launch, BASE, GPU, COUNT_RAF, COUNT_GPU_CALLS, WARM_UP_MS, perFrame, gpuWorkOver } from "./lib.mjs";
+import { launchPhone, throttle, PHONE_FIRST_FRAME } from "./phone.mjs";
 
 const [mode, path = "bench/heavy.html", ...rest] = process.argv.slice(2);
 const USAGE =
-  "usage: node profile.mjs cpu|trace|calls <path> [seconds] [warm-up s] | start|coldtrace|coldcpu <path> [loads] | compare <rounds> <site URL> <site URL>...";
+  "usage: node profile.mjs cpu|trace|calls <path> [seconds] [warm-up s] | start|coldtrace|coldcpu|phone|phonetrace <path> [loads] | compare <rounds> <site URL> <site URL>...";
 
 /**
  * In the page (a function, not a string: the demo pages' CSP forbids eval): the
@@ -391,6 +398,62 @@ async function coldcpu(loads = 1) {
   console.log("\n-- total time (with callees), ms a load\n" + table(each(sum.total), rows(50), 1));
 }
 
+/**
+ * `phone` and `phonetrace`: cold loads on the emulated phone (a fresh browser
+ * each): when each file of the page came (request start to response end, ms
+ * from navigation), the User Timing marks and measures, and the first frame;
+ * `traced`, also each busy thread's top slices until the first frame.
+ */
+async function phone(loads = 3, traced = false) {
+  const frames = [];
+  for (let i = 0; i < loads; i++) {
+    const browser = await launchPhone(GPU);
+    try {
+      const page = await browser.context.newPage();
+      const cdp = await throttle(browser.context, page);
+      const events = [];
+      if (traced) {
+        cdp.on("Tracing.dataCollected", (d) => events.push(...d.value));
+        await cdp.send("Tracing.start", { traceConfig: { includedCategories: TRACE_CATEGORIES }, transferMode: "ReportEvents" });
+      }
+      const t0 = Date.now();
+      await page.goto(BASE + path);
+      await page.waitForFunction(PHONE_FIRST_FRAME, null, { timeout: 120_000, polling: 10 });
+      const wallMs = Date.now() - t0;
+      const r = await page.evaluate(() => {
+        const nav = performance.getEntriesByType("navigation")[0];
+        return {
+          dcl: nav?.domContentLoadedEventEnd,
+          resources: performance.getEntriesByType("resource").map((e) => [e.name.split("/").pop(), e.startTime, e.responseStart, e.responseEnd, e.encodedBodySize]),
+          marks: performance.getEntriesByType("mark").map((m) => [m.name, m.startTime]),
+          measures: performance.getEntriesByType("measure").map((m) => [m.name, m.startTime, m.duration]),
+        };
+      });
+      r.firstFrame = await page.evaluate(PHONE_FIRST_FRAME);
+      frames.push(r.firstFrame);
+      const ms = (x) => (x === undefined ? "-" : x.toFixed(0));
+      console.log(`\n${path} on ${GPU}, phone load ${i + 1}: first frame ${ms(r.firstFrame)} ms, DOMContentLoaded ${ms(r.dcl)}`);
+      for (const [name, start, first, end, bytes] of r.resources) console.log(`  ${name.padEnd(48)} ${ms(start).padStart(6)} ${ms(first).padStart(6)} ${ms(end).padStart(6)}  ${bytes} B`);
+      for (const [name, at] of r.marks) console.log(`  mark ${name} at ${ms(at)}`);
+      for (const [name, at, d] of r.measures) console.log(`  measure ${name} at ${ms(at)} for ${ms(d)}`);
+      if (traced) {
+        const complete = new Promise((resolve) => cdp.once("Tracing.tracingComplete", resolve));
+        await cdp.send("Tracing.end");
+        await complete;
+        const start = Math.min(...events.filter((e) => e.ph === "X" && e.ts > 0).map((e) => e.ts));
+        const before = events.filter((e) => e.ph !== "X" || e.ts < start + wallMs * 1000);
+        for (const t of traceTimes(before).filter((t) => t.busy >= 50)) {
+          console.log(`\n-- ${t.name}: busy ${t.busy.toFixed(0)} ms; self time of its slices (ms)\n${table(t.self, 14, 1)}`);
+        }
+      }
+    } finally {
+      await browser.close();
+    }
+  }
+  const sorted = [...frames].sort((a, b) => a - b);
+  console.log(`\n${path} on ${GPU}, phone: first frames ${frames.map((t) => t.toFixed(0)).join(" ")} ms; median ${sorted[(sorted.length - 1) >> 1].toFixed(0)}`);
+}
+
 /** `PROFILE_FPS` for `compare`: run both apps at this frame rate (see THROTTLE_RAF); unset, at their own. */
 const FPS = process.env.PROFILE_FPS === undefined ? null : Number(process.env.PROFILE_FPS);
 if (FPS !== null && !(FPS > 0)) {
@@ -460,6 +523,8 @@ else if (mode === "trace") await trace(...numbers);
 else if (mode === "start") await start(...numbers);
 else if (mode === "coldtrace") await coldtrace(...numbers);
 else if (mode === "coldcpu") await coldcpu(...numbers);
+else if (mode === "phone") await phone(...numbers);
+else if (mode === "phonetrace") await phone(numbers[0] ?? 1, true);
 else {
   console.error(USAGE);
   process.exit(2);

@@ -1,4 +1,4 @@
-//! `cargo xtask bench [--runs N] [--no-native] [--soak-seconds S] [--soak-only]`: measures the
+//! `cargo xtask bench [--runs N] [--phone-runs N] [--no-native] [--soak-seconds S] [--soak-only]`: measures the
 //! widget on this machine against a bare egui app built the same way, and writes
 //! `BENCHMARKS.md` (issue #7); and the soak of issue #8: 20 animating widgets on one
 //! page for S seconds (default 300), memory after the first minute and at the end.
@@ -8,7 +8,9 @@
 //! `tests/bench.mjs` in headless Chromium once per backend (the tests' flags:
 //! SwiftShader WebGPU, and no WebGPU so WebGL2). Each browser figure is measured
 //! in `N` runs (default 5), each in a fresh browser, and reported as
-//! min / median / max. Bytes are exact and the same in every run.
+//! min / median / max. The first frames on an emulated phone (`tests/phone.mjs`;
+//! issue 34, item 9) are measured in `--phone-runs` runs (default 3) of their own.
+//! Bytes are exact and the same in every run.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -46,8 +48,7 @@ const HEADINGS: [&str; 6] = [
 const MAX_BYTES: usize = 15_000;
 /// The soak's bound: each memory figure at the end within this many percent of its value after the first minute.
 const SOAK_BOUND_PCT: f64 = 10.0;
-const USAGE: &str =
-    "usage: cargo xtask bench [--runs N] [--no-native] [--soak-seconds S] [--soak-only]";
+const USAGE: &str = "usage: cargo xtask bench [--runs N] [--phone-runs N] [--no-native] [--soak-seconds S] [--soak-only]";
 
 /// The benchmark pages, written to `dist/bench/` (no inline script or style: the
 /// server sends the same strict CSP as for the demo).
@@ -240,11 +241,12 @@ fn write_pages(dir: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `cargo xtask bench [--runs N] [--no-native] [--soak-seconds S] [--soak-only]`.
+/// `cargo xtask bench [--runs N] [--phone-runs N] [--no-native] [--soak-seconds S] [--soak-only]`.
 ///
 /// `--soak-only` runs just the soak and replaces only its section of BENCHMARKS.md.
 pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
     let mut runs: u32 = 5;
+    let mut phone_runs: u32 = 3;
     let mut native = true;
     let mut soak_seconds: u32 = 300;
     let mut soak_only = false;
@@ -258,6 +260,14 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
                 runs = v
                     .parse()
                     .with_context(|| format!("--runs expects a number, got '{v}'"))?;
+            }
+            "--phone-runs" => {
+                let v = it
+                    .next()
+                    .ok_or_else(|| anyhow!("--phone-runs needs a number"))?;
+                phone_runs = v
+                    .parse()
+                    .with_context(|| format!("--phone-runs expects a number, got '{v}'"))?;
             }
             "--soak-seconds" => {
                 let v = it
@@ -299,7 +309,7 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
 
     crate::process::npm_install(&root.join("tests"))?;
     let url = crate::serve::spawn(dist)?;
-    let browser = run_bench_mjs(&url, runs, soak_seconds)?;
+    let browser = run_bench_mjs(&url, runs, phone_runs, soak_seconds)?;
     let native = if native {
         println!("\n==> native frame CPU (cargo run --release -p bare-egui --example frame_cpu)");
         native_frame_cpu(runs).unwrap_or_else(|e| {
@@ -335,12 +345,17 @@ pub fn bench_command(args: &[String]) -> anyhow::Result<()> {
 }
 
 /// Runs `tests/bench.mjs` for each backend against `url` and returns its JSON.
-fn run_bench_mjs(url: &str, runs: u32, soak_seconds: u32) -> anyhow::Result<Vec<Value>> {
+fn run_bench_mjs(
+    url: &str,
+    runs: u32,
+    phone_runs: u32,
+    soak_seconds: u32,
+) -> anyhow::Result<Vec<Value>> {
     let root = workspace_root();
     let mut out_values = Vec::new();
     for backend in BACKENDS {
         println!(
-            "\n==> bench in Chromium ({}), {runs} runs, soak {soak_seconds} s",
+            "\n==> bench in Chromium ({}), {runs} runs, {phone_runs} on a phone, soak {soak_seconds} s",
             backend
         );
         let out = Command::new("node")
@@ -349,6 +364,7 @@ fn run_bench_mjs(url: &str, runs: u32, soak_seconds: u32) -> anyhow::Result<Vec<
             .env("MAT4LAB_URL", url)
             .env("MAT4LAB_GPU", backend)
             .env("BENCH_RUNS", runs.to_string())
+            .env("BENCH_PHONE_RUNS", phone_runs.to_string())
             .env("BENCH_SOAK_S", soak_seconds.to_string())
             .output()
             .context("running node tests/bench.mjs")?;
@@ -374,7 +390,7 @@ fn soak_only_command(soak_seconds: u32) -> anyhow::Result<()> {
     build::build_into(&dist)?;
     crate::process::npm_install(&root.join("tests"))?;
     let url = crate::serve::spawn(dist)?;
-    let browser = run_bench_mjs(&url, 0, soak_seconds)?;
+    let browser = run_bench_mjs(&url, 0, 0, soak_seconds)?;
     let section = soak_section(&browser, &soak_stamp("cargo xtask bench --soak-only"))?;
     let file = root.join("BENCHMARKS.md");
     let old = std::fs::read_to_string(&file).unwrap_or_default();
@@ -747,6 +763,11 @@ fn report(
     let commit = head_commit();
     let dirty = command_text("git", &["status", "--porcelain", "--untracked-files=no"]);
     let date = utc_now();
+    let phone_runs = browser
+        .iter()
+        .filter_map(|b| b.get("phone_runs")?.as_u64())
+        .max()
+        .unwrap_or(0);
     writeln!(s, "{TITLE}\n")?;
     writeln!(
         s,
@@ -766,7 +787,10 @@ fn report(
          `Performance.getMetrics`): task time, the wall-clock time of the main thread's tasks, \
          which includes the time the thread was descheduled inside them (on 2 shared cores, \
          often while the GPU process draws), and CPU time (`ThreadTime`), what the main thread \
-         actually ran.\n"
+         actually ran. \"On a phone\": a mid-range phone emulated (`tests/phone.mjs`), a \
+         390 × 844 viewport, the page's CPU 4 × slower (CDP `Emulation.setCPUThrottlingRate`) \
+         and 10 Mbit/s each way with 40 ms latency (`Network.emulateNetworkConditions`), each \
+         page the only one of a fresh browser, alternating, in {phone_runs} runs of their own.\n"
     )?;
     writeln!(s, "- Machine: {}", machine())?;
     writeln!(s, "- Date: {date}")?;
@@ -798,7 +822,7 @@ fn report(
         rule.push_str("---|");
     }
     writeln!(s, "{header}\n{rule}")?;
-    let rows: [(&str, &str, f64, usize); 17] = [
+    let rows: [(&str, &str, f64, usize); 19] = [
         (
             "first frame, demo page (ms from navigation)",
             "demo_first_frame_ms",
@@ -812,6 +836,18 @@ fn report(
             0,
         ),
         ("first frame, bare app (ms)", "bare_first_frame_ms", 1.0, 0),
+        (
+            "first frame on a phone, `embed.html?lesson=axis-angle` (ms; see above)",
+            "phone_embed_first_frame_ms",
+            1.0,
+            0,
+        ),
+        (
+            "first frame on a phone, bare app (ms)",
+            "phone_bare_first_frame_ms",
+            1.0,
+            0,
+        ),
         (
             "first frame, bare app on the demo page's text, boxes and iframe (ms; `bare-demo.html`)",
             "bare_demo_first_frame_ms",
@@ -958,6 +994,7 @@ fn report(
         let ratio = |a: &str, bare: &str| Some(median(b, a)? / median(b, bare)?);
         let first = ratio("demo_first_frame_ms", "bare_first_frame_ms");
         let first_one = ratio("one_first_frame_ms", "bare_first_frame_ms");
+        let phone = ratio("phone_embed_first_frame_ms", "phone_bare_first_frame_ms");
         let first_same_page = ratio("demo_first_frame_ms", "bare_demo_first_frame_ms");
         let frame = ratio(
             "heavy_main_thread_ms_per_frame",
@@ -1010,6 +1047,13 @@ fn report(
                 first_one,
                 "one_first_frame_ms",
                 "bare_first_frame_ms",
+                1.25,
+            ),
+            ratio_line(
+                "throttled first frame ≤ 1.25 × bare (phone, `embed.html`)",
+                phone,
+                "phone_embed_first_frame_ms",
+                "phone_bare_first_frame_ms",
                 1.25,
             ),
             retired_on(
