@@ -21,7 +21,8 @@
 //                                                         GPU process's main thread was busy
 //   node profile.mjs coldcpu <path> [loads]               main-thread CPU profile of cold
 //                                                         loads, from navigation until every
-//                                                         widget has drawn (averaged)
+//                                                         widget has drawn (averaged); PROFILE_PHONE=1
+//                                                         on the emulated phone (phone.mjs)
 //   node profile.mjs phone <path> [loads]                 cold loads on the emulated phone (phone.mjs:
 //                                                         CPU 4 x slower, 10 Mbit/s, 40 ms, 390 x 844):
 //                                                         when each file downloaded, the start mark
@@ -63,7 +64,7 @@ const FIRST_FRAMES = (query) => {
   const app = document.querySelector("#app");
   const times = app
     ? [app.bare?.firstFrameMs()]
-    : [...document.querySelectorAll("[data-mat4lab], .widget")].map((el) => el.mat4lab?.firstFrameMs);
+    : [...document.querySelectorAll("[data-mat4lab], .widget, .mat4lab-embed")].map((el) => el.mat4lab?.firstFrameMs);
   const drawn = times.filter((t) => t !== undefined);
   if (query === "every") return times.length > 0 && drawn.length === times.length;
   if (query === "some") return drawn.length > 0;
@@ -367,14 +368,16 @@ async function coldtrace(loads = 1) {
  * file of the same site, so the page loads in the process it profiles.
  */
 async function coldcpu(loads = 1) {
+  // PROFILE_PHONE=1: on the emulated phone (phone.mjs).
+  const onPhone = process.env.PROFILE_PHONE === "1";
   const sum = { self: new Map(), total: new Map() };
   const drawnAt = [];
   for (let i = 0; i < loads; i++) {
-    const browser = await launch(GPU);
+    const browser = onPhone ? await launchPhone(GPU) : await launch(GPU);
     try {
-      const page = await openPage(browser);
+      const page = onPhone ? await browser.context.newPage() : await openPage(browser);
       await page.goto(new URL("favicon.svg", BASE).href);
-      const cdp = await browser.context.newCDPSession(page);
+      const cdp = onPhone ? await throttle(browser.context, page) : await browser.context.newCDPSession(page);
       await cdp.send("Profiler.enable");
       await cdp.send("Profiler.setSamplingInterval", { interval: 100 });
       await cdp.send("Profiler.start");

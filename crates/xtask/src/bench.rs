@@ -176,13 +176,19 @@ fn floor_demo_page(index_html: &str) -> anyhow::Result<String> {
 }
 
 /// The floor page's iframe document: `embed.html` (`embed_html`) without its
-/// script, from `bench/` (see [`floor_demo_page`]).
+/// script and the loader's preload, from `bench/` (see [`floor_demo_page`]).
 fn floor_embed_page(embed_html: &str) -> anyhow::Result<String> {
     let s = replace_once(
         embed_html,
         r#"<script type="module" src="embed.js"></script>"#,
         "",
         "embed.html's script tag",
+    )?;
+    let s = replace_once(
+        &s,
+        r#"<link rel="modulepreload" href="mat4lab.js">"#,
+        "",
+        "embed.html's preload of the loader",
     )?;
     let s = replace_once(
         &s,
@@ -1163,6 +1169,7 @@ mod tests {
     fn the_embed_floor_is_embed_html_without_its_script() -> anyhow::Result<()> {
         let floor = floor_embed_page(include_str!("../../../web/embed.html"))?;
         assert!(!floor.contains("<script"), "{floor}");
+        assert!(!floor.contains("mat4lab.js"), "{floor}");
         assert!(
             floor.contains(r#"href="../embed.css""#) && floor.contains(r#"href="../favicon.svg""#)
         );
