@@ -26,13 +26,23 @@ function downloadChanged(): void {
 }
 
 /**
+ * The bytes the body will give, from the response's headers (0 when unknown):
+ * a compressing host's Content-Length counts the encoded bytes, the body the
+ * decoded ones.
+ */
+export function expectedBytes(headers: Headers): number {
+  const encoding = (headers.get("Content-Encoding") ?? "identity").trim().toLowerCase();
+  return encoding === "identity" ? Number(headers.get("Content-Length")) || 0 : 0;
+}
+
+/**
  * Fetches `url` as a Response whose body counts its bytes into `download` as
  * it streams (wasm-bindgen's init still compiles it while it downloads).
  */
 export async function fetchWithProgress(url: URL): Promise<Response> {
   const response = await fetch(url);
   if (!response.ok || !response.body) return response;
-  download.total = Number(response.headers.get("Content-Length")) || 0;
+  download.total = expectedBytes(response.headers);
   const reader = response.body.getReader();
   const stream = new ReadableStream<Uint8Array>({
     async pull(controller) {
@@ -44,6 +54,8 @@ export async function fetchWithProgress(url: URL): Promise<Response> {
         return;
       }
       download.loaded += value.byteLength;
+      // From another origin the encoding may not be readable: past the length, it is unknown.
+      if (download.loaded > download.total) download.total = 0;
       downloadChanged();
       controller.enqueue(value);
     },
