@@ -319,14 +319,18 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
         }
         return a.closest("#w") ? a.tagName.toLowerCase() : `outside: ${a.tagName}`;
       });
+    /** Presses `key` until the focus leaves the twin (at most 80 times); the stops, the first outside last. */
+    const through = async (key) => {
+      const stops = [];
+      for (let i = 0; i < 80; i++) {
+        await page.keyboard.press(key);
+        stops.push(await where());
+        if (!stops.at(-1).startsWith("twin:")) break;
+      }
+      return stops;
+    };
     await page.focus("#before");
-    const forward = [];
-    for (let i = 0; i < 80; i++) {
-      await page.keyboard.press("Tab");
-      const w = await where();
-      forward.push(w);
-      if (!w.startsWith("twin:")) break;
-    }
+    const forward = await through("Tab");
     assert.equal(forward.at(-1), "canvas", `Tab ends on the canvas after the twin: ${forward.join(" | ")}`);
     const twin = forward.slice(0, -1);
     assert.ok(twin.every((w) => w.endsWith(":shown")), `the twin is shown while it has the focus: ${twin.filter((w) => !w.endsWith(":shown"))}`);
@@ -341,13 +345,7 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     await page.keyboard.press("Shift+Tab");
     assert.equal(await where(), "canvas");
     await page.keyboard.press("Escape");
-    const back = [];
-    for (let i = 0; i < 80; i++) {
-      await page.keyboard.press("Shift+Tab");
-      const w = await where();
-      back.push(w);
-      if (!w.startsWith("twin:")) break;
-    }
+    const back = await through("Shift+Tab");
     assert.equal(back.at(-1), "before", `Shift+Tab leaves through the twin: ${back.join(" | ")}`);
     assert.equal(back.length, forward.length, "the same stops both ways");
     assert.deepEqual(log.errors, [], "console errors");

@@ -80,7 +80,7 @@ export const CONTROLS: readonly Control[] = [
   ["euler", "Euler angles", "angles3", ["euler"]],
   ["theme", "Theme", "choice", null, ["auto", "light", "dark", "contrast"]],
   ["angle_unit", "Show angles in", "choice", null, ["deg", "rad"]],
-  ["text_scale", "Text size", "text-scale", null],
+  ["text_scale", "Text size", "text-scale", null, ["1", "1.25", "1.5", "2"]],
   ["animate", "Animate", "boolean", null],
   ["text_view", "Text view", "boolean", null],
 ];

@@ -13,7 +13,8 @@
 
 import { LOADER_URL } from "./build";
 import { CONTROLS, LESSONS } from "./generated";
-import { entryText } from "./mirror";
+import { type MirrorText, entryText } from "./mirror";
+import { lessonTitle } from "./options";
 import { version } from "./version";
 
 /** What the twin needs of its widget. */
@@ -29,12 +30,8 @@ export interface TwinHost {
 /** The core's state (state()) as the twin reads it, by key. */
 type State = Record<string, any>;
 
-/** The task and tour as the mirror gives them (MirrorText in mirror.ts, the parts the twin reads). */
-export interface TwinText {
-  tour: { step: number; steps: number } | null;
-  task: { mode: "pose" | "entries"; part: string; solved: boolean; can_reveal?: boolean } | null;
-  locked?: boolean;
-}
+/** The parts of the mirror's text (MirrorText) that the twin reads. */
+export type TwinText = Pick<MirrorText, "tour" | "task" | "locked">;
 
 const NUMBER = /^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i;
 
@@ -44,6 +41,9 @@ export function angleValue(text: string, unit: string): number | string {
   if (!NUMBER.test(t)) return t;
   return unit === "rad" ? Number(t) : `${t}deg`;
 }
+
+/** How a field names the angle unit `unit`. */
+const unitName = (unit: string): string => (unit === "rad" ? "radians" : "degrees");
 
 /** An angle in radians, shown in `unit`. */
 export function angleText(rad: number, unit: string): string {
@@ -88,7 +88,6 @@ const NEW_STEPS: Record<string, object> = {
 };
 
 const AXES = ["x", "y", "z", "w"];
-const SCALES = ["1", "1.25", "1.5", "2"];
 
 /** One field: how it shows the state, and what its text sets. */
 interface Field {
@@ -174,17 +173,16 @@ export class Twin {
       if (lessons && !lessons.includes(s.lesson)) continue;
       const into = lessons ? inputs : settings;
       if (control === "vector3" || control === "vector4") into.push(this.#vector(label, key, [], locked));
-      else if (control === "angle") into.push(this.#angle(`${label} (${unit === "rad" ? "radians" : "degrees"})`, key, [], locked));
+      else if (control === "angle") into.push(this.#angle(`${label} (${unitName(unit)})`, key, [], locked));
       else if (control === "matrix4") into.push(this.#matrix(label, key, [], locked));
       else if (control === "angles3") {
         into.push(group(label, [0, 1, 2].map((k) =>
-          this.#angle(`${label}, ${k + 1}: about ${s.euler_order[k].toUpperCase()} (${unit === "rad" ? "radians" : "degrees"})`, key, [k], locked))));
+          this.#angle(`${label}, ${k + 1}: about ${s.euler_order[k].toUpperCase()} (${unitName(unit)})`, key, [k], locked))));
       } else if (control === "steps") into.push(this.#steps(s, locked));
       else if (control === "boolean") into.push(this.#check(label, key));
       else {
-        const names = control === "lesson" ? LESSONS.map((l) => l.id) : control === "text-scale" ? SCALES : (choices ?? []);
-        const shown = (n: string): string =>
-          control === "lesson" ? LESSONS.find((l) => l.id === n)!.title : control === "text-scale" ? `${Number(n) * 100} %` : n;
+        const names = control === "lesson" ? LESSONS.map((l) => l.id) : (choices ?? []);
+        const shown = (n: string): string => (control === "lesson" ? lessonTitle(n) : control === "text-scale" ? `${Number(n) * 100} %` : n);
         into.push(this.#select(label, key, names, shown, control === "lesson" && !!s.task));
       }
     }
@@ -236,7 +234,7 @@ export class Twin {
       for (const f of ["axis", "translation", "u", "v", "a", "b"]) {
         if (f in inner) fields.push(this.#vector(`${name}, ${f}`, "steps", [...path, f], locked));
       }
-      if ("angle" in inner) fields.push(this.#angle(`${name}, angle (${s.angle_unit === "rad" ? "radians" : "degrees"})`, "steps", [...path, "angle"], locked));
+      if ("angle" in inner) fields.push(this.#angle(`${name}, angle (${unitName(s.angle_unit)})`, "steps", [...path, "angle"], locked));
       if ("m" in inner) fields.push(this.#matrix(`${name}, M`, "steps", [...path, "m"], locked));
       const move = (to: number): void => {
         const list = [...now()];

@@ -194,7 +194,7 @@ pub fn typescript() -> String {
 
 /// The accessible twin's controls (`web/src/twin.ts`): every key with a
 /// control ([`OptionKey::control`]), with its label, the lessons it applies
-/// to and, for a choice, its names.
+/// to and, for a choice or a text size, its names.
 fn controls(out: &mut String) {
     out.push_str(
         "/** A control of the accessible twin (twin.ts): its key, label, control, lessons (null: all) and a choice's names. */\n\
@@ -217,15 +217,19 @@ fn controls(out: &mut String) {
             ),
         };
         let choices = match key.kind {
-            crate::options::table::ValueKind::Choice(names) => format!(
-                ", [{}]",
-                names
-                    .iter()
-                    .map(|n| js_string(n))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            _ => String::new(),
+            crate::options::table::ValueKind::Choice(names) => {
+                names.iter().map(|n| js_string(n)).collect::<Vec<_>>()
+            }
+            crate::options::table::ValueKind::TextScale => crate::options::table::TEXT_SCALES
+                .iter()
+                .map(|s| js_string(&s.to_string()))
+                .collect(),
+            _ => Vec::new(),
+        };
+        let choices = if choices.is_empty() {
+            String::new()
+        } else {
+            format!(", [{}]", choices.join(", "))
         };
         let _ = writeln!(
             out,
