@@ -295,6 +295,40 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     await page.close();
   });
 
+  it("the twin's controls come after the first frame, not before it; a widget below the fold gets its twin too", TIMEOUT, async () => {
+    const { page, log } = await browser.open("sandbox.html");
+    const atMount = await page.evaluate(async () => {
+      const { mount } = await import("./mat4lab.js");
+      const main = document.getElementById("sandbox");
+      const make = (id) => {
+        const el = document.createElement("div");
+        el.id = id;
+        el.className = "widget";
+        main.append(el);
+        return el;
+      };
+      const on = make("on");
+      const gap = document.createElement("div");
+      gap.style.setProperty("height", "3000px");
+      main.append(gap);
+      const off = make("off");
+      const inputs = (el) => el.querySelectorAll(".mat4lab-twin input, .mat4lab-twin select, .mat4lab-twin button").length;
+      const w = await mount(on, { lesson: "axis-angle", animate: false, persist: false });
+      const first = { drawn: w.firstFrameMs !== undefined, inputs: inputs(on), mirror: !!on.querySelector(".mat4lab-mirror table") };
+      await mount(off, { lesson: "axis-angle", animate: false, persist: false, lazy: false });
+      return first;
+    });
+    // The mirror's tables are there as the widget starts; the controls wait for its first frame.
+    assert.deepEqual(atMount, { drawn: false, inputs: 0, mirror: true }, "at mount(): the mirror's tables, no control yet, no frame yet");
+    for (const id of ["on", "off"]) {
+      await page.locator(`#${id}`).getByRole("textbox", { name: "Angle α (degrees)", exact: true }).waitFor({ state: "attached", timeout: 10_000 });
+    }
+    const drawn = await page.evaluate(() => document.getElementById("on").mat4lab.firstFrameMs !== undefined);
+    assert.equal(drawn, true, "the twin came once the widget had drawn");
+    assert.deepEqual(log.errors, [], "console errors");
+    await page.close();
+  });
+
   it("Tab: the twin first (shown while it has the focus), every control in order, then the canvas; out both ways, no trap", TIMEOUT, async () => {
     const { page, log } = await browser.open("sandbox.html");
     await page.evaluate(() => {

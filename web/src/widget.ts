@@ -49,6 +49,9 @@ const prefersContrast = (): boolean => contrastQueries.some((q) => q.matches);
 /** Whether the console was told that widgets are paused past the WebGL context limit (once a page). */
 let pauseWarned = false;
 
+/** The latest a started widget's twin is built when no frame came first (ms). */
+const TWIN_AFTER_MS = 1000;
+
 export class Widget implements Mat4LabWidget, LiveWidget {
   readonly element: Element;
   /** The Rust Widget (null while restarting, after a crash, after destroy()). */
@@ -70,6 +73,12 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   #mirror: HTMLElement;
   /** The operable controls in the mirror. */
   #twin: Twin;
+  /**
+   * Whether the twin's controls are built: only after the first frame is
+   * painted (or a moment after the start, for a widget that does not paint), so
+   * that building them does not delay the first frame on a slow phone.
+   */
+  #twinBuilt = false;
   /** The pending announcement of the results after a change (see #changedByStudent). */
   #announceTimer: ReturnType<typeof setTimeout> | undefined;
   #print: PrintView;
@@ -206,6 +215,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       this.#print.painted(wantsMore);
       this.#firstFrameDone();
       if (!this.#placeholderGone) this.#removePlaceholder();
+      if (!this.#twinBuilt) setTimeout(this.#buildTwin, 0);
     });
     // A lost GPU: WebGPU reports it through wgpu (from inside the wasm, so the
     // restart waits for that call to return); WebGL2 on the canvas.
@@ -477,7 +487,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       text,
       shareLink: () => this.shareLink(),
     });
-    this.#twin.update(state, text);
+    if (this.#twinBuilt) this.#twin.update(state, text);
     showTextView(this.#mirror, !!state.text_view, Number(state.text_scale ?? 1));
   }
 
@@ -543,7 +553,16 @@ export class Widget implements Mat4LabWidget, LiveWidget {
 
   _started(): void {
     this.#refresh();
+    // A widget off-screen or paused paints no first frame for a while: its twin comes anyway.
+    setTimeout(this.#buildTwin, this.#frames.onScreen ? TWIN_AFTER_MS : 0);
   }
+
+  /** Builds the twin's controls (once; later refreshes update them). */
+  #buildTwin = (): void => {
+    if (this.#twinBuilt || !this.#alive()) return;
+    this.#twinBuilt = true;
+    this.#refresh();
+  };
 
   matrix(): number[][] | null {
     return this.#api().matrix();
