@@ -100,6 +100,19 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     }
     assert.ok((await page.evaluate(() => window.twinChanges)) >= 20, "each value applied fires \"change\", as typing in the canvas does");
 
+    // The canvas's "Start from:" examples, as buttons of the same names (with their hint as the description).
+    await t.getByRole("combobox", { name: "Lesson", exact: true }).selectOption("multiply");
+    const turnThenShift = t.getByRole("button", { name: "Turn, then shift", exact: true });
+    assert.equal(await turnThenShift.getAttribute("title"), "M shifts along x, N turns 90° about z");
+    await turnThenShift.press("Enter");
+    closeRows(await page.evaluate(() => document.getElementById("t").mat4lab.matrix()), [[0, -1, 0, 1.5], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "multiply, Turn, then shift: M N");
+    await t.getByRole("combobox", { name: "Lesson", exact: true }).selectOption("basis");
+    await type(page, "t", "Vector u, x", "5"); // refused (u and v no longer a pair), kept as pending
+    assert.equal(await t.getByRole("textbox", { name: "Vector u, x", exact: true }).getAttribute("aria-invalid"), "true", "a refused part");
+    await t.getByRole("button", { name: "x, y → z, x", exact: true }).press("Enter");
+    closeRows(await page.evaluate(() => document.getElementById("t").mat4lab.matrix()), [[0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 0], [0, 0, 0, 1]], "basis, x, y → z, x");
+    assert.equal(await t.getByRole("textbox", { name: "Vector u, x", exact: true }).getAttribute("aria-invalid"), null, "an example clears a refused text");
+
     // The explore lesson: add steps of each kind, edit them, move one, remove one.
     await t.getByRole("combobox", { name: "Lesson", exact: true }).selectOption("explore");
     const add = async (kind) => {
@@ -151,10 +164,21 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     await t.getByRole("checkbox", { name: "Text view" }).blur();
     const s = await page.evaluate(() => {
       const el = document.getElementById("t");
-      const box = el.querySelector(".mat4lab-mirror").getBoundingClientRect();
+      const mirror = el.querySelector(".mat4lab-mirror");
+      const box = mirror.getBoundingClientRect();
       const own = el.getBoundingClientRect();
-      return { state: el.mat4lab.state(), box: [box.width, box.height], own: [own.width, own.height], focus: el.contains(document.activeElement) };
+      const style = getComputedStyle(mirror);
+      const colors = [style.backgroundColor, style.color];
+      return { state: el.mat4lab.state(), box: [box.width, box.height], own: [own.width, own.height], focus: el.contains(document.activeElement), colors };
     });
+    assert.deepEqual(s.colors, ["rgb(0, 0, 0)", "rgb(255, 255, 255)"], "the text view in the contrast theme: white on black, as the canvas");
+    await t.getByRole("combobox", { name: "Theme" }).selectOption("dark");
+    const dark = await page.evaluate(() => {
+      const style = getComputedStyle(document.querySelector("#t .mat4lab-mirror"));
+      return [style.backgroundColor, style.color];
+    });
+    assert.deepEqual(dark, ["rgb(27, 27, 27)", "rgb(238, 238, 238)"], "the text view in the dark theme");
+    await t.getByRole("combobox", { name: "Theme" }).selectOption("contrast");
     assert.equal(s.state.angle_unit, "rad");
     assert.ok(Math.abs(s.state.angle - 0.25) < 1e-12, `angle ${s.state.angle}`);
     assert.equal(s.state.theme, "contrast");
@@ -210,7 +234,9 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
     assert.equal(fixed.invalid, null);
     assert.deepEqual(fixed.axis, [0, 0, 2]);
 
-    // Three quick changes: the status region says the results once, after them.
+    // Three quick changes: the status region says the results once, after them
+    // (first the fix's own announcement, 700 ms after it, goes by).
+    await page.waitForTimeout(1000);
     await page.evaluate(() => {
       const status = document.querySelector("#b .mat4lab-announce");
       window.announced = [];

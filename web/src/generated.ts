@@ -85,6 +85,18 @@ export const CONTROLS: readonly Control[] = [
   ["text_view", "Text view", "boolean", null],
 ];
 
+/** An example to start a lesson from (the canvas's "Start from:"): its lesson, label, hint and the options it sets. */
+export type Preset = readonly [lesson: string, label: string, hint: string, set: Readonly<Record<string, string>>];
+/** Every lesson's examples to start from (mat4lab-core's presets.rs). */
+export const PRESETS: readonly Preset[] = [
+  ["multiply", "Turn, then shift", "M shifts along x, N turns 90° about z", { m: "1 0 0 1.5; 0 1 0 0; 0 0 1 0; 0 0 0 1", n: "0 -1 0 0; 1 0 0 0; 0 0 1 0; 0 0 0 1" }],
+  ["multiply", "Stretch, then turn", "M turns 90° about z, N stretches x by 2", { m: "0 -1 0 0; 1 0 0 0; 0 0 1 0; 0 0 0 1", n: "2 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1" }],
+  ["multiply", "Identity", "M = N = I", { m: "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1", n: "1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1" }],
+  ["basis", "x, y → y, z", "", { u: "1 0 0", v: "0 1 0", a: "0 1 0", b: "0 0 1" }],
+  ["basis", "x, y → a 45° turn about z", "", { u: "1 0 0", v: "0 1 0", a: "0.7071067811865476 0.7071067811865476 0", b: "-0.7071067811865476 0.7071067811865476 0" }],
+  ["basis", "x, y → z, x", "", { u: "1 0 0", v: "0 1 0", a: "0 0 1", b: "1 0 0" }],
+];
+
 /** A 3-vector: `[x, y, z]`, or text `"x y z"` / `"x,y,z"`. */
 export type Vec3Option = [number, number, number] | string;
 /** A 4-vector: `[x, y, z, w]`, or text `"x y z w"`. */

@@ -128,9 +128,6 @@ const SHOWN: Record<string, string> = {
   position: "absolute",
   inset: "0 auto auto 0",
   padding: "0.75em",
-  background: "#fff",
-  color: "#111",
-  border: "2px solid #236",
   "z-index": "10",
   "max-height": "100%",
   "overflow-y": "auto",
@@ -138,19 +135,35 @@ const SHOWN: Record<string, string> = {
   "line-height": "1.4",
 };
 
+/** The colours of the shown mirror, following the widget's theme (`color-scheme` also darkens its native controls). */
+export const MIRROR_PALETTES = {
+  light: { background: "#fff", color: "#111", border: "2px solid #236", "color-scheme": "light" },
+  dark: { background: "#1b1b1b", color: "#eee", border: "2px solid #8ab4f8", "color-scheme": "dark" },
+  // White on black, as the canvas's contrast theme (21:1), with a yellow frame.
+  contrast: { background: "#000", color: "#fff", border: "2px solid #ff0", "color-scheme": "dark" },
+} as const;
+
+/** A theme of the shown mirror. */
+export type MirrorPalette = keyof typeof MIRROR_PALETTES;
+
 /** Shows the mirror `box` (it has the focus, or the text view is on) or hides it visually. */
 function place(box: HTMLElement, focused: boolean): void {
   const view = !!box.dataset.textView;
   const on = view || focused;
-  for (const k of Object.keys(on ? VISUALLY_HIDDEN : SHOWN)) box.style.removeProperty(k);
-  css(box, on ? { ...SHOWN, inset: view ? "0" : SHOWN.inset, "font-size": `${14 * Number(box.dataset.scale ?? 1)}px` } : VISUALLY_HIDDEN);
+  const palette = MIRROR_PALETTES[(box.dataset.palette as MirrorPalette | undefined) ?? "light"] ?? MIRROR_PALETTES.light;
+  for (const k of Object.keys(on ? VISUALLY_HIDDEN : { ...SHOWN, ...palette })) box.style.removeProperty(k);
+  css(box, on ? { ...SHOWN, ...palette, inset: view ? "0" : SHOWN.inset, "font-size": `${14 * Number(box.dataset.scale ?? 1)}px` } : VISUALLY_HIDDEN);
 }
 
-/** Shows the mirror `box` in place of the 3D view (the `text_view` option), at `scale` times the text size, or hides it again. */
-export function showTextView(box: HTMLElement, on: boolean, scale: number): void {
+/**
+ * Shows the mirror `box` in place of the 3D view (the `text_view` option), at
+ * `scale` times the text size and in the colours of `palette`, or hides it again.
+ */
+export function showTextView(box: HTMLElement, on: boolean, scale: number, palette: MirrorPalette = "light"): void {
   if (on) box.dataset.textView = "1";
   else delete box.dataset.textView;
   box.dataset.scale = String(scale);
+  box.dataset.palette = palette;
   place(box, box.contains(document.activeElement));
 }
 

@@ -12,7 +12,7 @@
 // or value only.
 
 import { LOADER_URL } from "./build";
-import { CONTROLS, LESSONS } from "./generated";
+import { CONTROLS, LESSONS, PRESETS } from "./generated";
 import { type MirrorText, entryText } from "./mirror";
 import { lessonTitle } from "./options";
 import { version } from "./version";
@@ -185,6 +185,15 @@ export class Twin {
         const shown = (n: string): string => (control === "lesson" ? lessonTitle(n) : control === "text-scale" ? `${Number(n) * 100} %` : n);
         into.push(this.#select(label, key, names, shown, control === "lesson" && !!s.task));
       }
+    }
+    // The canvas's "Start from:" examples, while the inputs may change.
+    const presets = locked ? [] : PRESETS.filter((p) => p[0] === s.lesson);
+    if (presets.length) {
+      out.push(group("Start from", presets.map(([, label, hint, set]) => {
+        const b = button(label, false, () => this.#preset(label, set));
+        if (hint) b.title = hint;
+        return b;
+      })));
     }
     if (inputs.length) out.push(group(locked ? "Inputs of the lesson (read-only now)" : "Inputs of the lesson", inputs));
     // The About part of the canvas's Settings menu.
@@ -379,6 +388,17 @@ export class Twin {
       return this.#sync();
     }
     if (f) this.#clear(f);
+    this.#sync();
+  }
+
+  /** Applies the example `label` (its values replace any refused text, which is then forgotten). */
+  #preset(label: string, set: Readonly<Record<string, string>>): void {
+    const message = this.#host.apply(set);
+    if (message !== null) this.#host.say(`${label}: not applied: ${message}`);
+    else {
+      for (const f of this.#pending) this.#clear(f);
+      this.#pending.clear();
+    }
     this.#sync();
   }
 

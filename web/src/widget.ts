@@ -112,6 +112,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
   #onContrastChange = (): void => {
     if (!this.#alive()) return;
     this.#w!.setPrefersContrast(prefersContrast());
+    this.#refresh();
     // An idle widget holds its frames: let the one that shows the new theme go.
     this.#frames.release();
   };
@@ -488,7 +489,9 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       shareLink: () => this.shareLink(),
     });
     if (this.#twinBuilt) this.#twin.update(state, text);
-    showTextView(this.#mirror, !!state.text_view, Number(state.text_scale ?? 1));
+    const contrast = state.theme === "contrast" || (state.theme === "auto" && prefersContrast());
+    const palette = contrast ? "contrast" : w.darkMode() ? "dark" : "light";
+    showTextView(this.#mirror, !!state.text_view, Number(state.text_scale ?? 1), palette);
   }
 
   /**

@@ -156,6 +156,7 @@ pub fn typescript() -> String {
         );
     }
     controls(&mut out);
+    presets(&mut out);
     out.push_str(VALUE_TYPES);
     let panels: Vec<String> = PANELS.iter().map(|p| js_string(p)).collect();
     let _ = writeln!(
@@ -237,6 +238,32 @@ fn controls(out: &mut String) {
             js_string(key.name),
             js_string(key.label),
             js_string(control)
+        );
+    }
+    out.push_str("];\n\n");
+}
+
+/// `PRESETS`: the lessons' examples to start from, for the twin's buttons.
+fn presets(out: &mut String) {
+    out.push_str(
+        "/** An example to start a lesson from (the canvas's \"Start from:\"): its lesson, label, hint and the options it sets. */\n\
+         export type Preset = readonly [lesson: string, label: string, hint: string, set: Readonly<Record<string, string>>];\n\
+         /** Every lesson's examples to start from (mat4lab-core's presets.rs). */\n\
+         export const PRESETS: readonly Preset[] = [\n",
+    );
+    for p in &crate::presets::PRESETS {
+        let set = p
+            .set
+            .iter()
+            .map(|(k, v)| format!("{k}: {}", js_string(v)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let _ = writeln!(
+            out,
+            "  [{}, {}, {}, {{ {set} }}],",
+            js_string(p.lesson.id()),
+            js_string(p.label),
+            js_string(p.hint)
         );
     }
     out.push_str("];\n\n");

@@ -38,6 +38,7 @@ pub mod multiply;
 pub mod options;
 pub mod parse;
 pub mod pipeline;
+pub mod presets;
 pub mod rodrigues;
 pub mod rotation;
 pub mod task;

@@ -4,7 +4,9 @@
 use egui::Ui;
 use glam::DVec3;
 use mat4lab_core::basis::gram_schmidt;
+use mat4lab_core::lessons::Lesson;
 use mat4lab_core::options::{Options, Panel};
+use mat4lab_core::presets::presets;
 use mat4lab_core::{parse, rows, rows3};
 use mat4lab_render::SceneParams;
 use serde_json::json;
@@ -27,24 +29,6 @@ fn values(options: &Options) -> [DVec3; 4] {
     [options.u, options.v, options.a, options.b]
 }
 
-/// Examples to start from: (button, u, v, a, b).
-fn examples() -> [(&'static str, [DVec3; 4]); 3] {
-    let h = 0.5f64.sqrt();
-    [
-        ("x, y → y, z", [DVec3::X, DVec3::Y, DVec3::Y, DVec3::Z]),
-        (
-            "x, y → a 45° turn about z",
-            [
-                DVec3::X,
-                DVec3::Y,
-                DVec3::new(h, h, 0.0),
-                DVec3::new(-h, h, 0.0),
-            ],
-        ),
-        ("x, y → z, x", [DVec3::X, DVec3::Y, DVec3::Z, DVec3::X]),
-    ]
-}
-
 impl LessonView for BasisLesson {
     /// Rewrites every field from the options.
     fn refresh(&mut self, options: &Options) {
@@ -58,16 +42,12 @@ impl LessonView for BasisLesson {
         if cx.editable() {
             ui.horizontal_wrapped(|ui| {
                 ui.label("Start from:");
-                for (name, [u, v, a, b]) in examples() {
-                    if ui.button(name).clicked()
+                for preset in presets(Lesson::Basis) {
+                    let values = preset.values();
+                    if ui.button(preset.label).clicked()
                         && cx
                             .options
-                            .set_all([
-                                ("u", &json!(u.to_array())),
-                                ("v", &json!(v.to_array())),
-                                ("a", &json!(a.to_array())),
-                                ("b", &json!(b.to_array())),
-                            ])
+                            .set_all(values.iter().map(|(k, v)| (*k, v)))
                             .is_ok()
                     {
                         self.refresh(cx.options);

@@ -3,8 +3,10 @@
 
 use egui::{RichText, Ui};
 use glam::{DMat4, DVec4};
+use mat4lab_core::lessons::Lesson;
 use mat4lab_core::multiply::{apply, mn_products, mv_products, product};
 use mat4lab_core::options::{Options, Panel};
+use mat4lab_core::presets::presets;
 use mat4lab_core::{from_rows, parse, rows};
 use mat4lab_render::SceneParams;
 use serde_json::json;
@@ -48,48 +50,6 @@ fn parse_entry(t: &str) -> Result<f64, String> {
     parse::parse_number(t).map_err(|e| e.to_string())
 }
 
-/// A matrix by rows (`[i][j]` is the entry in row i, column j).
-type Rows = [[f64; 4]; 4];
-
-/// Examples to start from: (button, hover text, M, N).
-fn examples() -> [(&'static str, &'static str, Rows, Rows); 3] {
-    let (s, c) = (1.0, 0.0); // sin and cos of 90°.
-    let rot_z = [
-        [c, -s, 0.0, 0.0],
-        [s, c, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-    let shift_x = [
-        [1.0, 0.0, 0.0, 1.5],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-    let stretch = [
-        [2.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-    let id = rows(&DMat4::IDENTITY);
-    [
-        (
-            "Turn, then shift",
-            "M shifts along x, N turns 90° about z",
-            shift_x,
-            rot_z,
-        ),
-        (
-            "Stretch, then turn",
-            "M turns 90° about z, N stretches x by 2",
-            rot_z,
-            stretch,
-        ),
-        ("Identity", "M = N = I", id, id),
-    ]
-}
-
 impl LessonView for MultiplyLesson {
     /// Rewrites every field from the options.
     fn refresh(&mut self, options: &Options) {
@@ -122,11 +82,12 @@ impl LessonView for MultiplyLesson {
         if editable {
             ui.horizontal_wrapped(|ui| {
                 ui.label("Start from:");
-                for (name, what, em, en) in examples() {
-                    if ui.button(name).on_hover_text(what).clicked()
+                for preset in presets(Lesson::Multiply) {
+                    let values = preset.values();
+                    if ui.button(preset.label).on_hover_text(preset.hint).clicked()
                         && cx
                             .options
-                            .set_all([("m", &json!(em)), ("n", &json!(en))])
+                            .set_all(values.iter().map(|(k, v)| (*k, v)))
                             .is_ok()
                     {
                         self.refresh(cx.options);
