@@ -172,12 +172,16 @@ describe(`the accessible twin in Chromium (${GPU})`, () => {
       return { state: el.mat4lab.state(), box: [box.width, box.height], own: [own.width, own.height], focus: el.contains(document.activeElement), colors };
     });
     assert.deepEqual(s.colors, ["rgb(0, 0, 0)", "rgb(255, 255, 255)"], "the text view in the contrast theme: white on black, as the canvas");
-    await t.getByRole("combobox", { name: "Theme" }).selectOption("dark");
-    const dark = await page.evaluate(() => {
-      const style = getComputedStyle(document.querySelector("#t .mat4lab-mirror"));
-      return [style.backgroundColor, style.color];
-    });
-    assert.deepEqual(dark, ["rgb(27, 27, 27)", "rgb(238, 238, 238)"], "the text view in the dark theme");
+    // At once, from the option (the canvas draws the new theme a frame later).
+    const colorsIn = async (theme) => {
+      await t.getByRole("combobox", { name: "Theme" }).selectOption(theme);
+      return page.evaluate(() => {
+        const style = getComputedStyle(document.querySelector("#t .mat4lab-mirror"));
+        return [style.backgroundColor, style.color];
+      });
+    };
+    assert.deepEqual(await colorsIn("dark"), ["rgb(27, 27, 27)", "rgb(238, 238, 238)"], "the text view in the dark theme");
+    assert.deepEqual(await colorsIn("light"), ["rgb(255, 255, 255)", "rgb(17, 17, 17)"], "the text view in the light theme");
     await t.getByRole("combobox", { name: "Theme" }).selectOption("contrast");
     assert.equal(s.state.angle_unit, "rad");
     assert.ok(Math.abs(s.state.angle - 0.25) < 1e-12, `angle ${s.state.angle}`);

@@ -489,8 +489,14 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       shareLink: () => this.shareLink(),
     });
     if (this.#twinBuilt) this.#twin.update(state, text);
-    const contrast = state.theme === "contrast" || (state.theme === "auto" && prefersContrast());
-    const palette = contrast ? "contrast" : w.darkMode() ? "dark" : "light";
+    // From the options, not from the last frame's colours (a new theme is drawn a frame later).
+    const auto = state.theme !== "light" && state.theme !== "dark" && state.theme !== "contrast";
+    const palette =
+      state.theme === "contrast" || (auto && prefersContrast())
+        ? "contrast"
+        : state.theme === "dark" || (auto && !!window.matchMedia?.("(prefers-color-scheme: dark)").matches)
+          ? "dark"
+          : "light";
     showTextView(this.#mirror, !!state.text_view, Number(state.text_scale ?? 1), palette);
   }
 
