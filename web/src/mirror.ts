@@ -136,7 +136,7 @@ const SHOWN: Record<string, string> = {
 };
 
 /** The colours of the shown mirror, following the widget's theme (`color-scheme` also darkens its native controls). */
-export const MIRROR_PALETTES = {
+const MIRROR_PALETTES = {
   light: { background: "#fff", color: "#111", border: "2px solid #236", "color-scheme": "light" },
   dark: { background: "#1b1b1b", color: "#eee", border: "2px solid #8ab4f8", "color-scheme": "dark" },
   // White on black, as the canvas's contrast theme (21:1), with a yellow frame.

@@ -19,7 +19,7 @@ import { InputGuards } from "./guards";
 import { type Instance, type RustWidget, loadWasm } from "./instance";
 import { visibility } from "./lazy";
 import { ON_SCREEN_RANK, type LiveWidget, countedStart, evicted, glContextsHeld, glLimit, live, loseContext, resumePaused, widgetCanvas } from "./live";
-import { type MirrorText, announceText, createAnnouncer, createMirror, renderMirror, resultsText, showTextView } from "./mirror";
+import { type MirrorPalette, type MirrorText, announceText, createAnnouncer, createMirror, renderMirror, resultsText, showTextView } from "./mirror";
 import { type CoreOptions, lessonTitle } from "./options";
 import { PrintView } from "./print";
 import { storageGet, storageSet } from "./storage";
@@ -48,6 +48,16 @@ const contrastQueries: MediaQueryList[] =
 const prefersContrast = (): boolean => contrastQueries.some((q) => q.matches);
 /** Whether the console was told that widgets are paused past the WebGL context limit (once a page). */
 let pauseWarned = false;
+
+/**
+ * The shown mirror's colours for `theme`: from the option, not from the last
+ * frame's colours (a new theme is drawn a frame later); `auto` as the page prefers.
+ */
+function paletteOf(theme: unknown): MirrorPalette {
+  if (theme === "light" || theme === "dark" || theme === "contrast") return theme;
+  if (prefersContrast()) return "contrast";
+  return window.matchMedia?.("(prefers-color-scheme: dark)").matches ? "dark" : "light";
+}
 
 /** The latest a started widget's twin is built when no frame came first (ms). */
 const TWIN_AFTER_MS = 1000;
@@ -489,15 +499,7 @@ export class Widget implements Mat4LabWidget, LiveWidget {
       shareLink: () => this.shareLink(),
     });
     if (this.#twinBuilt) this.#twin.update(state, text);
-    // From the options, not from the last frame's colours (a new theme is drawn a frame later).
-    const auto = state.theme !== "light" && state.theme !== "dark" && state.theme !== "contrast";
-    const palette =
-      state.theme === "contrast" || (auto && prefersContrast())
-        ? "contrast"
-        : state.theme === "dark" || (auto && !!window.matchMedia?.("(prefers-color-scheme: dark)").matches)
-          ? "dark"
-          : "light";
-    showTextView(this.#mirror, !!state.text_view, Number(state.text_scale ?? 1), palette);
+    showTextView(this.#mirror, !!state.text_view, Number(state.text_scale ?? 1), paletteOf(state.theme));
   }
 
   /**
@@ -566,11 +568,12 @@ export class Widget implements Mat4LabWidget, LiveWidget {
     setTimeout(this.#buildTwin, this.#frames.onScreen ? TWIN_AFTER_MS : 0);
   }
 
-  /** Builds the twin's controls (once; later refreshes update them). */
+  /** Builds the twin's controls (once; later refreshes update them). The rest of the mirror is already there. */
   #buildTwin = (): void => {
     if (this.#twinBuilt || !this.#alive()) return;
     this.#twinBuilt = true;
-    this.#refresh();
+    const w = this.#w!;
+    this.#twin.update(JSON.parse(w.state()) as Mat4LabState, JSON.parse(w.mirror()) as MirrorText);
   };
 
   matrix(): number[][] | null {

@@ -6,7 +6,6 @@ use glam::DVec3;
 use mat4lab_core::basis::gram_schmidt;
 use mat4lab_core::lessons::Lesson;
 use mat4lab_core::options::{Options, Panel};
-use mat4lab_core::presets::presets;
 use mat4lab_core::{parse, rows, rows3};
 use mat4lab_render::SceneParams;
 use serde_json::json;
@@ -40,21 +39,10 @@ impl LessonView for BasisLesson {
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonCtx<'_>) -> bool {
         let mut changed = false;
         if cx.editable() {
-            ui.horizontal_wrapped(|ui| {
-                ui.label("Start from:");
-                for preset in presets(Lesson::Basis) {
-                    let values = preset.values();
-                    if ui.button(preset.label).clicked()
-                        && cx
-                            .options
-                            .set_all(values.iter().map(|(k, v)| (*k, v)))
-                            .is_ok()
-                    {
-                        self.refresh(cx.options);
-                        changed = true;
-                    }
-                }
-            });
+            if super::presets_ui(ui, cx.options, Lesson::Basis) {
+                self.refresh(cx.options);
+                changed = true;
+            }
             for pair in 0..2 {
                 let mut edited = false;
                 ui.horizontal_wrapped(|ui| {

@@ -180,6 +180,26 @@ pub(crate) fn text_ui(ui: &mut Ui, lesson: Lesson) {
     ui.label(RichText::new(info.formula).monospace().strong());
 }
 
+/// The lesson's "Start from:" row (the core's presets, as the twin shows them);
+/// true when a click applied one.
+pub(crate) fn presets_ui(ui: &mut Ui, options: &mut Options, lesson: Lesson) -> bool {
+    let mut applied = false;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Start from:");
+        for preset in mat4lab_core::presets::presets(lesson) {
+            let mut button = ui.button(preset.label);
+            if !preset.hint.is_empty() {
+                button = button.on_hover_text(preset.hint);
+            }
+            if button.clicked() {
+                let values = preset.values();
+                applied |= options.set_all(values.iter().map(|(k, v)| (*k, v))).is_ok();
+            }
+        }
+    });
+    applied
+}
+
 /// An error shown in place of a lesson's matrices.
 pub(crate) fn error_text(ui: &mut Ui, text: &str) {
     ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {text}"));

@@ -6,7 +6,6 @@ use glam::{DMat4, DVec4};
 use mat4lab_core::lessons::Lesson;
 use mat4lab_core::multiply::{apply, mn_products, mv_products, product};
 use mat4lab_core::options::{Options, Panel};
-use mat4lab_core::presets::presets;
 use mat4lab_core::{from_rows, parse, rows};
 use mat4lab_render::SceneParams;
 use serde_json::json;
@@ -79,22 +78,9 @@ impl LessonView for MultiplyLesson {
         let editable = cx.editable();
         let mut hover = None;
 
-        if editable {
-            ui.horizontal_wrapped(|ui| {
-                ui.label("Start from:");
-                for preset in presets(Lesson::Multiply) {
-                    let values = preset.values();
-                    if ui.button(preset.label).on_hover_text(preset.hint).clicked()
-                        && cx
-                            .options
-                            .set_all(values.iter().map(|(k, v)| (*k, v)))
-                            .is_ok()
-                    {
-                        self.refresh(cx.options);
-                        changed = true;
-                    }
-                }
-            });
+        if editable && super::presets_ui(ui, cx.options, Lesson::Multiply) {
+            self.refresh(cx.options);
+            changed = true;
         }
 
         if cx.shows(Panel::Matrix) || editable {
